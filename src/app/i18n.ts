@@ -3,6 +3,7 @@
  * holds only the chrome's. Every entry has both languages (a unit test checks it); strings are plain
  * text and reach the page through `textContent`, never as HTML.
  */
+import { fill } from './format';
 import type { Lang, Text } from './types';
 
 export const UI = {
@@ -60,9 +61,7 @@ export type UiKey = keyof typeof UI;
 
 /** A UI string with `{name}` slots filled in (values are plain text). */
 export function t(key: UiKey, lang: Lang, vars?: Readonly<Record<string, string | number>>): string {
-  let s: string = UI[key][lang];
-  if (vars) for (const [k, v] of Object.entries(vars)) s = s.split(`{${k}}`).join(String(v));
-  return s;
+  return fill(UI[key][lang], vars);
 }
 
 /** The language the browser prefers, among ours: Spanish for any `es-*`, English otherwise. */

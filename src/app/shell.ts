@@ -37,6 +37,7 @@ import {
   type SceneHandle,
   type SceneModule,
   type SceneState,
+  type Snapshot,
 } from './types';
 
 /** How long an embed may stay off-screen before it gives its WebGL context back. */
@@ -246,15 +247,32 @@ export function startShell(root: HTMLElement): void {
   }
 
   // ---------- State ----------
-  function sceneState(): SceneState {
-    return {
+  /** The state with the scene's model, built once per state (params and common are replaced, never mutated). */
+  let cached: { params: unknown; common: Common; reduced: boolean; mod: SceneModule | null; snap: Snapshot } | null =
+    null;
+  function sceneState(): Snapshot {
+    const reduced = reducedMotionQuery.matches;
+    if (cached && cached.params === params && cached.common === common && cached.reduced === reduced && cached.mod === module)
+      return cached.snap;
+    const state: SceneState = {
       params,
       step: common.step,
       lang: common.lang,
       theme: common.theme,
-      reducedMotion: reducedMotionQuery.matches,
+      reducedMotion: reduced,
       embed: common.embed,
     };
+    let model: unknown = undefined;
+    if (module?.model) {
+      try {
+        model = module.model(state);
+      } catch (err) {
+        console.error(err);
+      }
+    }
+    const snap: Snapshot = { ...state, model };
+    cached = { params, common, reduced, mod: module, snap };
+    return snap;
   }
 
   function currentQuery(forShare = false): string {

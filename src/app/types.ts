@@ -1,17 +1,22 @@
 /**
  * The contract between the shell (src/app) and the scenes (src/scenes/<id>). Read this first.
  *
- * A scene is declared once with `defineScene` in `src/scenes/<id>/index.ts` (id, titles, parameters
- * with defaults and bounds, steps, and a lazy `load()` that imports the rest of the scene as its own
- * chunk). The loaded module implements `SceneModule`: pure functions of the state (`derive`,
- * `derivation`, `describe`) and `mount`, the one lifecycle every scene follows:
+ * A scene is declared once with `defineScene` in `src/scenes/<id>/index.ts` (id, titles, the
+ * parameter specs of its `params.ts`, steps, and a lazy `load()` that imports the rest of the scene
+ * as its own chunk). `defineScene` infers the parameters' types from their specs (`ParamsOf`), so in
+ * the scene's own code `state.params.yaw` is a number and `state.params.order` one of its options.
+ * The shell validates every value once; a scene never re-checks them or copies its defaults.
  *
- *   mount(host, state, ctx) -> { update(state), dispose() }
+ * The loaded module implements `SceneModule`: `model(state)`, pure, builds the scene's model once per
+ * state; the shell hands the pair to everything that shows it as a `Snapshot` (the state with its
+ * `model`): the pure `derive`, `derivation` and `describe`, and the one lifecycle every scene follows:
+ *
+ *   mount(host, snapshot, ctx) -> { update(snapshot), dispose() }
  *
  * Data flows one way: URL / controls / embed messages -> the shell validates them into a
- * `SceneState` -> the scene's view and the derivation panel both read that state. A scene that
- * changes its own parameters (a drag, the end of an animation) calls `ctx.setParams`, and the shell
- * validates, stores, writes the URL and calls `update` again. The state is the one source of truth.
+ * `SceneState` -> `model` -> view, panel and derivation. A scene that changes its own parameters (a
+ * drag, the end of an animation) calls `ctx.setParams`; a change asked for while the shell is
+ * updating is queued and applied right after, so nothing ever sees a stale state.
  */
 import type { ThemeName } from '../render/colors';
 import type { Viewport } from '../render/viewport';
@@ -84,13 +89,43 @@ export interface EnumParam extends ParamBase {
 
 export type ParamSpec = NumberParam | QuatParam | Vec3Param | BoolParam | EnumParam;
 
+/** The value type a spec validates to: what `state.params[name]` holds in the scene's code. */
+export type ParamValueOf<S extends ParamSpec> = S extends NumberParam
+  ? number
+  : S extends QuatParam
+    ? readonly [number, number, number, number]
+    : S extends Vec3Param
+      ? readonly [number, number, number]
+      : S extends BoolParam
+        ? boolean
+        : S extends { readonly kind: 'enum'; readonly options: readonly (infer O extends string)[] }
+          ? O
+          : never;
+
+/** A scene's parameter specs, by URL name. */
+export type ParamSpecs = Readonly<Record<string, ParamSpec>>;
+
+/** The typed parameters of a scene, from its specs: `ParamsOf<typeof PARAMS>` in its `params.ts`. */
+export type ParamsOf<P extends ParamSpecs> = string extends keyof P
+  ? AnyParams
+  : { readonly [K in keyof P]: ParamValueOf<P[K]> };
+
+/** Parameters whose types the shell does not know (the registry's view of every scene). */
+export type AnyParams = Readonly<Record<string, ParamValue>>;
+
 /** A presenter step: what the step is called (the help overlay and the step indicator show it). */
-export interface StepSpec {
+export interface StepSpec<V = AnyParams> {
   readonly title: Text;
+  /**
+   * The parameters this step's figure needs. A URL that sets none of the scene's own parameters
+   * gets them (the step as it looks at the end of its animation); reached by keys or messages, the
+   * scene may animate towards them.
+   */
+  readonly preset?: Partial<V>;
 }
 
 /** What the registry holds for each scene: small, in the main chunk; the rest loads with `load()`. */
-export interface SceneDefinition {
+export interface SceneDefinition<P extends ParamSpecs = ParamSpecs, M = unknown> {
   /** The URL's `scene=` value: algebra, reflections, gimbal, double-cover, slerp. */
   readonly id: string;
   /** Position in the scene menu and the 1–9 keys: the lecture's order (algebra 1, reflections 2, gimbal 3, double-cover 4, slerp 5). */
@@ -99,16 +134,16 @@ export interface SceneDefinition {
   /** One line for the scene menu. */
   readonly summary: Text;
   /** The scene's own parameters, by URL name (the common ones, scene/step/lang/embed/theme, are the shell's). */
-  readonly params: Readonly<Record<string, ParamSpec>>;
+  readonly params: P;
   /** Presenter steps, counted from 1 in the URL. At least one. */
-  readonly steps: readonly StepSpec[];
-  readonly load: () => Promise<SceneModule>;
+  readonly steps: readonly StepSpec<ParamsOf<P>>[];
+  readonly load: () => Promise<SceneModule<ParamsOf<P>, M>>;
 }
 
 /** The validated state a scene receives. Plain and serialisable. */
-export interface SceneState {
+export interface SceneState<V = AnyParams> {
   /** The scene's own parameters, parsed and validated, every one present (defaults filled in). */
-  readonly params: Readonly<Record<string, ParamValue>>;
+  readonly params: V;
   /** The presenter step, 1 .. steps.length. */
   readonly step: number;
   readonly lang: Lang;
@@ -118,6 +153,12 @@ export interface SceneState {
   /** Embedded in an iframe (`embed=1`). */
   readonly embed: boolean;
 }
+
+/** A state with the model built from it: what view, panel, derivation and `derive` all read. */
+export type Snapshot<V = AnyParams, M = unknown> = SceneState<V> & {
+  /** `SceneModule.model(state)`, built once per state by the shell. */
+  readonly model: M;
+};
 
 /** One line of the derivation panel. Only numbers from the state reach `tex`; prose is plain text. */
 export interface DerivationLine {
@@ -134,13 +175,14 @@ export interface DerivationLine {
 }
 
 /** What the scene can ask of the shell. */
-export interface SceneContext {
+export interface SceneContext<V = AnyParams> {
   /**
    * Changes some of this scene's parameters (by URL name, parsed values). The shell validates them,
-   * writes the URL (throttled), and calls `update` with the new state. Do not call it every frame
-   * of an animation: keep the animation's time inside the scene and commit when it ends or pauses.
+   * writes the URL (throttled), and calls `update` with the new state; called during an `update`, the
+   * change is queued and applied right after it. Do not call it every frame of an animation: keep
+   * the animation's time inside the scene and commit when it ends or pauses.
    */
-  setParams(patch: Readonly<Record<string, ParamValue>>): void;
+  setParams(patch: Partial<V>): void;
   /** Moves the presenter step (1-based). */
   setStep(step: number): void;
   /** Says something in the aria-live region (the shell also says `describe(state)` after changes). */
@@ -158,23 +200,29 @@ export interface SceneHost {
   readonly panel: HTMLElement;
 }
 
-export interface SceneHandle {
-  update(state: SceneState): void;
+export interface SceneHandle<V = AnyParams, M = unknown> {
+  update(snapshot: Snapshot<V, M>): void;
   dispose(): void;
 }
 
-export interface SceneModule {
+export interface SceneModule<V = AnyParams, M = unknown> {
+  /**
+   * Pure: the validated state -> the scene's model (everything the scene computes from it). The shell
+   * calls it once per state and passes the result, as `snapshot.model`, to all the functions below.
+   * (Optional only while scenes move to this shape: without it `model` is undefined.)
+   */
+  model?(state: SceneState<V>): M;
   /** Builds the view (and any panel DOM) and returns its handle. */
-  mount(host: SceneHost, state: SceneState, ctx: SceneContext): SceneHandle;
+  mount(host: SceneHost, snapshot: Snapshot<V, M>, ctx: SceneContext<V>): SceneHandle<V, M>;
   /**
    * The computed values the scene shows, for `qlab:state`'s `derived` (plain JSON: numbers, arrays,
    * strings, booleans, null). Every scene with an orientation includes `quaternion` (scalar first).
    */
-  derive(state: SceneState): Record<string, unknown>;
-  /** The derivation panel's lines for this state (language from `state.lang`). */
-  derivation(state: SceneState): readonly DerivationLine[];
+  derive(snapshot: Snapshot<V, M>): Record<string, unknown>;
+  /** The derivation panel's lines for this state (language from `snapshot.lang`). */
+  derivation(snapshot: Snapshot<V, M>): readonly DerivationLine[];
   /** One or two sentences that say the state in words, for the aria-live region. */
-  describe(state: SceneState): string;
+  describe(snapshot: Snapshot<V, M>): string;
 }
 
 /**
@@ -182,9 +230,13 @@ export interface SceneModule {
  * `import.meta.glob` and lists them by `order`, so adding a scene touches no shared file. Keep
  * index.ts small (it is in the main chunk): `load` imports the heavy part, `./scene.ts`.
  */
-export function defineScene(def: SceneDefinition): SceneDefinition {
+export function defineScene<const P extends ParamSpecs, M = unknown>(
+  def: SceneDefinition<P, M>,
+): SceneDefinition {
   if (def.steps.length === 0) throw new RangeError(`defineScene: scene ${def.id} has no steps`);
-  return def;
+  // The registry holds every scene under the untyped view; the shell validates values against the
+  // specs, so each scene's code can rely on the types `ParamsOf<P>` promises.
+  return def as unknown as SceneDefinition;
 }
 
 /** Picks the string for a language. */

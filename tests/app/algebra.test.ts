@@ -7,7 +7,8 @@ import fc from 'fast-check';
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { conj, leftMatrix, mul, norm, rightMatrix, rotationMatrix4 } from '../../src/math';
-import type { SceneState } from '../../src/app/types';
+import type { SceneState, Snapshot } from '../../src/app/types';
+import { snapshotOf } from '../scenes/helpers';
 import algebra from '../../src/scenes/algebra/index';
 import * as scene from '../../src/scenes/algebra/scene';
 
@@ -23,8 +24,9 @@ function state(
   lang: 'en' | 'es' = 'en',
   u1 = 'i',
   u2 = 'j',
-): SceneState {
-  return { params: { p, q, u1, u2 }, step, lang, theme: 'light', reducedMotion: true, embed: false };
+): Snapshot {
+  const st: SceneState = { params: { p, q, u1, u2 }, step, lang, theme: 'light', reducedMotion: true, embed: false };
+  return snapshotOf(scene, st);
 }
 
 describe('algebra scene', () => {

@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import type { SceneState } from '../../src/app/types';
+import type { SceneState, Snapshot } from '../../src/app/types';
 import { validateParam } from '../../src/app/params';
 import {
   EULER_ORDERS,
@@ -25,8 +25,8 @@ import { otherKind } from '../../src/scenes/gimbal/model';
 import { createRig } from '../../src/scenes/gimbal/rig';
 import { maxDiff, sceneState } from './helpers';
 
-const stateOf = (params: Record<string, unknown>, extra: Partial<SceneState> = {}): SceneState =>
-  sceneState({ yaw: 30, pitch: 40, roll: 20, order: 'xyz' }, params, extra);
+const stateOf = (params: Record<string, unknown>, extra: Partial<SceneState> = {}): Snapshot =>
+  ({ ...sceneState({ yaw: 30, pitch: 40, roll: 20, order: 'xyz' }, params, extra), model: undefined });
 
 const DEG = Math.PI / 180;
 

@@ -1,5 +1,5 @@
 /** Shared helpers of the scenes' unit tests. */
-import type { ParamSpec, ParamValue, SceneState } from '../../src/app/types';
+import type { ParamSpec, ParamValue, SceneState, Snapshot } from '../../src/app/types';
 
 export { maxDiff } from '../math/helpers';
 
@@ -28,4 +28,10 @@ export function sceneState(
     embed: false,
     ...extra,
   };
+}
+
+/** The snapshot the shell would pass: the state with the scene module's model built from it. */
+export function snapshotOf<V, M>(mod: object, state: SceneState<V>): Snapshot<V, M> {
+  const m = mod as { model?(state: SceneState<V>): M };
+  return { ...state, model: (m.model ? m.model(state) : undefined) as M };
 }
