@@ -34,7 +34,11 @@ export function fmtVec(v: ArrayLike<number>, digits: number = TEXT_DIGITS, opts:
 }
 
 /** A quaternion as the lecture writes it: (a0, (a1, a2, a3)). */
-export function fmtQuat(q: ArrayLike<number>, digits: number = TEXT_DIGITS, opts: FormatOptions = {}): string {
+export function fmtQuat(
+  q: ArrayLike<number>,
+  digits: number = TEXT_DIGITS,
+  opts: FormatOptions = {},
+): string {
   return `(${fmt(q[0], digits, opts)}, (${fmt(q[1], digits, opts)}, ${fmt(q[2], digits, opts)}, ${fmt(q[3], digits, opts)}))`;
 }
 

@@ -248,11 +248,22 @@ export function startShell(root: HTMLElement): void {
 
   // ---------- State ----------
   /** The state with the scene's model, built once per state (params and common are replaced, never mutated). */
-  let cached: { params: unknown; common: Common; reduced: boolean; mod: SceneModule | null; snap: Snapshot } | null =
-    null;
+  let cached: {
+    params: unknown;
+    common: Common;
+    reduced: boolean;
+    mod: SceneModule | null;
+    snap: Snapshot;
+  } | null = null;
   function sceneState(): Snapshot {
     const reduced = reducedMotionQuery.matches;
-    if (cached && cached.params === params && cached.common === common && cached.reduced === reduced && cached.mod === module)
+    if (
+      cached &&
+      cached.params === params &&
+      cached.common === common &&
+      cached.reduced === reduced &&
+      cached.mod === module
+    )
       return cached.snap;
     const state: SceneState = {
       params,

@@ -8,6 +8,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { THEME_VIEW, type ThemeName } from './colors';
+import { boundingSphere, fitDistance, FRAME_FILL, type Box3Like } from './framing';
 
 /** Called once per animation frame with the time since the previous frame; return true to go on. */
 export type FrameCallback = (dtMs: number, nowMs: number) => boolean;
@@ -19,6 +20,22 @@ export interface ViewportOptions {
   theme?: ThemeName;
   /** When false, the wheel does not zoom (embeds until the reader clicks into the view). */
   wheelZoom?: boolean;
+}
+
+/** Where the camera is and what it looks at: what `getView` returns and `setView` restores. */
+export interface ViewState {
+  readonly position: readonly [number, number, number];
+  readonly target: readonly [number, number, number];
+}
+
+export interface FrameOptions {
+  /** Share of the view's shorter side the box's bounding sphere fills (default 0.8). */
+  readonly fill?: number;
+  /** Glide there over `durationMs` (default: jump). Pass false under reduced motion. */
+  readonly animate?: boolean;
+  readonly durationMs?: number;
+  /** Look from this direction (towards the box's centre); default: the current one. */
+  readonly direction?: readonly [number, number, number];
 }
 
 export interface Viewport {
@@ -41,6 +58,15 @@ export interface Viewport {
   setPaused(paused: boolean): void;
   /** Number of frames drawn so far (tests and benchmarks read it). */
   readonly frameCount: number;
+  /** The camera's position and orbit target now. */
+  getView(): ViewState;
+  /** Puts the camera at `view` (and stops a framing glide in progress). */
+  setView(view: ViewState): void;
+  /**
+   * Frames a box: the camera looks at its centre from the current direction (or `direction`), at the
+   * distance where its bounding sphere fills `fill` of the shorter side; animated or at once.
+   */
+  frameBox(box: Box3Like, options?: FrameOptions): void;
   dispose(): void;
 }
 
@@ -157,6 +183,68 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
   canvas.addEventListener('webglcontextlost', onLost);
   canvas.addEventListener('webglcontextrestored', onRestored);
 
+  // ---------- Framing ----------
+  const _from = new THREE.Vector3();
+  const _fromTarget = new THREE.Vector3();
+  const _to = new THREE.Vector3();
+  const _toTarget = new THREE.Vector3();
+  const _dir = new THREE.Vector3();
+  let glide: { elapsedMs: number; durationMs: number } | null = null;
+  let stopGlide: (() => void) | null = null;
+
+  function cancelGlide(): void {
+    stopGlide?.();
+    stopGlide = null;
+    glide = null;
+  }
+
+  function applyGlide(u: number): void {
+    // Smoothstep: starts and ends at rest.
+    const s = u * u * (3 - 2 * u);
+    camera.position.lerpVectors(_from, _to, s);
+    controls.target.lerpVectors(_fromTarget, _toTarget, s);
+    controls.update();
+  }
+
+  function frameBox(box: Box3Like, opts: FrameOptions = {}): void {
+    const { centre, radius } = boundingSphere(box);
+    const w = Math.max(1, host.clientWidth);
+    const h = Math.max(1, host.clientHeight);
+    const d = fitDistance(radius, camera.fov, w / h, opts.fill ?? FRAME_FILL);
+    if (opts.direction) _dir.set(opts.direction[0], opts.direction[1], opts.direction[2]);
+    else _dir.subVectors(camera.position, controls.target);
+    if (_dir.lengthSq() < 1e-12) _dir.set(1, 1, 1);
+    _dir.normalize();
+    _toTarget.set(centre[0], centre[1], centre[2]);
+    _to.copy(_toTarget).addScaledVector(_dir, d);
+    cancelGlide();
+    _from.copy(camera.position);
+    _fromTarget.copy(controls.target);
+    const durationMs = opts.durationMs ?? 600;
+    if (!opts.animate || durationMs <= 0) {
+      applyGlide(1);
+      requestRender();
+      return;
+    }
+    glide = { elapsedMs: 0, durationMs };
+    const step: FrameCallback = (dtMs) => {
+      if (!glide) return false;
+      glide.elapsedMs += dtMs;
+      const u = Math.min(1, glide.elapsedMs / glide.durationMs);
+      applyGlide(u);
+      if (u >= 1) {
+        glide = null;
+        return false;
+      }
+      return true;
+    };
+    frameCallbacks.add(step);
+    stopGlide = () => frameCallbacks.delete(step);
+    schedule();
+  }
+  // The reader's own orbit ends a glide.
+  controls.addEventListener('start', cancelGlide);
+
   function setTheme(theme: ThemeName): void {
     scene.background = new THREE.Color(THEME_VIEW[theme].background);
     requestRender();
@@ -202,6 +290,20 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
     get frameCount() {
       return frameCount;
     },
+    getView() {
+      return {
+        position: [camera.position.x, camera.position.y, camera.position.z],
+        target: [controls.target.x, controls.target.y, controls.target.z],
+      };
+    },
+    setView(view) {
+      cancelGlide();
+      camera.position.set(view.position[0], view.position[1], view.position[2]);
+      controls.target.set(view.target[0], view.target[1], view.target[2]);
+      controls.update();
+      requestRender();
+    },
+    frameBox,
     dispose() {
       if (disposed) return;
       disposed = true;

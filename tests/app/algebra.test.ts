@@ -25,7 +25,14 @@ function state(
   u1 = 'i',
   u2 = 'j',
 ): Snapshot {
-  const st: SceneState = { params: { p, q, u1, u2 }, step, lang, theme: 'light', reducedMotion: true, embed: false };
+  const st: SceneState = {
+    params: { p, q, u1, u2 },
+    step,
+    lang,
+    theme: 'light',
+    reducedMotion: true,
+    embed: false,
+  };
   return snapshotOf(scene, st);
 }
 

@@ -25,8 +25,10 @@ import { otherKind } from '../../src/scenes/gimbal/model';
 import { createRig } from '../../src/scenes/gimbal/rig';
 import { maxDiff, sceneState } from './helpers';
 
-const stateOf = (params: Record<string, unknown>, extra: Partial<SceneState> = {}): Snapshot =>
-  ({ ...sceneState({ yaw: 30, pitch: 40, roll: 20, order: 'xyz' }, params, extra), model: undefined });
+const stateOf = (params: Record<string, unknown>, extra: Partial<SceneState> = {}): Snapshot => ({
+  ...sceneState({ yaw: 30, pitch: 40, roll: 20, order: 'xyz' }, params, extra),
+  model: undefined,
+});
 
 const DEG = Math.PI / 180;
 
