@@ -38,6 +38,7 @@ import {
   type SceneModule,
   type SceneState,
   type Snapshot,
+  LIVE_THROTTLE_MS,
 } from './types';
 
 /** How long an embed may stay off-screen before it gives its WebGL context back. */
@@ -313,9 +314,9 @@ export function startShell(root: HTMLElement): void {
     };
   }
 
-  function safeDerive(m: SceneModule): Record<string, unknown> {
+  function safeDerive(m: SceneModule, snap: Snapshot = sceneState()): Record<string, unknown> {
     try {
-      return m.derive(sceneState());
+      return m.derive(snap);
     } catch (err) {
       console.error(err);
       return {};
@@ -362,6 +363,7 @@ export function startShell(root: HTMLElement): void {
 
   /** After any change of params / step / lang / theme: update everything that shows the state. */
   function refresh(opts: { live?: boolean; chrome?: boolean } = {}): void {
+    liveParams = null;
     const s = sceneState();
     if (handle) {
       try {
@@ -441,6 +443,36 @@ export function startShell(root: HTMLElement): void {
     refresh({ chrome: langChanged || themeChanged });
   }
 
+  /** Values of the frame on screen while a scene animates (`ctx.live`); never stored or written to the URL. */
+  let liveParams: Record<string, ParamValue> | null = null;
+  const renderLive = throttle(() => {
+    if (!module) return;
+    const base = sceneState();
+    const shown: Snapshot = liveParams
+      ? { ...base, params: liveParams, model: module.model?.({ ...base, params: liveParams }) }
+      : base;
+    try {
+      derivation.render(module.derivation(shown), common.lang);
+    } catch (err) {
+      console.error(err);
+    }
+    if (embedded && ready)
+      post(
+        window.parent,
+        {
+          ...stateMessage(),
+          params: {
+            ...paramsForMessage(shown.params),
+            step: common.step,
+            lang: common.lang,
+            theme: common.theme,
+          },
+          derived: safeDerive(module, shown),
+        },
+        '*',
+      );
+  }, LIVE_THROTTLE_MS);
+
   const ctx: SceneContext = {
     setParams(patch) {
       const found: Notice[] = [];
@@ -455,6 +487,10 @@ export function startShell(root: HTMLElement): void {
       notices.add(found);
       params = next;
       refresh({ live: true });
+    },
+    live(patch) {
+      liveParams = patch ? ({ ...params, ...patch } as Record<string, ParamValue>) : null;
+      renderLive();
     },
     setStep,
     announce(message) {

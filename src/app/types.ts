@@ -160,6 +160,9 @@ export type Snapshot<V = AnyParams, M = unknown> = SceneState<V> & {
   readonly model: M;
 };
 
+/** How often live values (`SceneContext.live`) reach the derivation, readout and host, at most. */
+export const LIVE_THROTTLE_MS = 100;
+
 /** One line of the derivation panel. Only numbers from the state reach `tex`; prose is plain text. */
 export interface DerivationLine {
   /** Optional heading above the formula (plain text, never HTML). */
@@ -183,6 +186,13 @@ export interface SceneContext<V = AnyParams> {
    * the animation's time inside the scene and commit when it ends or pauses.
    */
   setParams(patch: Partial<V>): void;
+  /**
+   * While an animation plays: the values of the frame on screen (e.g. the angle reached so far). The
+   * shell shows them in the derivation, the readout and `qlab:state` without storing them or writing
+   * the URL, at most every `LIVE_THROTTLE_MS`; `null` goes back to the stored state. The scene's own
+   * panel is the scene's to update. Commit the final values with `setParams` when the motion ends.
+   */
+  live(patch: Partial<V> | null): void;
   /** Moves the presenter step (1-based). */
   setStep(step: number): void;
   /** Says something in the aria-live region (the shell also says `describe(state)` after changes). */
