@@ -1,6 +1,6 @@
 /**
  * src/math: the quaternion module of Quaternion Lab, the lecture "Quaternions and Rigid Movements in
- * 3D" in code, with the conventions and corrections of notes.md. Pure TypeScript: no three.js, no DOM.
+ * 3D" in code, with the conventions and corrections of docs/lecture-notes.md. Pure TypeScript: no three.js, no DOM.
  *
  * Conventions (said once; details in types.ts):
  * - Quaternions scalar first, q = (a0, x) = [a0, a1, a2, a3]; Hamilton's product, ij = k.

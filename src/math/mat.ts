@@ -1,7 +1,7 @@
 /**
  * 3x3 and 4x4 matrices, row-major as the lecture prints them (entry (r, c) is m[r * n + c]), acting
  * on column vectors. An isometry's 4x4 matrix is in the lecture's layout, homogeneous coordinate
- * first: [[1, 0], [v, A]] acting on (1, x1, x2, x3) (Lecture 2.1 a, b; notes.md §0).
+ * first: [[1, 0], [v, A]] acting on (1, x1, x2, x3) (Lecture 2.1 a, b; docs/lecture-notes.md §0).
  * Every function returns a fresh value or writes and returns `out` (its last argument), which may
  * alias an input.
  */
@@ -93,7 +93,7 @@ export function mat3MulVec(a: MatLike, x: Vec3, out: MutVec3 = [0, 0, 0]): MutVe
 
 /**
  * The 4x4 product a·b = a∘b: b acts first (Lecture 2.1 b: composition of isometries is M2·M1;
- * notes.md §3.5). Works for any 4x4 matrices, isometries in the lecture's layout included.
+ * docs/lecture-notes.md §3.5). Works for any 4x4 matrices, isometries in the lecture's layout included.
  */
 export function mat4Mul(a: MatLike, b: MatLike): number[];
 export function mat4Mul<T extends MutMat>(a: MatLike, b: MatLike, out: T): T;

@@ -57,7 +57,7 @@ export function scale(q: Quat, s: number, out: MutQuat = [0, 0, 0, 0]): MutQuat 
 
 /**
  * p·q = a0b0 + a1b1 + a2b2 + a3b3, the dot product of ℝ⁴ (the • of SLERP, Lecture 2.2; not the ℝ³
- * dot of the product formula, notes.md §3.9).
+ * dot of the product formula, docs/lecture-notes.md §3.9).
  */
 export function dot(p: Quat, q: Quat): number {
   return p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3];
@@ -106,7 +106,7 @@ export function normSq(q: Quat): number {
 
 /**
  * The norm |q| = √(a0² + a1² + a2² + a3²), Lecture 1.1. Never underflows or overflows: outside the
- * safe range it divides by max|a_i| first (notes.md 4.7).
+ * safe range it divides by max|a_i| first (docs/lecture-notes.md §4.7).
  */
 export function norm(q: Quat): number {
   const a0 = q[0];
@@ -181,7 +181,7 @@ export function normalize(q: Quat, out: MutQuat = [0, 0, 0, 0]): MutQuat {
 /**
  * The unit quaternion of the rotation by θ about the axis u: q = (cos θ/2, sin θ/2 u)
  * (Lecture 1.1 polar form, Theorem 2.1: R_q turns by θ counterclockwise seen from the tip of u, the
- * right-hand rule; notes.md W3). A non-unit axis is normalised.
+ * right-hand rule; docs/lecture-notes.md W3). A non-unit axis is normalised.
  * @throws RangeError for a zero or non-finite axis, or a non-finite angle.
  */
 export function fromAxisAngle(axis: Vec3, angleRad: number, out: MutQuat = [0, 0, 0, 0]): MutQuat {
@@ -208,7 +208,7 @@ export function fromAxisAngle(axis: Vec3, angleRad: number, out: MutQuat = [0, 0
 /**
  * The polar form of q/|q| = (cos θ/2, sin θ/2 u): `{ axis: u, angleRad: θ }` with θ = 2·atan2(|x|, a0)
  * in [0, 2π] (accurate at every angle, unlike 2·acos a0). For q = ±1 (any real q) the axis is
- * arbitrary and [1, 0, 0] is returned (notes.md 1.1). Lecture 1.1, Theorem 2.1.
+ * arbitrary and [1, 0, 0] is returned (docs/lecture-notes.md §1.1). Lecture 1.1, Theorem 2.1.
  * @throws RangeError for the zero quaternion or a non-finite one.
  */
 export function toAxisAngle(q: Quat, out: AxisAngle = { axis: [0, 0, 0], angleRad: 0 }): AxisAngle {
@@ -240,8 +240,8 @@ export function toAxisAngle(q: Quat, out: AxisAngle = { axis: [0, 0, 0], angleRa
 
 /**
  * R_q(v) = q v q⁻¹ for any non-zero q (Theorem 2.1; property (10)), computed as
- * v + (2/|q|²)(a0 (x×v) + x×(x×v)), which needs no inverse and is exact for non-unit q (notes.md 4.5).
- * Robust for tiny and huge |q| (scaled by max|a_i| first, notes.md 4.7).
+ * v + (2/|q|²)(a0 (x×v) + x×(x×v)), which needs no inverse and is exact for non-unit q (docs/lecture-notes.md §4.5).
+ * Robust for tiny and huge |q| (scaled by max|a_i| first, docs/lecture-notes.md §4.7).
  * @throws RangeError for the zero quaternion or a non-finite one (only checked off the fast path).
  */
 export function rotate(q: Quat, v: Vec3, out: MutVec3 = [0, 0, 0]): MutVec3 {
@@ -338,7 +338,7 @@ export function rightMatrix<T extends MutMat>(q: Quat, out?: T): T {
  * The 3x3 block Â of R_q (property (10) with its 1/|q|² factors; observation (d): orthogonal,
  * det 1), row-major, valid for every non-zero q, unit or not:
  * Â = I + (2/|q|²)(a0 [x]× + [x]×²), e.g. Â00 = (a0² + a1² − a2² − a3²)/|q|², Â01 = (2a1a2 − 2a0a3)/|q|².
- * Robust for tiny and huge |q| (notes.md 4.7).
+ * Robust for tiny and huge |q| (docs/lecture-notes.md §4.7).
  * @throws RangeError for the zero quaternion or a non-finite one (only checked off the fast path).
  */
 export function rotationMatrix3(q: Quat): number[];
@@ -419,7 +419,7 @@ const _m3 = new Float64Array(9);
  * The unit quaternion q with a0 ≥ 0 whose R_q is the rotation matrix m (3x3, row-major), by
  * Shepperd's method: the largest of 1 + tr, and 1 + 2m_ii − tr picks the component computed by a
  * square root, the others come from sums and differences of off-diagonal entries. Stable at every
- * angle, π included (notes.md 4.9: the naive a0 = √(1 + tr)/2 fails there). The result is
+ * angle, π included (docs/lecture-notes.md §4.9: the naive a0 = √(1 + tr)/2 fails there). The result is
  * normalised, so a slightly non-orthogonal m gives a unit quaternion. Lecture 2.2 (SO(3) ≅ S³/{±1}).
  */
 export function fromRotationMatrix3(m: MatLike, out: MutQuat = [0, 0, 0, 0]): MutQuat {
@@ -483,7 +483,7 @@ export function rotationAngle(q: Quat): number {
 /**
  * The rotation angle in [0, π] between the orientations p and q (q and −q the same; any non-zero,
  * unit or not): the angle of the relative rotation r = p̄ q, 2·atan2(|Im r|, |Re r|). Accurate near
- * 0, where 2·acos|p·q| loses half the digits (notes.md 4.2); for unit p, q it equals
+ * 0, where 2·acos|p·q| loses half the digits (docs/lecture-notes.md §4.2); for unit p, q it equals
  * 4·atan2(|p − q'|, |p + q'|) with q' = ±q on p's side. Lecture 2.2.
  * @throws RangeError when p or q is zero or non-finite.
  */

@@ -44,11 +44,11 @@ export interface AxisAngle {
 
 /** Options of `slerp` and `nlerp`. */
 export interface SlerpOptions {
-  /** Replace qf by −qf when qs·qf < 0 (not on the tie qs·qf = 0). Default true (notes.md §0). */
+  /** Replace qf by −qf when qs·qf < 0 (not on the tie qs·qf = 0). Default true (docs/lecture-notes.md §0). */
   readonly shortestArc?: boolean;
 }
 
-/** The seven kinds of isometry of ℝ³ (Lecture 2.1, notes.md W5). */
+/** The seven kinds of isometry of ℝ³ (Lecture 2.1, docs/lecture-notes.md W5). */
 export type IsometryType =
   'identity' | 'reflection' | 'rotation' | 'translation' | 'screw' | 'glide-reflection' | 'rotoreflection';
 
@@ -81,7 +81,7 @@ export interface IsometryInfo {
 
 /**
  * Chasles' screw parameters of an orientation-preserving isometry, T(x) = R(x − p) + p + h u
- * (notes.md W5): angle in [0, π], u unit, p ⊥ u, h = v·u. For a pure translation angle = 0, u is
+ * (docs/lecture-notes.md W5): angle in [0, π], u unit, p ⊥ u, h = v·u. For a pure translation angle = 0, u is
  * the translation's direction, `axisPoint` is null and `slide` its length; for the identity both
  * direction and point are null and angle and slide are 0.
  */

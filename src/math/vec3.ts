@@ -13,7 +13,7 @@ const TINY_SQ_ = TINY_SQ;
 
 /**
  * √(x² + y² + z²) without underflow or overflow: fast path when the sum of squares is a safe
- * normal number, otherwise scaled by max(|x|, |y|, |z|) first (notes.md 4.7).
+ * normal number, otherwise scaled by max(|x|, |y|, |z|) first (docs/lecture-notes.md §4.7).
  * @internal used across src/math; not part of the lecture.
  */
 export function hypot3(x: number, y: number, z: number): number {

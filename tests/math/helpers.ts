@@ -10,7 +10,7 @@ fc.configureGlobal({ seed: 20261214, numRuns: 100, endOnFailure: true });
 
 export { fc };
 
-/** Scales used to multiply random quaternions and vectors: unit-ish, tiny and huge (notes.md 4.7). */
+/** Scales used to multiply random quaternions and vectors: unit-ish, tiny and huge (docs/lecture-notes.md §4.7). */
 export const SCALES = [1, 1e-170, 1e150, 1e-8, 1e8, 0.37, 2.9] as const;
 export const scaleArb = fc.oneof(
   { weight: 3, arbitrary: fc.double({ min: 0.25, max: 4, noNaN: true }) },

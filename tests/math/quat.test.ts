@@ -1,7 +1,7 @@
 /**
  * Lecture 1.1–1.2 (properties (1)–(10), observations (a)–(d)), Theorem 2.1 and SO(3) ≅ S³/{±1},
  * as properties over random quaternions (unit, non-unit, tiny 1e-170 and huge 1e150), plus the
- * pitfalls of notes.md 4.5, 4.7, 4.9 and three.js as an independent oracle.
+ * pitfalls of docs/lecture-notes.md §4.5, 4.7, 4.9 and three.js as an independent oracle.
  */
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
@@ -67,7 +67,7 @@ describe('1.1 ℍ as ℝ⁴, the product, norm and conjugate', () => {
     );
   });
 
-  it('|q̄| = |q|, and only 0 has norm 0; norm is exact in scale for tiny and huge q (notes.md 4.7)', () => {
+  it('|q̄| = |q|, and only 0 has norm 0; norm is exact in scale for tiny and huge q (docs/lecture-notes.md §4.7)', () => {
     fc.assert(
       fc.property(quatArb, scaleArb, (q, s) => {
         const sq = scale4(q, s);
@@ -313,7 +313,7 @@ describe('Theorem 2.1 and the polar form', () => {
     );
   });
 
-  it('golden: q = (cos θ/2, 0, 0, sin θ/2) sends e1 to (cos θ, sin θ, 0) and R_q = roll(θ) (notes.md W3)', () => {
+  it('golden: q = (cos θ/2, 0, 0, sin θ/2) sends e1 to (cos θ, sin θ, 0) and R_q = roll(θ) (docs/lecture-notes.md W3)', () => {
     for (const t of [0.3, Math.PI / 2, 2, -1.2]) {
       const q: Quat = [Math.cos(t / 2), 0, 0, Math.sin(t / 2)];
       expectClose(M.rotate(q, [1, 0, 0]), [Math.cos(t), Math.sin(t), 0], 1e-15);
@@ -344,7 +344,7 @@ describe('Theorem 2.1 and the polar form', () => {
     );
     expect(M.toAxisAngle([1, 0, 0, 0])).toEqual({ axis: [1, 0, 0], angleRad: 0 });
     expect(M.toAxisAngle([-1, 0, 0, 0])).toEqual({ axis: [1, 0, 0], angleRad: 2 * Math.PI });
-    // −q: angle 2π − θ about the same axis vector direction flipped (notes.md 1.1)
+    // −q: angle 2π − θ about the same axis vector direction flipped (docs/lecture-notes.md §1.1)
     const q = M.fromAxisAngle([0, 1, 0], 1);
     const r = M.toAxisAngle(neg(q));
     expect(r.angleRad).toBeCloseTo(2 * Math.PI - 1, 14);
