@@ -1,0 +1,289 @@
+// `npm run bench:frames`: what each animated step costs per frame, beside a plain three.js page
+// measured the same way in the same run. Builds the app and the reference page
+// (bench/frames/reference.html: one lit torus knot turning, six CSS2D labels, OrbitControls,
+// setAnimationLoop) into a temporary folder, serves both, and for every case below opens the page at
+// 1280x720 in headless Chromium, starts its animation, lets it warm up, then for `--seconds` records:
+//
+// - bytes allocated per frame: Chromium's sampling heap profiler with the objects collected by minor
+//   and major GC included (so garbage counts, not only what is retained), divided by the frames drawn;
+// - median and 95th-percentile frame time: the intervals between animation frames in which WebGL drew;
+// - draw calls and triangles per frame, counted by wrapping the WebGL2 draw calls (the same wrapper on
+//   every page, with fixed arity, so it allocates nothing itself).
+//
+// Speed on this machine is software WebGL on 2 cores: compare within one run only, as ratios. This is
+// a measurement, not a test: `--check` exits 1 when a case is over 1.25x the reference's bytes per
+// frame or 1.5x its median frame time (the goals of the frame budget).
+//
+//   node scripts/bench-frames.mjs [--seconds 4] [--only slerp] [--json out.json] [--check] [--dist built-app]
+import { spawnSync } from 'node:child_process';
+import { createServer } from 'node:http';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { extname, join, normalize } from 'node:path';
+import { chromium } from '@playwright/test';
+import { CHROMIUM_ARGS, chromiumPath } from './chromium.mjs';
+
+const args = process.argv.slice(2);
+const opt = (name, fallback) => {
+  const i = args.indexOf(`--${name}`);
+  return i >= 0 && args[i + 1] ? args[i + 1] : fallback;
+};
+const seconds = Math.max(1, Number(opt('seconds', 4)));
+const only = opt('only', '');
+const jsonOut = opt('json', '');
+const check = args.includes('--check');
+const ALLOC_GOAL = 1.25;
+const FRAME_GOAL = 1.5;
+
+/**
+ * The animated steps. `url` opens the step; `start` (optional) is the accessible name of the button
+ * that starts its animation (a RegExp), clicked once the scene is ready. A case whose animation
+ * draws no frames in the window is reported as such, never as a zero cost.
+ */
+const CASES = [
+  { name: 'slerp, playing (step 1)', url: '?scene=slerp&step=1&play=1' },
+  { name: 'slerp, playing with the S³ (step 2)', url: '?scene=slerp&step=2&play=1' },
+  {
+    name: 'double-cover, the 720° loop (step 4)',
+    url: '?scene=double-cover&step=4',
+    start: /^(play|loop|▶)/i,
+  },
+  {
+    name: 'double-cover, the belt trick (step 5)',
+    url: '?scene=double-cover&step=5',
+    start: /belt|untwist|play/i,
+  },
+  { name: 'reflections, the rotation (step 2)', url: '?scene=reflections&step=2', start: /^(play|▶)/i },
+  { name: 'reflections, the screw (step 5)', url: '?scene=reflections&step=5', start: /^(play|▶)/i },
+  { name: 'gimbal, the sweep at the lock (step 4)', url: '?scene=gimbal&step=4', start: /sweep/i },
+  {
+    name: 'stereographic, the rotation as a Möbius map (step 3)',
+    url: '?scene=stereographic&step=3',
+    start: /^(play|▶)/i,
+  },
+  {
+    name: 'stereographic, the Hopf fibres (step 5)',
+    url: '?scene=stereographic&step=5',
+    start: /^(play|▶)/i,
+  },
+];
+
+const exe = chromiumPath();
+if (!exe) {
+  console.error(
+    'No Chromium found: install one with `sudo apt-get install -y chromium` (or set CHROMIUM_PATH).',
+  );
+  process.exit(1);
+}
+
+const tmp = mkdtempSync(join(tmpdir(), 'qlab-frames-'));
+const appDist = opt('dist', '') || join(tmp, 'app');
+const refDist = join(tmp, 'ref');
+function build(extra) {
+  const r = spawnSync('npx', ['vite', 'build', '--emptyOutDir', '--logLevel', 'warn', ...extra], {
+    stdio: 'inherit',
+  });
+  if (r.status !== 0) process.exit(r.status ?? 1);
+}
+if (!opt('dist', '')) build(['--outDir', appDist]);
+build(['--config', 'bench/frames/vite.config.ts', '--outDir', refDist]);
+
+const TYPES = {
+  '.html': 'text/html',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.svg': 'image/svg+xml',
+  '.woff2': 'font/woff2',
+  '.woff': 'font/woff',
+  '.ttf': 'font/ttf',
+  '.json': 'application/json',
+  '.webmanifest': 'application/manifest+json',
+};
+function serve(root) {
+  const server = createServer((req, res) => {
+    const path = normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)).replace(
+      /^(\.\.[/\\])+/,
+      '',
+    );
+    const file = join(root, path.endsWith('/') ? `${path}index.html` : path);
+    try {
+      const body = readFileSync(file);
+      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
+      res.end(body);
+    } catch {
+      res.writeHead(404);
+      res.end();
+    }
+  });
+  return new Promise((resolve) =>
+    server.listen(0, '127.0.0.1', () =>
+      resolve({ server, base: `http://127.0.0.1:${server.address().port}/` }),
+    ),
+  );
+}
+
+// Runs in every page before its own scripts: counts draw calls, triangles and the frames that drew.
+const COUNTERS = `(() => {
+  const st = { calls: 0, tris: 0, frames: 0, n: 0, times: new Float64Array(1 << 16), seen: 0 };
+  window.__bench = st;
+  const P = WebGL2RenderingContext.prototype;
+  const add = (mode, count, inst) => {
+    st.calls++;
+    if (mode === 4) st.tris += (count / 3) * inst;
+    else if (mode === 5 || mode === 6) st.tris += Math.max(0, count - 2) * inst;
+  };
+  const dE = P.drawElements, dA = P.drawArrays, dEI = P.drawElementsInstanced, dAI = P.drawArraysInstanced;
+  P.drawElements = function (m, c, t, o) { add(m, c, 1); return dE.call(this, m, c, t, o); };
+  P.drawArrays = function (m, f, c) { add(m, c, 1); return dA.call(this, m, f, c); };
+  P.drawElementsInstanced = function (m, c, t, o, i) { add(m, c, i); return dEI.call(this, m, c, t, o, i); };
+  P.drawArraysInstanced = function (m, f, c, i) { add(m, c, i); return dAI.call(this, m, f, c, i); };
+  const tick = (t) => {
+    if (st.calls !== st.seen) {
+      st.seen = st.calls;
+      st.frames++;
+      if (st.n < st.times.length) st.times[st.n++] = t;
+    }
+    requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+})();`;
+
+function sumSelf(node) {
+  let s = node.selfSize;
+  for (const c of node.children) s += sumSelf(c);
+  return s;
+}
+
+function quantile(sorted, q) {
+  if (sorted.length === 0) return NaN;
+  const i = Math.min(sorted.length - 1, Math.max(0, Math.round(q * (sorted.length - 1))));
+  return sorted[i];
+}
+
+async function measure(browser, url, { ready, start }) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  await context.addInitScript(COUNTERS);
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(url);
+  await page.waitForFunction(ready, null, { timeout: 60_000 });
+  if (start) {
+    const button = page.getByRole('button', { name: start }).first();
+    if ((await button.count()) === 0) {
+      await context.close();
+      return { error: `no button named ${start}` };
+    }
+    await button.click();
+  }
+  await page.waitForTimeout(1000); // warm-up: the JIT and the caches settle
+  const cdp = await context.newCDPSession(page);
+  await cdp.send('HeapProfiler.enable');
+  await cdp.send('HeapProfiler.collectGarbage');
+  await page.evaluate(() => {
+    const st = window.__bench;
+    st.calls = 0;
+    st.tris = 0;
+    st.frames = 0;
+    st.n = 0;
+    st.seen = 0;
+  });
+  await cdp.send('HeapProfiler.startSampling', {
+    samplingInterval: 1024,
+    includeObjectsCollectedByMajorGC: true,
+    includeObjectsCollectedByMinorGC: true,
+  });
+  await page.waitForTimeout(seconds * 1000);
+  const counters = await page.evaluate(() => {
+    const st = window.__bench;
+    return {
+      calls: st.calls,
+      tris: st.tris,
+      frames: st.frames,
+      times: Array.from(st.times.subarray(0, st.n)),
+    };
+  });
+  const { profile } = await cdp.send('HeapProfiler.stopSampling');
+  await context.close();
+  const bytes = sumSelf(profile.head);
+  const gaps = [];
+  for (let i = 1; i < counters.times.length; i++) gaps.push(counters.times[i] - counters.times[i - 1]);
+  gaps.sort((a, b) => a - b);
+  const f = Math.max(counters.frames, 1);
+  return {
+    frames: counters.frames,
+    bytesPerFrame: counters.frames > 0 ? bytes / f : NaN,
+    medianMs: quantile(gaps, 0.5),
+    p95Ms: quantile(gaps, 0.95),
+    drawCalls: counters.calls / f,
+    triangles: counters.tris / f,
+    errors,
+  };
+}
+
+const app = await serve(appDist);
+const ref = await serve(refDist);
+const browser = await chromium.launch({ executablePath: exe, args: CHROMIUM_ARGS });
+const appReady = (id) => `document.documentElement.dataset.qlabReady === ${JSON.stringify(id)}`;
+const refCase = { name: 'reference three.js page', url: `${ref.base}reference.html` };
+const refOpts = { ready: 'window.__frames > 10' };
+
+const rows = [];
+try {
+  const refA = await measure(browser, refCase.url, refOpts);
+  for (const c of CASES) {
+    if (only && !c.name.includes(only) && !c.url.includes(only)) continue;
+    const id = new URLSearchParams(c.url.slice(1)).get('scene');
+    const r = await measure(browser, `${app.base}${c.url}&lang=en`, { ready: appReady(id), start: c.start });
+    rows.push({ ...c, ...r });
+  }
+  const refB = await measure(browser, refCase.url, refOpts);
+  // The reference is measured first and last; the mean of the two is the yardstick.
+  const reference = {
+    ...refCase,
+    frames: (refA.frames + refB.frames) / 2,
+    bytesPerFrame: (refA.bytesPerFrame + refB.bytesPerFrame) / 2,
+    medianMs: (refA.medianMs + refB.medianMs) / 2,
+    p95Ms: (refA.p95Ms + refB.p95Ms) / 2,
+    drawCalls: (refA.drawCalls + refB.drawCalls) / 2,
+    triangles: (refA.triangles + refB.triangles) / 2,
+  };
+  const fmt = (x, d = 0) =>
+    Number.isFinite(x)
+      ? x.toLocaleString('en-US', { maximumFractionDigits: d, minimumFractionDigits: d })
+      : '–';
+  const lines = [
+    `Frames at 1280x720, ${seconds} s per case after a 1 s warm-up (software WebGL; ratios to the reference of this run)`,
+    '',
+    '| page, while animating | frames | bytes / frame | × ref | median ms | p95 ms | × ref (median) | draw calls | triangles |',
+    '|---|---:|---:|---:|---:|---:|---:|---:|---:|',
+    `| ${reference.name} (mean of first and last run) | ${fmt(reference.frames)} | ${fmt(reference.bytesPerFrame)} | 1.00 | ${fmt(reference.medianMs, 1)} | ${fmt(reference.p95Ms, 1)} | 1.00 | ${fmt(reference.drawCalls)} | ${fmt(reference.triangles)} |`,
+  ];
+  let over = 0;
+  for (const r of rows) {
+    if (r.error || !(r.frames > 0)) {
+      lines.push(`| ${r.name} | ${r.error ?? 'no frames drawn: not animating'} | | | | | | | |`);
+      over++;
+      continue;
+    }
+    const ra = r.bytesPerFrame / reference.bytesPerFrame;
+    const rf = r.medianMs / reference.medianMs;
+    if (ra > ALLOC_GOAL || rf > FRAME_GOAL) over++;
+    lines.push(
+      `| ${r.name} | ${fmt(r.frames)} | ${fmt(r.bytesPerFrame)} | ${fmt(ra, 2)} | ${fmt(r.medianMs, 1)} | ${fmt(r.p95Ms, 1)} | ${fmt(rf, 2)} | ${fmt(r.drawCalls)} | ${fmt(r.triangles)} |`,
+    );
+    for (const e of r.errors) lines.push(`  page error in ${r.name}: ${e}`);
+  }
+  lines.push(
+    '',
+    `Goals: at most ${ALLOC_GOAL}x the reference's bytes per frame and ${FRAME_GOAL}x its median frame time.`,
+  );
+  console.log(lines.join('\n'));
+  if (jsonOut) writeFileSync(jsonOut, JSON.stringify({ seconds, reference, rows }, null, 2));
+  if (check && over > 0) process.exitCode = 1;
+} finally {
+  await browser.close();
+  app.server.close();
+  ref.server.close();
+  rmSync(tmp, { recursive: true, force: true });
+}
