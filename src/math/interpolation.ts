@@ -2,22 +2,31 @@
  * Interpolation of orientations, measured: the angular speed |ω(t)| of SLERP, nlerp and Euler-angle
  * LERP, the total angle each one turns the body through, the plane of S³ that holds the SLERP arc,
  * and a float32 emulation of SLERP for the lecture's "high resolution" disclaimer. Lecture 2.2;
- * notes.md SLERP rows and pitfalls 4.1–4.5.
+ * docs/lecture-notes.md §1 (the SLERP row) and §4.1–§4.5.
  *
  * Conventions: src/math's (types.ts): scalar-first unit quaternions, Hamilton's product, active
  * rotations. Angular speed: a unit path q(t) turns the body with angular velocity ω, where
  * (0, ω) = 2 q′ q̄ (space frame), so |ω| = 2|q′| for unit q; it is measured in radians per unit of t
- * (per pass from q_s to q_f). The SLERP θ is the S³ angle, half the rotation angle (notes.md).
+ * (per pass from q_s to q_f). The SLERP θ is the S³ angle, half the rotation angle (docs/lecture-notes.md §1, SLERP).
  *
  * Every function here is pure. Those with an `out` write and return it and allocate nothing, so a
  * frame loop may call them.
  */
 import { angleBetween, conj, mul } from './quat';
 import { slerp } from './slerp';
-import { SLERP_ANTIPODAL_SIN, SLERP_TAYLOR_THETA } from './tolerances';
+import {
+  SLERP_ACOS_SAFE_DOT,
+  SLERP_ANTIPODAL_SIN,
+  SLERP_RENORMALIZE_SIN,
+  SLERP_TAYLOR_THETA,
+} from './tolerances';
 import type { EulerAngles, EulerOrder, MutQuat, Quat, SlerpOptions } from './types';
 
-/** Which formula `slerp` uses for given ends (see src/math/slerp.ts). */
+/**
+ * Which form the lecture's weights α, μ take for given ends (`slerpWeights`): their Taylor series near
+ * θ = 0, the circle through qs·i for antipodal ends, the quotient of sines otherwise. (`slerp` itself
+ * needs no Taylor series: see slerp.ts.)
+ */
 export type SlerpRegime = 'general' | 'near-equal' | 'antipodal';
 
 /** The numbers of the lecture's SLERP derivation for one pair of ends. */
@@ -31,9 +40,9 @@ export interface SlerpArc {
   /** sin θ, computed as slerp computes it: 2|qs − qf||qs + qf|/(|qs − qf|² + |qs + qf|²). */
   readonly sinTheta: number;
   /**
-   * `near-equal`: θ < SLERP_TAYLOR_THETA, the weights come from their Taylor series (no 0/0).
+   * `near-equal`: θ < SLERP_TAYLOR_THETA, the weights α, μ come from their Taylor series (no 0/0).
    * `antipodal`: sin θ < SLERP_ANTIPODAL_SIN with θ near π (only without the flip): the path is the
-   * great circle through qs·i. `general`: the lecture's formula.
+   * great circle through qs·i (as in `slerp`). `general`: the lecture's quotient of sines.
    */
   readonly regime: SlerpRegime;
 }
@@ -54,7 +63,7 @@ function wantsFlip(qs: Quat, qf: Quat, options?: SlerpOptions): boolean {
 /**
  * The angle and regime of the SLERP from qs to qf, exactly as `slerp` decides them (Lecture 2.2:
  * qs·qf = cos θ). θ is computed with atan2, not arccos, so it is accurate near 0 and never NaN
- * (notes.md 4.2). Unit ends.
+ * (docs/lecture-notes.md §4.2). Unit ends.
  * @throws RangeError when an end is not a unit quaternion.
  */
 export function slerpArc(qs: Quat, qf: Quat, options?: SlerpOptions): SlerpArc {
@@ -121,7 +130,7 @@ function orthonormalise(v: MutQuat, q: Quat): void {
  * q_t = cos(tθ) qs + sin(tθ) v with v the unit part of qf orthogonal to qs, so
  * q′ = θ(−sin(tθ) qs + cos(tθ) v) (the same as α′ qs + μ′ qf, without its cancellation when
  * sin θ is small) and |ω| = 2|q′|: analytically 2θ for every t. SLERP turns the body at a constant
- * rate (Lecture 2.2, "the fastest way"; notes.md). Near θ = 0 the derivatives of the Taylor weights;
+ * rate (Lecture 2.2, "the fastest way"; docs/lecture-notes.md §1, SLERP). Near θ = 0 the derivatives of the Taylor weights;
  * in the antipodal regime the circle through qs·i, of speed 2π. Unit ends.
  */
 export function slerpAngularSpeed(qs: Quat, qf: Quat, t: number, options?: SlerpOptions): number {
@@ -168,15 +177,15 @@ export function nlerpSafe(
   out: MutQuat = [0, 0, 0, 0],
 ): MutQuat {
   const sg = wantsFlip(qs, qf, options) ? -1 : 1;
-  if (t === 0) return copy4(qs, out, 1);
-  if (t === 1) return copy4(qf, out, sg);
+  if (t === 0) return copyScaled(qs, out, 1);
+  if (t === 1) return copyScaled(qf, out, sg);
   const u = 1 - t;
   const r0 = u * qs[0] + t * sg * qf[0];
   const r1 = u * qs[1] + t * sg * qf[1];
   const r2 = u * qs[2] + t * sg * qf[2];
   const r3 = u * qs[3] + t * sg * qf[3];
   const n2 = r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3;
-  if (!(n2 > 1e-24)) return copy4(qs, out, 1);
+  if (!(n2 > 1e-24)) return copyScaled(qs, out, 1);
   const k = 1 / Math.sqrt(n2);
   out[0] = r0 * k;
   out[1] = r1 * k;
@@ -185,7 +194,7 @@ export function nlerpSafe(
   return out;
 }
 
-function copy4(q: Quat, out: MutQuat, s: number): MutQuat {
+function copyScaled(q: Quat, out: MutQuat, s: number): MutQuat {
   out[0] = s * q[0];
   out[1] = s * q[1];
   out[2] = s * q[2];
@@ -196,7 +205,7 @@ function copy4(q: Quat, out: MutQuat, s: number): MutQuat {
 /**
  * |ω(t)| of nlerp, by differentiating the normalised path q = p/|p|, p(t) = (1 − t) qs + t qf:
  * q′ = (p′ − q (q·p′))/|p| with p′ = qf − qs, and |ω| = 2|q′|. Not constant unless θ = 0: fastest
- * in the middle of the arc (Lecture 2.2 compares SLERP with it implicitly; notes.md 4.2). At the
+ * in the middle of the arc (Lecture 2.2 compares SLERP with it implicitly; docs/lecture-notes.md §4.2). At the
  * chord's zero (antipodal ends, no flip) the path is ±qs and the speed is 0. Unit ends.
  */
 export function nlerpAngularSpeed(qs: Quat, qf: Quat, t: number, options?: SlerpOptions): number {
@@ -242,7 +251,7 @@ const _e = [0, 0, 0];
  * |ω(t)| of Euler-angle LERP: the angles go linearly from `start` to `end` (as given: no unwrapping,
  * which is what interpolating Euler angles does), and ω is the sum of the three angle rates along
  * their axes (the Euler-rate Jacobian). For extrinsic 'abc' (M = R_c(γ) R_b(β) R_a(α), the lecture's
- * 'xyz' is M = Rz(ψ) Ry(φ) Rx(θ), notes.md §0): ω = γ′ e_c + β′ R_c e_b + α′ R_c R_b e_a; for
+ * 'xyz' is M = Rz(ψ) Ry(φ) Rx(θ), docs/lecture-notes.md §0): ω = γ′ e_c + β′ R_c e_b + α′ R_c R_b e_a; for
  * intrinsic 'ABC' (M = R_A R_B R_C): ω = α′ e_A + β′ R_A e_B + γ′ R_A R_B e_C. For 'xyz' this is
  * |ω|² = θ′² + φ′² + ψ′² − 2 θ′ ψ′ sin φ. Angles in radians, order as src/math's `fromEuler`.
  * Allocation-free. Lecture 2.1 h), 2.2.
@@ -374,7 +383,7 @@ export function planeCoordinates(
 }
 
 // ---------------------------------------------------------------------------------------------
-// float32 emulation: the lecture's "if one does not use high resolution" (notes.md 4.4)
+// float32 emulation: the lecture's "if one does not use high resolution" (docs/lecture-notes.md §4.4)
 // ---------------------------------------------------------------------------------------------
 
 const f32 = Math.fround;
@@ -403,12 +412,121 @@ export function mulF32(p: Quat, q: Quat, out: MutQuat = [0, 0, 0, 0]): MutQuat {
   return out;
 }
 
+/** A rounding applied after every operation: `Math.fround` (float32) or the identity (float64). */
+export type Rounding = (x: number) => number;
+
 /**
- * SLERP computed in float32: the same algorithm as src/math `slerp` (atan2 for θ, the short-arc
- * flip, exact ends, the Taylor weights near θ = 0, the circle through qs·i for antipodal ends), every
- * operation rounded to float32 with Math.fround (the transcendental functions correctly rounded).
- * Direct evaluation from the keyframes: its error stays at the float32 resolution, about 3e-7 rad
- * (notes.md 4.4). Allocation-free.
+ * src/math `slerp`'s algorithm, step for step (the same short-arc flip, exact ends, branches and
+ * cut-offs: arccos where |cos θ| < SLERP_ACOS_SAFE_DOT, the half-angle form elsewhere, the circle
+ * through qs·i below SLERP_ANTIPODAL_SIN, the renormalisation below SLERP_RENORMALIZE_SIN), with
+ * `round` applied to the inputs, to every constant and after every operation. With the identity it
+ * returns exactly what `slerp` returns, bit for bit (the tests hold this); with `Math.fround` it is
+ * `slerpF32`. Allocation-free.
+ */
+export function slerpRounded(
+  round: Rounding,
+  qs: Quat,
+  qf: Quat,
+  t: number,
+  options?: SlerpOptions,
+  out: MutQuat = [0, 0, 0, 0],
+): MutQuat {
+  const r = round;
+  const s0 = r(qs[0]);
+  const s1 = r(qs[1]);
+  const s2 = r(qs[2]);
+  const s3 = r(qs[3]);
+  let f0 = r(qf[0]);
+  let f1 = r(qf[1]);
+  let f2 = r(qf[2]);
+  let f3 = r(qf[3]);
+  const tt = r(t);
+  const flipDot = r(r(r(r(s0 * f0) + r(s1 * f1)) + r(s2 * f2)) + r(s3 * f3));
+  if ((options === undefined || options.shortestArc !== false) && flipDot < 0) {
+    f0 = -f0;
+    f1 = -f1;
+    f2 = -f2;
+    f3 = -f3;
+  }
+  if (tt === 0) return copy4(s0, s1, s2, s3, out);
+  if (tt === 1) return copy4(f0, f1, f2, f3, out);
+  const cosTheta = r(r(r(r(s0 * f0) + r(s1 * f1)) + r(s2 * f2)) + r(s3 * f3));
+  const acosSafe = r(SLERP_ACOS_SAFE_DOT);
+  if (cosTheta > -acosSafe && cosTheta < acosSafe) {
+    const theta = r(Math.acos(cosTheta));
+    const inv = r(1 / r(Math.sqrt(r(1 - r(cosTheta * cosTheta)))));
+    const a = r(r(Math.sin(r(r(1 - tt) * theta))) * inv);
+    const b = r(r(Math.sin(r(tt * theta))) * inv);
+    return copy4(
+      r(r(a * s0) + r(b * f0)),
+      r(r(a * s1) + r(b * f1)),
+      r(r(a * s2) + r(b * f2)),
+      r(r(a * s3) + r(b * f3)),
+      out,
+    );
+  }
+  const d0 = r(s0 - f0);
+  const d1 = r(s1 - f1);
+  const d2 = r(s2 - f2);
+  const d3 = r(s3 - f3);
+  const e0 = r(s0 + f0);
+  const e1 = r(s1 + f1);
+  const e2 = r(s2 + f2);
+  const e3 = r(s3 + f3);
+  const dd = r(r(r(r(d0 * d0) + r(d1 * d1)) + r(d2 * d2)) + r(d3 * d3));
+  const ee = r(r(r(r(e0 * e0) + r(e1 * e1)) + r(e2 * e2)) + r(e3 * e3));
+  if (dd === 0) return copy4(s0, s1, s2, s3, out);
+  const dl = r(Math.sqrt(dd));
+  const el = r(Math.sqrt(ee));
+  const den = r(dd + ee);
+  const sn = r(r(2 * dl) * el);
+  const far = !(el >= dl);
+  if (far && !(sn >= r(r(SLERP_ANTIPODAL_SIN) * den))) {
+    const pt = r(r(Math.PI) * tt);
+    const c = r(Math.cos(pt));
+    const s = r(Math.sin(pt));
+    return copy4(
+      r(r(c * s0) - r(s * s1)),
+      r(r(c * s1) + r(s * s0)),
+      r(r(c * s2) + r(s * s3)),
+      r(r(c * s3) - r(s * s2)),
+      out,
+    );
+  }
+  const ir = r(1 / r(Math.sqrt(den)));
+  const phi = r(r(1 - r(2 * tt)) * (dl < el ? r(Math.asin(r(dl * ir))) : r(Math.acos(r(el * ir)))));
+  const c = r(Math.cos(phi));
+  const s = r(Math.sin(phi));
+  const a = r(c / el);
+  const b = r(s / dl);
+  let r0 = r(r(a * e0) + r(b * d0));
+  let r1 = r(r(a * e1) + r(b * d1));
+  let r2 = r(r(a * e2) + r(b * d2));
+  let r3 = r(r(a * e3) + r(b * d3));
+  if (far && sn < r(r(SLERP_RENORMALIZE_SIN) * den)) {
+    const k = r(1 / r(Math.sqrt(r(r(r(r(r0 * r0) + r(r1 * r1)) + r(r2 * r2)) + r(r3 * r3)))));
+    r0 = r(r0 * k);
+    r1 = r(r1 * k);
+    r2 = r(r2 * k);
+    r3 = r(r3 * k);
+  }
+  return copy4(r0, r1, r2, r3, out);
+}
+
+function copy4(a: number, b: number, c: number, d: number, out: MutQuat): MutQuat {
+  out[0] = a;
+  out[1] = b;
+  out[2] = c;
+  out[3] = d;
+  return out;
+}
+
+/**
+ * SLERP in float32: exactly src/math `slerp`'s algorithm (`slerpRounded` with `Math.fround`), every
+ * input, constant and operation rounded to float32 (the transcendental functions correctly rounded),
+ * as a float32 renderer would compute it. So the precision figure compares two precisions of one
+ * algorithm. Direct evaluation from the keyframes: its error stays at the float32 resolution, a few
+ * 1e-7 rad (docs/lecture-notes.md §4.4). Allocation-free.
  */
 export function slerpF32(
   qs: Quat,
@@ -417,91 +535,7 @@ export function slerpF32(
   options?: SlerpOptions,
   out: MutQuat = [0, 0, 0, 0],
 ): MutQuat {
-  const s0 = f32(qs[0]);
-  const s1 = f32(qs[1]);
-  const s2 = f32(qs[2]);
-  const s3 = f32(qs[3]);
-  let g0 = f32(qf[0]);
-  let g1 = f32(qf[1]);
-  let g2 = f32(qf[2]);
-  let g3 = f32(qf[3]);
-  const tt = f32(t);
-  const dt = f32(f32(f32(f32(s0 * g0) + f32(s1 * g1)) + f32(s2 * g2)) + f32(s3 * g3));
-  if ((options === undefined || options.shortestArc !== false) && dt < 0) {
-    g0 = -g0;
-    g1 = -g1;
-    g2 = -g2;
-    g3 = -g3;
-  }
-  if (tt === 0) {
-    out[0] = s0;
-    out[1] = s1;
-    out[2] = s2;
-    out[3] = s3;
-    return out;
-  }
-  if (tt === 1) {
-    out[0] = g0;
-    out[1] = g1;
-    out[2] = g2;
-    out[3] = g3;
-    return out;
-  }
-  const d0 = f32(s0 - g0);
-  const d1 = f32(s1 - g1);
-  const d2 = f32(s2 - g2);
-  const d3 = f32(s3 - g3);
-  const e0 = f32(s0 + g0);
-  const e1 = f32(s1 + g1);
-  const e2 = f32(s2 + g2);
-  const e3 = f32(s3 + g3);
-  const dd = f32(f32(f32(f32(d0 * d0) + f32(d1 * d1)) + f32(d2 * d2)) + f32(d3 * d3));
-  const ee = f32(f32(f32(f32(e0 * e0) + f32(e1 * e1)) + f32(e2 * e2)) + f32(e3 * e3));
-  const dl = f32(Math.sqrt(dd));
-  const el = f32(Math.sqrt(ee));
-  const theta = f32(2 * f32(Math.atan2(dl, el)));
-  let a: number;
-  let b: number;
-  if (theta < SLERP_TAYLOR_THETA) {
-    const u = f32(1 - tt);
-    const th2 = f32(f32(theta * theta) / 6);
-    a = f32(u * f32(1 + f32(f32(1 - f32(u * u)) * th2)));
-    b = f32(tt * f32(1 + f32(f32(1 - f32(tt * tt)) * th2)));
-  } else {
-    const sinTheta = f32(f32(2 * f32(dl * el)) / f32(dd + ee));
-    if (sinTheta < 1e-6) {
-      const c = f32(Math.cos(f32(f32(Math.PI) * tt)));
-      const s = f32(Math.sin(f32(f32(Math.PI) * tt)));
-      out[0] = f32(f32(c * s0) - f32(s * s1));
-      out[1] = f32(f32(c * s1) + f32(s * s0));
-      out[2] = f32(f32(c * s2) + f32(s * s3));
-      out[3] = f32(f32(c * s3) - f32(s * s2));
-      return out;
-    }
-    a = f32(f32(Math.sin(f32(f32(1 - tt) * theta))) / sinTheta);
-    b = f32(f32(Math.sin(f32(tt * theta))) / sinTheta);
-    if (sinTheta < 1e-3) {
-      // Nearly antipodal: huge cancelling weights; renormalise, as slerp does below sin θ = 1e-8
-      // (1e-3 is the float32 counterpart, about √ε of float32).
-      const r0 = f32(f32(a * s0) + f32(b * g0));
-      const r1 = f32(f32(a * s1) + f32(b * g1));
-      const r2 = f32(f32(a * s2) + f32(b * g2));
-      const r3 = f32(f32(a * s3) + f32(b * g3));
-      const k = f32(
-        1 / f32(Math.sqrt(f32(f32(f32(f32(r0 * r0) + f32(r1 * r1)) + f32(r2 * r2)) + f32(r3 * r3)))),
-      );
-      out[0] = f32(r0 * k);
-      out[1] = f32(r1 * k);
-      out[2] = f32(r2 * k);
-      out[3] = f32(r3 * k);
-      return out;
-    }
-  }
-  out[0] = f32(f32(a * s0) + f32(b * g0));
-  out[1] = f32(f32(a * s1) + f32(b * g1));
-  out[2] = f32(f32(a * s2) + f32(b * g2));
-  out[3] = f32(f32(a * s3) + f32(b * g3));
-  return out;
+  return slerpRounded(f32, qs, qf, t, options, out);
 }
 
 /** The rotation angle between p and q; π (the largest) when p has overflowed or is zero. */
@@ -536,7 +570,7 @@ export interface PrecisionDrift {
  * Plays the SLERP from qs to qf over `frames` frames two ways and measures the error against float64
  * slerp evaluated directly from the keyframes (the reference): direct float32 evaluation at every
  * checkpoint, and accumulation q ← q·dq from qs with the per-frame step dq = (q̄s qf)^(1/frames)
- * (itself a slerp from 1), in float32 and in float64. notes.md 4.4: direct float32 stays at about
+ * (itself a slerp from 1), in float32 and in float64. docs/lecture-notes.md §4.4: direct float32 stays at about
  * 1e-7 rad; accumulation drifts with the frame count; the rule is to evaluate from the keyframes.
  * The rotation angle between two orientations is src/math `angleBetween` (norm-independent).
  * `checkpoints` log-spaced frames are reported (the last is `frames`). Unit ends.

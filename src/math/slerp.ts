@@ -16,19 +16,22 @@ const SLERP_ACOS_SAFE_ = SLERP_ACOS_SAFE_DOT;
  * q_t = sin((1 − t)θ)/sin θ · qs + sin(tθ)/sin θ · qf, with qs·qf = cos θ (ℝ⁴ dot) and qs, qf unit.
  *
  * - `shortestArc` (default true): qf is replaced by −qf when qs·qf < 0, so the path is the short one
- *   in SO(3) (notes.md 4.1); on the tie qs·qf = 0 it is not flipped (notes.md §0). Then q_1 = −qf.
+ *   in SO(3) (docs/lecture-notes.md §4.1); on the tie qs·qf = 0 it is not flipped (docs/lecture-notes.md §0). Then q_1 = −qf.
  * - Exact at the ends: t = 0 returns a copy of qs, t = 1 a copy of the (possibly flipped) qf.
- * - θ = 2·atan2(|qs − qf|, |qs + qf|), accurate at every angle (arccos(qs·qf) is 0 below 1e-8 and NaN
- *   when rounding puts the dot above 1, notes.md 4.2), evaluated as 2·asin(|qs − qf|/r) or
- *   2·acos(|qs + qf|/r), r = √(|qs − qf|² + |qs + qf|²), whichever argument is ≤ 1/√2.
- * - Evaluated without dividing by sin θ: e = qs + qf and d = qs − qf are orthogonal with
- *   |e| = 2cos(θ/2), |d| = 2sin(θ/2), so qs = cos(θ/2)ê + sin(θ/2)d̂, qf = cos(θ/2)ê − sin(θ/2)d̂ and the
- *   lecture's q_t (the unique solution of its linear system) is q_t = cos φ ê + sin φ d̂ with
- *   φ = (½ − t)θ: qf = qs gives the constant qs, and a tiny θ needs no Taylor series and has no 0/0
- *   (notes.md 4.2).
- * - qf = −qs with `shortestArc` gives the constant qs (the same rotation, notes.md 4.3).
+ * - Where |qs·qf| < SLERP_ACOS_SAFE_DOT (θ far from 0 and π) the lecture's formula as printed:
+ *   θ = arccos(qs·qf), well-conditioned there, and sin θ = √(1 − cos²θ) ≥ 0.71.
+ * - Elsewhere θ = 2·atan2(|qs − qf|, |qs + qf|), accurate near 0 and π (arccos(qs·qf) is 0 below
+ *   1e-8 and NaN when rounding puts the dot above 1, docs/lecture-notes.md §4.2), evaluated as
+ *   2·asin(|qs − qf|/r) or 2·acos(|qs + qf|/r), r = √(|qs − qf|² + |qs + qf|²), whichever argument
+ *   is ≤ 1/√2; and q_t is evaluated without dividing by sin θ: e = qs + qf and d = qs − qf are
+ *   orthogonal with |e| = 2cos(θ/2), |d| = 2sin(θ/2), so qs = cos(θ/2)ê + sin(θ/2)d̂,
+ *   qf = cos(θ/2)ê − sin(θ/2)d̂ and the lecture's q_t (the unique solution of its linear system) is
+ *   q_t = cos φ ê + sin φ d̂ with φ = (½ − t)θ: qf = qs gives the constant qs, and a tiny θ needs no
+ *   Taylor series and has no 0/0.
+ * - qf = −qs with `shortestArc` gives the constant qs (the same rotation, docs/lecture-notes.md §4.3).
  * - qf = −qs with `shortestArc: false` (θ = π, or sin θ < SLERP_ANTIPODAL_SIN): every great circle
- *   through qs and −qs has length π, so the path is not unique. Choice made here: the circle through
+ *   through qs passes through −qs, and each of its two halves from qs to −qs has length π, so the
+ *   path is not unique. A choice of this lab (the lecture and its notes prescribe none): the circle through
  *   the perpendicular quaternion qs·i = (−a1, a0, a3, −a2), q_t = cos(πt) qs + sin(πt) qs·i, which
  *   stays on S³ (|q_t| = 1). Near θ = π (sin θ < SLERP_RENORMALIZE_SIN) the result is renormalised,
  *   so |q_t| = 1 to rounding everywhere.
@@ -150,7 +153,7 @@ export function slerp(
  * Normalised linear interpolation, for comparison with SLERP (Lecture 2.2):
  * q_t = ((1 − t) qs + t qf)/|(1 − t) qs + t qf|, with the same short-arc flip and end rules as `slerp`
  * (exact copies at t = 0 and 1). It follows the same great-circle arc as slerp but not at constant
- * speed (notes.md 4.2: for qs·qf > SLERP_NLERP_DOT it deviates ≤ 1e-6 rad).
+ * speed (docs/lecture-notes.md §4.2: for qs·qf > SLERP_NLERP_DOT it deviates ≤ 1e-6 rad).
  * @throws RangeError when the chord passes through 0 (qf = −qs with `shortestArc: false`, at t = ½).
  */
 export function nlerp(

@@ -13,7 +13,7 @@ export const EPS_ANGLE = 1e-9;
 /**
  * Gimbal-lock threshold of `toEuler`, in radians: the lock is declared when the middle angle is
  * within this distance of its singular value (±π/2 for Tait–Bryan, 0 or π for proper Euler
- * sequences). scipy's threshold. Lecture 2.1 h), notes.md W4 and 4.6.
+ * sequences). scipy's threshold. Lecture 2.1 h), docs/lecture-notes.md W4 and §4.6.
  */
 export const GIMBAL_LOCK_RAD = 1e-7;
 
@@ -21,7 +21,7 @@ export const GIMBAL_LOCK_RAD = 1e-7;
  * Zero threshold of `classifyIsometry`, `screwOf` and `reflectionsOf`: an angle (radians) or a
  * length (relative to max(1, |v|), v the isometry's translation part) below it counts as zero. Small
  * enough that a rotation by 1e-7 rad is still a rotation, large enough that two coincident planes
- * compose to the identity. Lecture 2.1 c), g); notes.md 4.8.
+ * compose to the identity. Lecture 2.1 c), g); docs/lecture-notes.md §4.8.
  */
 export const ISOMETRY_EPS = 1e-10;
 
@@ -32,18 +32,18 @@ export const ISOMETRY_EPS = 1e-10;
 export const ISOMETRY_ORTHO_EPS = 1e-6;
 
 /**
- * The ℝ⁴ dot qs·qf above which nlerp deviates from slerp by at most about 1e-6 rad (notes.md 4.2).
- * Libraries that switch to nlerp use a threshold like this one; our `slerp` does not need it (it
- * computes θ accurately with atan2 and uses a Taylor series below `SLERP_TAYLOR_THETA`), but scenes
- * that compare the two can show where the switch would happen.
+ * The ℝ⁴ dot qs·qf above which nlerp deviates from slerp by at most about 1e-6 rad
+ * (docs/lecture-notes.md §4.2). Libraries that switch to nlerp near θ = 0 use a threshold like this
+ * one; our `slerp` needs no switch and no Taylor series (it evaluates the half-angle form, which has no
+ * 0/0, see slerp.ts), but scenes that compare the two can show where the switch would happen.
  */
 export const SLERP_NLERP_DOT = 0.9995;
 
 /**
- * Below this S³ angle θ (radians) the slerp weights sin((1 − t)θ)/sin θ and sin(tθ)/sin θ are best
- * taken from their Taylor series s(1 + (1 − s²)θ²/6 + O(θ⁴)) (error ≈ 1e-24) instead of dividing two
- * tiny sines (notes.md 4.2). `slerp` itself never divides by sin θ (see its doc), so it does not need
- * this threshold; code that shows the lecture's weights α and μ does.
+ * Below this S³ angle θ (radians) the lecture's weights α = sin((1 − t)θ)/sin θ and μ = sin(tθ)/sin θ
+ * are taken from their Taylor series s(1 + (1 − s²)θ²/6 + O(θ⁴)) (error ≈ 1e-24) instead of dividing
+ * two tiny sines (docs/lecture-notes.md §4.2): `slerpWeights` and `slerpAngularSpeed` do this, to show
+ * α and μ. `slerp` itself never divides by sin θ and has no Taylor branch (see its doc).
  */
 export const SLERP_TAYLOR_THETA = 1e-5;
 
@@ -51,8 +51,9 @@ export const SLERP_TAYLOR_THETA = 1e-5;
  * When sin θ (θ the S³ angle between the ends, after the short-arc flip) is below this value, the
  * ends are antipodal to machine precision (qf ≈ −qs, only possible with `shortestArc: false`) and the
  * great circle between them is not unique: `slerp` then follows the circle through the perpendicular
- * quaternion qs·i (notes.md 4.3). (There sin θ ≈ |qs + qf|.) Between this value and SLERP_RENORMALIZE_SIN it renormalises its
- * result.
+ * quaternion qs·i, a choice of this lab (docs/lecture-notes.md §4.3 is about the short arc, where
+ * qf = −qs is the same rotation and the path is the constant qs). There sin θ ≈ |qs + qf|. Between
+ * this value and SLERP_RENORMALIZE_SIN it renormalises its result.
  */
 export const SLERP_ANTIPODAL_SIN = 1e-13;
 
@@ -66,7 +67,7 @@ export const SLERP_RENORMALIZE_SIN = 1e-8;
 /**
  * Squared norms inside [TINY_SQ, HUGE_SQ] are safe to use directly; outside it (|q| below about
  * 1e-145 or above 1e145) the kernels first divide by max|a_i| so that |q|² neither underflows nor
- * overflows (notes.md 4.7).
+ * overflows (docs/lecture-notes.md §4.7).
  */
 export const TINY_SQ = 1e-290;
 export const HUGE_SQ = 1e290;

@@ -25,6 +25,7 @@ import {
   slerpAngularSpeed,
   slerpArc,
   slerpF32,
+  slerpRounded,
   slerpWeights,
 } from '../../src/math/interpolation';
 
@@ -274,7 +275,7 @@ describe('float32 emulation', () => {
     expect(mulF32(p, [0, 1, 0, 0], p)).toBe(p); // aliasing out
   });
 
-  it('slerpF32 is within about 3e-7 rad of slerp (notes 4.4), exact at the ends, float32 throughout', () => {
+  it('slerpF32 is within about 3e-7 rad of slerp (docs/lecture-notes.md §4.4), exact at the ends, float32 throughout', () => {
     fc.assert(
       fc.property(unitQuat, unitQuat, tIn01, fc.boolean(), (qs, qf, t, shortestArc) => {
         const a = slerpF32(qs, qf, t, { shortestArc });
@@ -291,6 +292,96 @@ describe('float32 emulation', () => {
     expect(slerpF32(qs, qf, 0)).toEqual(qs.map(Math.fround));
     expect(finiteDeep(slerpF32(qs, qs, 0.5))).toBe(true);
     expect(finiteDeep(slerpF32(qs, negate(qs), 0.5, { shortestArc: false }))).toBe(true);
+  });
+
+  it("slerpF32 is slerp's algorithm step for step: with no rounding it IS slerp, bit for bit, on every branch", () => {
+    const identity = (x: number): number => x;
+    const check = (qs: Quat, qf: Quat, t: number, shortestArc: boolean): void => {
+      const a = slerpRounded(identity, qs, qf, t, { shortestArc });
+      const b = slerp(qs, qf, t, { shortestArc });
+      for (let i = 0; i < 4; i++) expect(Object.is(a[i], b[i]), `${qs} ${qf} ${t} ${shortestArc}`).toBe(true);
+    };
+    fc.assert(
+      fc.property(unitQuat, unitQuat, tIn01, fc.boolean(), (qs, qf, t, shortestArc) =>
+        check(qs, qf, t, shortestArc),
+      ),
+      { numRuns: 500 },
+    );
+    // Every branch: the arccos form, the half-angle form near 0 and near π, qf = qs, the antipodal
+    // circle, the renormalised nearly antipodal ends, the tie, the exact ends.
+    const qs = normalize([0.5, 0.1, -0.7, 0.2]);
+    const cases: Quat[] = [
+      qs,
+      negate(qs),
+      normalize([qs[0] + 1e-9, qs[1], qs[2] - 1e-9, qs[3]]),
+      normalize([-qs[0] + 1e-10, -qs[1], -qs[2], -qs[3] + 1e-10]),
+      normalize([-qs[0] + 1e-4, -qs[1], -qs[2], -qs[3]]),
+      mul(qs, [0, 1, 0, 0]),
+      normalize([0.3, -0.2, 0.9, 0.1]),
+    ];
+    for (const qf of cases)
+      for (const t of [0, 1e-9, 0.25, 0.5, 0.9, 1])
+        for (const shortestArc of [true, false]) check(qs, qf, t, shortestArc);
+  });
+
+  it('slerpF32 agrees with slerp to float32 precision where the inputs are float32 numbers, on every branch', () => {
+    // Inputs that are exact in float32 (so rounding the inputs cannot matter): the two results differ
+    // only by float32 rounding inside, a few float32 ulps (6e-8 each) of each component.
+    const f32q = (q: readonly number[]): Quat => {
+      const r = q.map(Math.fround);
+      return r as unknown as Quat;
+    };
+    const unit32 = unitQuat.map((q) => f32q(q));
+    fc.assert(
+      fc.property(unit32, unit32, tIn01.map(Math.fround), fc.boolean(), (qs, qf, t, shortestArc) => {
+        const arc = slerpArc(qs, qf, { shortestArc });
+        // Away from the antipodal ends (where float32 cannot tell ê's direction: see below).
+        if (arc.sinTheta < 1e-3 && arc.theta > 1) return;
+        if (Math.abs(arc.dot) < 1e-30) return; // a denormal dot rounds to 0: the tie decided apart
+        const a = slerpF32(qs, qf, t, { shortestArc });
+        const b = slerp(qs, qf, t, { shortestArc });
+        for (let i = 0; i < 4; i++) expect(Math.abs(a[i] - b[i])).toBeLessThan(1e-6);
+        expect(angleBetween(a, b)).toBeLessThan(2e-6);
+      }),
+      { numRuns: 400 },
+    );
+    // Exactly representable cases: both give the same numbers to float32 precision.
+    const one: Quat = [1, 0, 0, 0];
+    const i: Quat = [0, 1, 0, 0];
+    const half: Quat = [0.5, 0.5, 0.5, 0.5];
+    for (const [qs, qf] of [
+      [one, i],
+      [one, half],
+      [half, [0.5, -0.5, 0.5, -0.5]],
+      [one, [0.6, 0.8, 0, 0]],
+      [one, [0.96, 0.28, 0, 0]], // the half-angle form (cos θ = 0.96 > 0.7)
+    ] as [Quat, Quat][])
+      for (const t of [0.125, 0.25, 0.5, 0.75]) {
+        const a = slerpF32(qs, qf, t);
+        const b = slerp(qs, qf, t);
+        for (let k = 0; k < 4; k++) expect(Math.abs(a[k] - b[k])).toBeLessThan(3e-7);
+        expect(isF32(a)).toBe(true);
+      }
+    // q_f = q_s: the constant, exactly; the antipodal circle: the same circle.
+    expect(slerpF32(half, half, 0.3)).toEqual([0.5, 0.5, 0.5, 0.5]);
+    const anti = slerpF32(one, [-1, 0, 0, 0], 0.25, { shortestArc: false });
+    const anti64 = slerp(one, [-1, 0, 0, 0], 0.25, { shortestArc: false });
+    for (let k = 0; k < 4; k++) expect(Math.abs(anti[k] - anti64[k])).toBeLessThan(1e-7);
+  });
+
+  it('the precision figure says what float32 does: direct ≈ 1e-7 rad, accumulated float32 drifts past 1e-4, float64 stays below 1e-10', () => {
+    // The slerp scene's default ends and frame count (its figure and its derivation line).
+    const qs = normalize([0.8, 0.6, 0, 0]);
+    const qf = normalize([-0.6, 0, -0.8, 0]);
+    const d = precisionDrift(qs, qf, 100_000, undefined, 26);
+    const direct = Math.max(...d.direct32);
+    expect(direct).toBeGreaterThan(1e-8);
+    expect(direct).toBeLessThan(1e-6); // "about 1e-7 rad"
+    const acc32 = d.accumulated32[d.accumulated32.length - 1];
+    expect(acc32).toBeGreaterThan(1e-4);
+    expect(acc32).toBeLessThan(1e-1);
+    expect(acc32).toBeGreaterThan(100 * direct);
+    expect(Math.max(...d.accumulated64)).toBeLessThan(1e-10);
   });
 
   it('precisionDrift: direct float32 stays ~1e-7 while accumulation drifts; float64 accumulation stays tiny', () => {

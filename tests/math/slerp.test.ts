@@ -1,5 +1,5 @@
 /**
- * SLERP (Lecture 2.2) and its pitfalls (notes.md 4.1–4.4): the ends, S³, constant speed, the linear
+ * SLERP (Lecture 2.2) and its pitfalls (docs/lecture-notes.md §4.1–§4.4): the ends, S³, constant speed, the linear
  * system, the short arc, θ → 0, the clamped arccos, antipodal ends; nlerp; three.js as an oracle.
  */
 import * as THREE from 'three';
@@ -67,7 +67,7 @@ describe('SLERP claims (Lecture 2.2)', () => {
   });
 });
 
-describe('SLERP pitfalls (notes.md 4.1–4.3)', () => {
+describe('SLERP pitfalls (docs/lecture-notes.md §4.1–§4.3)', () => {
   it('4.1 qs·qf < 0: the short arc stays within the target angle; the raw formula sweeps the long way', () => {
     const qs = M.fromAxisAngle([0, 0, 1], 0);
     const qf = neg(M.fromAxisAngle([0, 0, 1], 0.1)); // the same rotation as 0.10 rad, but qs·qf < 0
