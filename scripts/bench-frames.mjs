@@ -167,7 +167,7 @@ async function measure(browser, url, { ready, start }) {
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.goto(url);
-  await page.waitForFunction(ready, null, { timeout: 60_000 });
+  await page.waitForFunction(ready.fn, ready.arg, { timeout: 30_000 });
   if (start) {
     const button = page.getByRole('button', { name: start }).first();
     if ((await button.count()) === 0) {
@@ -224,9 +224,9 @@ async function measure(browser, url, { ready, start }) {
 const app = await serve(appDist);
 const ref = await serve(refDist);
 const browser = await chromium.launch({ executablePath: exe, args: CHROMIUM_ARGS });
-const appReady = (id) => `document.documentElement.dataset.qlabReady === ${JSON.stringify(id)}`;
+const appReady = (id) => ({ fn: (want) => document.documentElement.dataset.qlabReady === want, arg: id });
 const refCase = { name: 'reference three.js page', url: `${ref.base}reference.html` };
-const refOpts = { ready: 'window.__frames > 10' };
+const refOpts = { ready: { fn: () => window.__frames > 10, arg: null } };
 
 const rows = [];
 try {
@@ -234,8 +234,15 @@ try {
   for (const c of CASES) {
     if (only && !c.name.includes(only) && !c.url.includes(only)) continue;
     const id = new URLSearchParams(c.url.slice(1)).get('scene');
-    const r = await measure(browser, `${app.base}${c.url}&lang=en`, { ready: appReady(id), start: c.start });
-    rows.push({ ...c, ...r });
+    try {
+      const r = await measure(browser, `${app.base}${c.url}&lang=en`, {
+        ready: appReady(id),
+        start: c.start,
+      });
+      rows.push({ ...c, ...r });
+    } catch (err) {
+      rows.push({ ...c, error: `did not open: ${String(err).split('\n')[0]}` });
+    }
   }
   const refB = await measure(browser, refCase.url, refOpts);
   // The reference is measured first and last; the mean of the two is the yardstick.
