@@ -27,3 +27,6 @@ export * from './stereographic';
 export * from './euler-rates';
 export * from './interpolation';
 export * from './double-cover';
+export * from './complex';
+export * from './mobius';
+export * from './hopf';

@@ -3,6 +3,7 @@
  * "stereographic projection(s)", notes.md §3.11, 4.10): p(q) = x/(1 + a0) = tan(θ/4) u for
  * q = (cos θ/2, sin θ/2 u), the modified Rodrigues parameters. p(−q) = −p(q)/|p(q)|².
  */
+import type { Complex, MutComplex } from './complex';
 import type { MutQuat, MutVec3, Quat, Vec3 } from './types';
 import { hypot3 } from './vec3';
 
@@ -89,4 +90,238 @@ export function inverseStereographic(p: Vec3 | null, out: MutQuat = [0, 0, 0, 0]
   out[2] = 2 * inv * w1 * k;
   out[3] = 2 * inv * w2 * k;
   return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The lower rungs of the ladder: S¹ → ℝ and S² → ℂ from the north pole (Lecture 2.1's
+// "stereographic projection(s)"; docs/lecture-notes.md, claim table item 2.1 and §3.13)
+// ---------------------------------------------------------------------------------------------
+
+/** A circle or a line of the plane ℂ (what a circle of S² becomes under `stereographicS2`). */
+export type PlaneCurve =
+  | { readonly kind: 'circle'; readonly centre: MutComplex; readonly radius: number }
+  | { readonly kind: 'line'; readonly point: MutComplex; readonly direction: MutComplex };
+
+const _x: MutVec3 = [0, 0, 0];
+
+/** Below this |n₃ − d| a circle of S² counts as passing through N: its image is a line. */
+export const THROUGH_POLE_EPS = 1e-14;
+
+/**
+ * S¹ → ℝ from the pole N = (0, 1) onto the line x₂ = 0: p(x₁, x₂) = x₁/(1 − x₂) (a non-unit
+ * point is first scaled onto S¹). Accurate near N: for x₂ > 0 it uses the equal (1 + x₂)/x₁.
+ * Returns `null` at N itself (the point at infinity). Lecture 2.1.
+ * @throws RangeError for the zero vector or a non-finite component.
+ */
+export function stereographicS1(x1: number, x2: number): number | null {
+  const m = Math.max(Math.abs(x1), Math.abs(x2));
+  if (!(m < Infinity)) throw new RangeError('stereographicS1: the point has a non-finite component');
+  if (m === 0) throw new RangeError('stereographicS1: the zero vector is not a point of S¹');
+  const l = Math.hypot(x1, x2);
+  const a = x1 / l;
+  const b = x2 / l;
+  if (b <= 0) return a / (1 - b);
+  if (a === 0) return null;
+  return (1 + b) / a;
+}
+
+/**
+ * ℝ → S¹ ∖ {N}: t ↦ (2t, t² − 1)/(t² + 1); `null` (the point at infinity) maps to N = (0, 1).
+ * Lecture 2.1.
+ * @throws RangeError for NaN.
+ */
+export function inverseStereographicS1(t: number | null, out: [number, number] = [0, 0]): [number, number] {
+  if (t !== null && Number.isNaN(t)) throw new RangeError('inverseStereographicS1: t is NaN');
+  if (t === null || !Number.isFinite(t)) {
+    out[0] = 0;
+    out[1] = 1;
+    return out;
+  }
+  if (Math.abs(t) <= 1) {
+    const k = 1 / (t * t + 1);
+    out[0] = 2 * t * k;
+    out[1] = (t * t - 1) * k;
+  } else {
+    const s = 1 / t;
+    const k = 1 / (1 + s * s);
+    out[0] = 2 * s * k;
+    out[1] = (1 - s * s) * k;
+  }
+  return out;
+}
+
+/**
+ * S² → ℂ from N = (0, 0, 1) onto the plane x₃ = 0: z = (x₁ + i x₂)/(1 − x₃) (a non-unit point is
+ * first scaled onto S²). Accurate near N: for x₃ > 0 it uses the equal (x₁ + i x₂)(1 + x₃)/(x₁² + x₂²).
+ * Returns `null` at N (the point at infinity of ℂ). The equator goes to the unit circle, the south
+ * pole to 0. Lecture 2.1.
+ * @throws RangeError for the zero vector or a non-finite component.
+ */
+export function stereographicS2(x: Vec3, out: MutComplex = [0, 0]): MutComplex | null {
+  const m = Math.max(Math.abs(x[0]), Math.abs(x[1]), Math.abs(x[2]));
+  if (!(m < Infinity)) throw new RangeError('stereographicS2: the point has a non-finite component');
+  if (m === 0) throw new RangeError('stereographicS2: the zero vector is not a point of S²');
+  const l = hypot3(x[0], x[1], x[2]);
+  const a = x[0] / l;
+  const b = x[1] / l;
+  const c = x[2] / l;
+  if (c <= 0) {
+    const k = 1 / (1 - c);
+    out[0] = a * k;
+    out[1] = b * k;
+    return out;
+  }
+  const r = Math.hypot(a, b);
+  if (r === 0) return null;
+  const k = (1 + c) / r;
+  out[0] = (a / r) * k;
+  out[1] = (b / r) * k;
+  return out;
+}
+
+/**
+ * ℂ → S² ∖ {N}: z ↦ (2 Re z, 2 Im z, |z|² − 1)/(|z|² + 1), without overflow for huge |z|; `null`
+ * (∞) and a non-finite z map to N = (0, 0, 1). Lecture 2.1.
+ * @throws RangeError for a NaN component.
+ */
+export function inverseStereographicS2(z: Complex | null, out: MutVec3 = [0, 0, 0]): MutVec3 {
+  if (z !== null && (Number.isNaN(z[0]) || Number.isNaN(z[1])))
+    throw new RangeError('inverseStereographicS2: the point has a NaN component');
+  if (z === null || !Number.isFinite(z[0]) || !Number.isFinite(z[1])) {
+    out[0] = 0;
+    out[1] = 0;
+    out[2] = 1;
+    return out;
+  }
+  const u = z[0];
+  const v = z[1];
+  const m = Math.max(Math.abs(u), Math.abs(v));
+  if (m <= 1) {
+    const r2 = u * u + v * v;
+    const k = 1 / (1 + r2);
+    out[0] = 2 * u * k;
+    out[1] = 2 * v * k;
+    out[2] = (r2 - 1) * k;
+    return out;
+  }
+  const i = 1 / m;
+  const wu = u * i;
+  const wv = v * i;
+  const w2 = wu * wu + wv * wv;
+  const k = 1 / (i * i + w2);
+  out[0] = 2 * i * wu * k;
+  out[1] = 2 * i * wv * k;
+  out[2] = (w2 - i * i) * k;
+  return out;
+}
+
+/**
+ * The rotation r (a unit quaternion) that carries the north pole N = (0, 0, 1) to the unit vector
+ * `pole` by the shortest turn (about N × pole; a half turn about i when pole = −N). With it the
+ * projection from any pole P reads p_P(x) = p(R_r̄ x), onto the plane through 0 perpendicular to P,
+ * whose complex coordinate is ζ ↦ R_r(Re ζ, Im ζ, 0). docs/lecture-notes.md, claim table item 2.1.
+ * @throws RangeError for a zero or non-finite pole.
+ */
+export function poleFrame(pole: Vec3, out: MutQuat = [0, 0, 0, 0]): MutQuat {
+  const m = Math.max(Math.abs(pole[0]), Math.abs(pole[1]), Math.abs(pole[2]));
+  if (!(m < Infinity)) throw new RangeError('poleFrame: the pole has a non-finite component');
+  if (m === 0) throw new RangeError('poleFrame: the zero vector is not a pole');
+  const l = hypot3(pole[0], pole[1], pole[2]);
+  const x = pole[0] / l;
+  const y = pole[1] / l;
+  const z = pole[2] / l;
+  // q = (1 + N·P, N × P) normalised, N × P = (−y, x, 0); for z < 0 the same rotation is written
+  // through |N × P|² = (1 − z)(1 + z) to stay accurate near P = −N.
+  let a0: number;
+  let a1: number;
+  let a2: number;
+  if (z >= 0) {
+    a0 = 1 + z;
+    a1 = -y;
+    a2 = x;
+  } else {
+    const s = Math.hypot(x, y);
+    if (s === 0) {
+      out[0] = 0;
+      out[1] = 1;
+      out[2] = 0;
+      out[3] = 0;
+      return out;
+    }
+    // divided by s: (s/(1 − z), −y/s, x/s)
+    a0 = s / (1 - z);
+    a1 = -y / s;
+    a2 = x / s;
+  }
+  const n = Math.hypot(a0, a1, a2);
+  out[0] = a0 / n;
+  out[1] = a1 / n;
+  out[2] = a2 / n;
+  out[3] = 0;
+  return out;
+}
+
+/**
+ * The projection from the pole P = R_r N (r from `poleFrame`) onto the plane through 0 perpendicular
+ * to P, in that plane's complex coordinate: p_P(x) = p(R_r̄ x). `null` at P. No allocation.
+ * @throws RangeError as `stereographicS2`.
+ */
+export function stereographicFromPole(r: Quat, x: Vec3, out: MutComplex = [0, 0]): MutComplex | null {
+  rotateConj(r, x, _x);
+  return stereographicS2(_x, out);
+}
+
+/** R_r̄ x for a unit r, inline (no allocation). */
+function rotateConj(r: Quat, v: Vec3, out: MutVec3): MutVec3 {
+  const a0 = r[0];
+  const a1 = -r[1];
+  const a2 = -r[2];
+  const a3 = -r[3];
+  const vx = v[0];
+  const vy = v[1];
+  const vz = v[2];
+  // v + 2 a0 (x × v) + 2 x × (x × v)
+  const cx = a2 * vz - a3 * vy;
+  const cy = a3 * vx - a1 * vz;
+  const cz = a1 * vy - a2 * vx;
+  out[0] = vx + 2 * (a0 * cx + a2 * cz - a3 * cy);
+  out[1] = vy + 2 * (a0 * cy + a3 * cx - a1 * cz);
+  out[2] = vz + 2 * (a0 * cz + a1 * cy - a2 * cx);
+  return out;
+}
+
+/**
+ * The image under `stereographicS2` of the circle {x ∈ S² : n·x = d} (n normalised here, |d| < 1):
+ * with x = p⁻¹(z) the plane's equation becomes (n₃ − d)|z|² + 2(n₁ Re z + n₂ Im z) − (n₃ + d) = 0,
+ * a circle with centre −(n₁ + i n₂)/(n₃ − d) and radius √(1 − d²)/|n₃ − d|, or, when the circle
+ * passes through N (n₃ = d), the line n₁ Re z + n₂ Im z = d. Circles go to circles or lines.
+ * Lecture 2.1; docs/lecture-notes.md, claim table item 2.1.
+ * @throws RangeError for a zero or non-finite normal, or |d| ≥ |n| (no circle).
+ */
+export function circleImageS2(normal: Vec3, offset: number): PlaneCurve {
+  const m = Math.max(Math.abs(normal[0]), Math.abs(normal[1]), Math.abs(normal[2]));
+  if (!(m < Infinity) || !Number.isFinite(offset))
+    throw new RangeError('circleImageS2: the plane has a non-finite number');
+  if (m === 0) throw new RangeError('circleImageS2: the zero vector is not a normal');
+  const l = hypot3(normal[0], normal[1], normal[2]);
+  const n1 = normal[0] / l;
+  const n2 = normal[1] / l;
+  const n3 = normal[2] / l;
+  const d = offset / l;
+  if (!(Math.abs(d) < 1)) throw new RangeError('circleImageS2: the plane misses the sphere (|d| ≥ 1)');
+  const den = n3 - d;
+  if (Math.abs(den) <= THROUGH_POLE_EPS) {
+    const s = Math.hypot(n1, n2);
+    // The foot of the perpendicular from 0 to the line n₁u + n₂v = d, and its direction.
+    return {
+      kind: 'line',
+      point: [(n1 * d) / (s * s), (n2 * d) / (s * s)],
+      direction: [-n2 / s, n1 / s],
+    };
+  }
+  return {
+    kind: 'circle',
+    centre: [-n1 / den, -n2 / den],
+    radius: Math.sqrt((1 - d) * (1 + d)) / Math.abs(den),
+  };
 }
