@@ -187,6 +187,9 @@ export interface ParsedQuery extends Common {
   langGiven: boolean;
   themeGiven: boolean;
   notices: Notice[];
+  /** Every name the query string set (valid or not), in order: a URL that sets none of the scene's
+   * own parameters gets its step's preset (store.ts). */
+  given: string[];
 }
 
 export interface Env {
@@ -327,6 +330,7 @@ export function parseQuery(search: string, scenes: readonly SceneDefinition[], e
     langGiven: raw.has('lang') && out.common.lang === raw.get('lang'),
     themeGiven: raw.has('theme') && out.common.theme === raw.get('theme'),
     notices,
+    given: [...raw.keys()],
   };
 }
 

@@ -1,0 +1,314 @@
+/**
+ * The scene lifecycle: loads a scene's module (its own chunk, once), builds the `Snapshot` (the
+ * state with `module.model(state)`, built ONCE per state), mounts the view, updates it, renders the
+ * derivation and the readout, shows an animation's live values (`ctx.live`), disposes it, and
+ * mounts it again with the same camera after an off-screen embed gave its WebGL context back.
+ * three.js is reached only through src/render.
+ */
+import { createViewport, webglAvailable, type Viewport, type ViewState } from '../render/viewport';
+import type { Chrome } from './chrome';
+import { katexReady } from './derivation';
+import { t } from './i18n';
+import type { Change, Store, StoreState } from './store';
+import {
+  LIVE_THROTTLE_MS,
+  tr,
+  type ParamValue,
+  type SceneContext,
+  type SceneDefinition,
+  type SceneHandle,
+  type SceneModule,
+  type SceneState,
+  type Snapshot,
+} from './types';
+import { throttle } from './protocol';
+
+/** The aria-live summary waits for the reader to pause. */
+const ANNOUNCE_DELAY_MS = 700;
+
+export interface LifecycleOptions {
+  /** Whether the view may be mounted now (an off-screen embed waits). */
+  canMount(): boolean;
+  /** Whether rendering is paused now (hidden page, off-screen embed). */
+  shouldPause(): boolean;
+  /** An animation's live values changed (throttled): the embed side tells the host. */
+  onLive(shown: Snapshot): void;
+  /** Wheel zoom at mount (embeds: off until the reader clicks into the view). */
+  wheelZoom(): boolean;
+}
+
+export interface Lifecycle {
+  readonly viewport: Viewport | null;
+  readonly module: SceneModule | null;
+  /** Whether the scene's view is mounted. */
+  readonly mounted: boolean;
+  /** The current state with its model (cached per state). */
+  snapshot(): Snapshot;
+  /** `derive` of a snapshot (the current one by default); {} when none or when it throws. */
+  derive(snap?: Snapshot): Record<string, unknown>;
+  /** Resolves when the latest scene shown has loaded (or failed). */
+  shown(): Promise<void>;
+  mountView(): void;
+  unmountView(): void;
+  /** Store phase 1. */
+  update(state: StoreState, change: Change): void;
+  /** Store phase 2 (after the chrome's). */
+  render(state: StoreState, change: Change): void;
+}
+
+export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOptions): Lifecycle {
+  const html = document.documentElement;
+  const hasWebgl = webglAvailable();
+  const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)');
+  const moduleCache = new Map<string, Promise<SceneModule>>();
+  let module: SceneModule | null = null;
+  let handle: SceneHandle | null = null;
+  let viewport: Viewport | null = null;
+  let mountToken = 0;
+  let savedView: ViewState | null = null;
+  let showing: Promise<void> = Promise.resolve();
+
+  // ---------- The snapshot: the model built once per state ----------
+  let cached: {
+    params: unknown;
+    common: unknown;
+    reduced: boolean;
+    mod: SceneModule | null;
+    snap: Snapshot;
+  } | null = null;
+  function stateOf(params: Readonly<Record<string, ParamValue>>): SceneState {
+    const { common } = store.state;
+    return {
+      params,
+      step: common.step,
+      lang: common.lang,
+      theme: common.theme,
+      reducedMotion: reducedMotion.matches,
+      embed: common.embed,
+    };
+  }
+  function withModel(state: SceneState): Snapshot {
+    let model: unknown = undefined;
+    if (module?.model) {
+      try {
+        model = module.model(state);
+      } catch (err) {
+        console.error(err);
+      }
+    }
+    return { ...state, model };
+  }
+  function snapshot(): Snapshot {
+    const { params, common } = store.state;
+    const reduced = reducedMotion.matches;
+    const c = cached;
+    if (c && c.params === params && c.common === common && c.reduced === reduced && c.mod === module)
+      return c.snap;
+    const snap = withModel(stateOf(params));
+    cached = { params, common, reduced, mod: module, snap };
+    return snap;
+  }
+  function derive(snap: Snapshot = snapshot()): Record<string, unknown> {
+    if (!module) return {};
+    try {
+      return module.derive(snap);
+    } catch (err) {
+      console.error(err);
+      return {};
+    }
+  }
+
+  // ---------- Derivation, readout, live values ----------
+  function renderDerivation(snap: Snapshot): void {
+    if (!module) return;
+    try {
+      chrome.derivation.render(module.derivation(snap), snap.lang);
+    } catch (err) {
+      console.error(err);
+    }
+  }
+  function describe(snap: Snapshot): void {
+    if (!module) return;
+    try {
+      chrome.readout.textContent = module.describe(snap);
+    } catch (err) {
+      console.error(err);
+    }
+  }
+  let announceTimer: ReturnType<typeof setTimeout> | null = null;
+  function announceSoon(): void {
+    if (announceTimer !== null) clearTimeout(announceTimer);
+    announceTimer = setTimeout(() => {
+      announceTimer = null;
+      describe(snapshot());
+    }, ANNOUNCE_DELAY_MS);
+  }
+
+  /** Values of the frame on screen while a scene animates (`ctx.live`); never stored or written to the URL. */
+  let liveParams: Record<string, ParamValue> | null = null;
+  const renderLive = throttle(() => {
+    if (!module) return;
+    const shown = liveParams ? withModel(stateOf(liveParams)) : snapshot();
+    renderDerivation(shown);
+    opts.onLive(shown);
+  }, LIVE_THROTTLE_MS);
+
+  const ctx: SceneContext = {
+    setParams: (patch) => store.setParams(patch, true),
+    live(patch) {
+      liveParams = patch ? ({ ...store.state.params, ...patch } as Record<string, ParamValue>) : null;
+      renderLive();
+    },
+    setStep: (step) => store.setStep(step),
+    announce(message) {
+      chrome.readout.textContent = message;
+    },
+  };
+
+  // ---------- Mounting ----------
+  function loadModule(d: SceneDefinition): Promise<SceneModule> {
+    let p = moduleCache.get(d.id);
+    if (!p) {
+      p = d.load();
+      moduleCache.set(d.id, p);
+      p.catch(() => moduleCache.delete(d.id));
+    }
+    return p;
+  }
+
+  function canvasLabel(): string {
+    const { def, common } = store.state;
+    return `${t('view3d', common.lang)}: ${tr(def.title, common.lang)}`;
+  }
+
+  /** The scene is mounted, its first frame drawn and its formulas typeset (the tests wait for this). */
+  function markReady(): void {
+    const id = store.state.def.id;
+    if (html.dataset.qlabReady === id) return;
+    html.dataset.qlabReady = id;
+    performance.mark(`qlab-ready:${id}`);
+  }
+
+  function mountView(): void {
+    if (!module || handle || !hasWebgl || !opts.canMount()) return;
+    const token = mountToken;
+    const m = module;
+    try {
+      const vp = createViewport(chrome.viewEl, {
+        theme: store.state.common.theme,
+        wheelZoom: opts.wheelZoom(),
+      });
+      viewport = vp;
+      vp.canvas.setAttribute('aria-label', canvasLabel());
+      vp.canvas.addEventListener('webglcontextlost', () => {
+        if (viewport === vp) chrome.showMessage('contextLost');
+      });
+      vp.canvas.addEventListener('webglcontextrestored', () => {
+        if (viewport !== vp) return;
+        chrome.showMessage(null);
+        handle?.update(snapshot());
+        vp.requestRender();
+      });
+      if (savedView) vp.setView(savedView);
+      handle = m.mount({ viewport: vp, panel: chrome.scenePanel }, snapshot(), ctx);
+      vp.setPaused(opts.shouldPause());
+      vp.requestRender();
+    } catch (err) {
+      console.error(err);
+      chrome.showMessage('loadFailed');
+      return;
+    }
+    const vp = viewport;
+    const waitFirstFrame = (): void => {
+      if (token !== mountToken || viewport !== vp) return;
+      if (vp.frameCount > 0) {
+        void katexReady.then(() => {
+          if (token === mountToken) markReady();
+        });
+        return;
+      }
+      requestAnimationFrame(waitFirstFrame);
+    };
+    waitFirstFrame();
+  }
+
+  function unmountView(): void {
+    if (viewport) savedView = viewport.getView();
+    try {
+      handle?.dispose();
+    } catch (err) {
+      console.error(err);
+    }
+    handle = null;
+    // Forget the viewport before disposing it: its forced context loss is not a lost context.
+    const vp = viewport;
+    viewport = null;
+    vp?.dispose();
+    chrome.scenePanel.replaceChildren();
+  }
+
+  async function showScene(next: SceneDefinition): Promise<void> {
+    const token = ++mountToken;
+    delete html.dataset.qlabReady;
+    unmountView();
+    savedView = null;
+    module = null;
+    chrome.resetForScene(store.state);
+    chrome.showMessage(hasWebgl ? 'loading' : 'noWebgl');
+    let m: SceneModule;
+    try {
+      m = await loadModule(next);
+    } catch (err) {
+      if (token !== mountToken) return;
+      console.error(err);
+      chrome.showMessage('loadFailed');
+      return;
+    }
+    if (token !== mountToken) return;
+    module = m;
+    chrome.showMessage(hasWebgl ? null : 'noWebgl');
+    store.touch();
+    mountView();
+    if (!hasWebgl) void katexReady.then(() => token === mountToken && markReady());
+  }
+
+  reducedMotion.addEventListener('change', () => store.touch());
+  if (!hasWebgl) chrome.showMessage('noWebgl');
+
+  return {
+    get viewport() {
+      return viewport;
+    },
+    get module() {
+      return module;
+    },
+    get mounted() {
+      return handle !== null;
+    },
+    snapshot,
+    derive,
+    shown: () => showing,
+    mountView,
+    unmountView,
+    update(state, change) {
+      liveParams = null;
+      if (change.scene) {
+        showing = showScene(state.def);
+        return;
+      }
+      if (change.theme) viewport?.setTheme(state.common.theme);
+      if (change.lang) viewport?.canvas.setAttribute('aria-label', canvasLabel());
+      if (!handle) return;
+      try {
+        handle.update(snapshot());
+      } catch (err) {
+        console.error(err);
+      }
+    },
+    render() {
+      if (!module) return;
+      renderDerivation(snapshot());
+      announceSoon();
+    },
+  };
+}
