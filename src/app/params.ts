@@ -11,7 +11,7 @@
 import { normalize } from '../math';
 import type { ThemeName } from '../render/colors';
 import type { NoticeKey } from './notices';
-import type { Lang, ParamSpec, ParamValue, SceneDefinition } from './types';
+import type { Lang, ParamSpec, ParamValue, SceneDefinition, Vec3ListParam } from './types';
 
 /** A notice about an ignored input, language-independent until the page renders it. */
 export interface Notice {
@@ -28,6 +28,8 @@ export const COMMON_PARAMS = ['scene', 'step', 'lang', 'embed', 'theme'] as cons
 export const MAX_QUERY_CHARS = 4000;
 /** A single value longer than this is refused. */
 export const MAX_VALUE_CHARS = 200;
+/** A list value (`vec3list`: up to 16 vectors at full precision) may be this long. */
+export const MAX_LIST_CHARS = 1200;
 /** A parameter name is shown in a notice at most this long. */
 const MAX_NAME_CHARS = 32;
 /** Default bound on a quaternion's or vector's components (types.ts: QuatParam.maxAbs). */
@@ -98,9 +100,11 @@ function maxAbsOf(v: readonly number[]): number {
  * array of numbers), as `qlab:set-state` may send it. On failure the caller keeps the default.
  */
 export function validateParam(name: string, spec: ParamSpec, raw: unknown): Result {
-  if (typeof raw === 'string' && raw.length > MAX_VALUE_CHARS)
+  if (typeof raw === 'string' && raw.length > (spec.kind === 'vec3list' ? MAX_LIST_CHARS : MAX_VALUE_CHARS))
     return { ok: false, notice: bad(name, 'whyTooLong') };
   switch (spec.kind) {
+    case 'vec3list':
+      return validateVec3List(name, spec, raw);
     case 'number': {
       let x: number | null;
       if (typeof raw === 'number') x = raw;
@@ -159,6 +163,42 @@ export function validateParam(name: string, spec: ParamSpec, raw: unknown): Resu
       };
     }
   }
+}
+
+/**
+ * A `vec3list` value: a string `x,y,z;x,y,z;…` (empty: no vectors), or, from a message, a flat array
+ * of numbers or an array of triples. Each vector is checked like a `vec3` (count, finite, clamped to
+ * `maxAbs`); with `normalize`, a zero vector is refused and the others are normalised.
+ */
+function validateVec3List(name: string, spec: Vec3ListParam, raw: unknown): Result {
+  let items: unknown[];
+  if (typeof raw === 'string') items = raw.trim() === '' ? [] : raw.split(';');
+  else if (Array.isArray(raw) && raw.every((x) => Array.isArray(x))) items = raw;
+  else if (Array.isArray(raw) && raw.length % 3 === 0) {
+    items = [];
+    for (let i = 0; i < raw.length; i += 3) items.push(raw.slice(i, i + 3));
+  } else return { ok: false, notice: bad(name, 'whyType') };
+  if (items.length > spec.maxCount)
+    return { ok: false, notice: bad(name, 'whyOutOfRange', { min: 0, max: spec.maxCount }) };
+  const out: number[] = [];
+  let notice: Notice | undefined;
+  for (const item of items) {
+    const r = validateParam(
+      name,
+      { kind: 'vec3', label: spec.label, default: [0, 0, 0], nonzero: spec.normalize, maxAbs: spec.maxAbs },
+      item,
+    );
+    if (!r.ok) return r;
+    if (r.notice) notice = r.notice;
+    const v = r.value as number[];
+    if (spec.normalize) {
+      const big = maxAbsOf(v);
+      const s = v.map((x) => x / big);
+      const l = Math.hypot(s[0], s[1], s[2]);
+      out.push(s[0] / l, s[1] / l, s[2] / l);
+    } else out.push(v[0], v[1], v[2]);
+  }
+  return notice ? { ok: true, value: out, notice } : { ok: true, value: out };
 }
 
 /** Every parameter of a scene at its default. */
@@ -353,6 +393,13 @@ export function formatParam(spec: ParamSpec, value: ParamValue): string {
       return value ? '1' : '0';
     case 'enum':
       return String(value);
+    case 'vec3list': {
+      const v = value as readonly number[];
+      const parts: string[] = [];
+      for (let i = 0; i + 2 < v.length; i += 3)
+        parts.push(`${formatNumber(v[i])},${formatNumber(v[i + 1])},${formatNumber(v[i + 2])}`);
+      return parts.join(';');
+    }
   }
 }
 
@@ -372,8 +419,8 @@ export function serializeQuery(
   if (opts.includeLang) sp.set('lang', common.lang);
   if (opts.includeTheme) sp.set('theme', common.theme);
   if (common.embed) sp.set('embed', '1');
-  // Commas stay readable: q=1,0,0,0 rather than q=1%2C0%2C0%2C0.
-  return `?${sp.toString().replace(/%2C/gi, ',')}`;
+  // Commas stay readable: q=1,0,0,0 rather than q=1%2C0%2C0%2C0 (and a list's ; too).
+  return `?${sp.toString().replace(/%2C/gi, ',').replace(/%3B/gi, ';')}`;
 }
 
 /** Plain JSON copy of the parameters for `qlab:state` (arrays copied, nothing shared). */

@@ -87,7 +87,20 @@ export interface EnumParam extends ParamBase {
   readonly optionLabels?: Readonly<Record<string, Text>>;
 }
 
-export type ParamSpec = NumberParam | QuatParam | Vec3Param | BoolParam | EnumParam;
+/**
+ * A list of at most `maxCount` vectors, written `x,y,z;x,y,z;…` (an empty value is the empty list),
+ * held flat as [x₀, y₀, z₀, x₁, …]. `normalize`: each vector is made unit (a zero one is refused).
+ */
+export interface Vec3ListParam extends ParamBase {
+  readonly kind: 'vec3list';
+  readonly default: readonly number[];
+  readonly maxCount: number;
+  readonly normalize?: boolean;
+  /** Each component is clamped to this magnitude (default 1e6). */
+  readonly maxAbs?: number;
+}
+
+export type ParamSpec = NumberParam | QuatParam | Vec3Param | BoolParam | EnumParam | Vec3ListParam;
 
 /** The value type a spec validates to: what `state.params[name]` holds in the scene's code. */
 export type ParamValueOf<S extends ParamSpec> = S extends NumberParam
@@ -98,9 +111,11 @@ export type ParamValueOf<S extends ParamSpec> = S extends NumberParam
       ? readonly [number, number, number]
       : S extends BoolParam
         ? boolean
-        : S extends { readonly kind: 'enum'; readonly options: readonly (infer O extends string)[] }
-          ? O
-          : never;
+        : S extends Vec3ListParam
+          ? readonly number[]
+          : S extends { readonly kind: 'enum'; readonly options: readonly (infer O extends string)[] }
+            ? O
+            : never;
 
 /** A scene's parameter specs, by URL name. */
 export type ParamSpecs = Readonly<Record<string, ParamSpec>>;
