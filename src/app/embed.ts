@@ -63,6 +63,7 @@ export function createEmbed(store: Store, viewEl: HTMLElement): Embed {
         lang: common.lang,
         theme: common.theme,
       },
+      steps: def.steps.length,
       derived: lc ? lc.derive(shown) : {},
     };
   }
@@ -138,6 +139,11 @@ export function createEmbed(store: Store, viewEl: HTMLElement): Embed {
     queue = queue
       .then(async () => {
         await readyPromise;
+        if (msg.type === 'qlab:get-image') {
+          const image = { type: 'qlab:image', dataUrl: lifecycle?.viewport?.snapshot() ?? null };
+          post(source, msg.id !== undefined ? { ...image, id: msg.id } : image, origin);
+          return;
+        }
         if (msg.type === 'qlab:set-state') {
           store.applyRaw(msg.params);
           await lifecycle?.shown();

@@ -1,7 +1,8 @@
 /**
  * The embed protocol (README, "Embedding"). Host → frame: `{ type: 'qlab:get-state' }` and
- * `{ type: 'qlab:set-state', params }`; frame → host: `qlab:state` `{ scene, params, derived }`,
- * `qlab:ready`, `qlab:resize` `{ height }`. The same messages work when a page posts to itself.
+ * `{ type: 'qlab:set-state', params }`, `{ type: 'qlab:get-image' }`; frame → host: `qlab:state`
+ * `{ scene, params, steps, derived }`, `qlab:image` `{ dataUrl }` (a PNG of the view, for stills in
+ * slides and handouts), `qlab:ready`, `qlab:resize` `{ height }`. The same messages work when a page posts to itself.
  * Anything of another shape is ignored without an error. This module only reads shapes (pure); the
  * shell applies them.
  */
@@ -16,12 +17,15 @@ export type RequestId = string | number;
 
 export type Incoming =
   | { type: 'qlab:get-state'; id?: RequestId }
+  | { type: 'qlab:get-image'; id?: RequestId }
   | { type: 'qlab:set-state'; params: ReadonlyMap<string, unknown>; id?: RequestId };
 
 export interface StateMessage {
   type: 'qlab:state';
   scene: string;
   params: Record<string, ParamValue | string>;
+  /** How many presenter steps the scene has (`params.step` is 1 … steps). */
+  steps: number;
   derived: Record<string, unknown>;
   /** The `id` of the request this answers; absent on change notifications. */
   id?: RequestId;
@@ -43,7 +47,8 @@ export function readIncoming(data: unknown): Incoming | null {
     if (!data || typeof data !== 'object' || Array.isArray(data)) return null;
     const type = (data as { type?: unknown }).type;
     const id = readId(data);
-    if (type === 'qlab:get-state') return id === undefined ? { type } : { type, id };
+    if (type === 'qlab:get-state' || type === 'qlab:get-image')
+      return id === undefined ? { type } : { type, id };
     if (type !== 'qlab:set-state') return null;
     const params = (data as { params?: unknown }).params;
     if (!params || typeof params !== 'object' || Array.isArray(params)) return null;

@@ -67,6 +67,8 @@ export interface Viewport {
    * distance where its bounding sphere fills `fill` of the shorter side; animated or at once.
    */
   frameBox(box: Box3Like, options?: FrameOptions): void;
+  /** The view as it is now, as a PNG data: URL (drawn and read in one task: no kept buffer needed). */
+  snapshot(): string;
   dispose(): void;
 }
 
@@ -304,6 +306,10 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
       requestRender();
     },
     frameBox,
+    snapshot() {
+      draw();
+      return canvas.toDataURL('image/png');
+    },
     dispose() {
       if (disposed) return;
       disposed = true;
