@@ -13,7 +13,7 @@ import { h } from './dom';
 import { t, type UiKey } from './i18n';
 import type { NoticeArea } from './notices';
 import { LANGS, THEMES, type Notice } from './params';
-import { isEditingTarget, keyAction } from './presenter';
+import { installPresenterKeys } from './presenter';
 import { SCENES } from './registry';
 import type { Change, Store, StoreState } from './store';
 import { tr, type Lang } from './types';
@@ -245,47 +245,16 @@ export function createChrome(root: HTMLElement, store: Store, opts: { defaultThe
   nextButton.addEventListener('click', () => store.setStep(step() + 1));
   blank.addEventListener('click', () => (blank.hidden = true));
 
-  document.addEventListener('keydown', (e) => {
-    if (e.defaultPrevented) return;
-    if (!blank.hidden && (e.key === 'b' || e.key === 'B' || e.key === '.' || e.key === 'Escape')) {
-      blank.hidden = true;
-      e.preventDefault();
-      return;
-    }
-    if (isEditingTarget(e.target, e.key)) return;
-    const action = keyAction(e);
-    if (!action) return;
-    e.preventDefault();
-    switch (action.type) {
-      case 'next':
-        store.setStep(step() + 1);
-        break;
-      case 'prev':
-        store.setStep(step() - 1);
-        break;
-      case 'first':
-        store.setStep(1);
-        break;
-      case 'last':
-        store.setStep(store.state.def.steps.length);
-        break;
-      case 'fullscreen':
-        if (document.fullscreenElement) void document.exitFullscreen().catch(() => undefined);
-        else void document.documentElement.requestFullscreen?.().catch(() => undefined);
-        break;
-      case 'blank':
-        blank.hidden = !blank.hidden;
-        break;
-      case 'projector':
-        setTheme(store.state.common.theme === 'projector' ? themeBeforeProjector : 'projector');
-        break;
-      case 'help':
-        toggleDialog('help');
-        break;
-      case 'scene':
-        if (action.index < SCENES.length) store.setScene(SCENES[action.index]);
-        break;
-    }
+  installPresenterKeys({
+    blank,
+    step: (n) => store.setStep(n),
+    currentStep: step,
+    stepCount: () => store.state.def.steps.length,
+    projector: () => setTheme(store.state.common.theme === 'projector' ? themeBeforeProjector : 'projector'),
+    help: () => toggleDialog('help'),
+    scene: (i) => {
+      if (i < SCENES.length) store.setScene(SCENES[i]);
+    },
   });
 
   renderHeader(store.state);

@@ -71,3 +71,62 @@ export function isEditingTarget(target: EventTarget | null, key: string): boolea
   if (target.closest('dialog[open]')) return true;
   return false;
 }
+
+/** What the presenter keys act on. */
+export interface PresenterTargets {
+  /** The blank screen (B, `.`; any of B, `.`, Esc brings the page back). */
+  readonly blank: HTMLElement;
+  step(n: number): void;
+  currentStep(): number;
+  stepCount(): number;
+  projector(): void;
+  help(): void;
+  scene(index: number): void;
+}
+
+/** Listens for the presenter keys on the document (README, "Presenter keys"). */
+export function installPresenterKeys(to: PresenterTargets): void {
+  const { blank } = to;
+  document.addEventListener('keydown', (e) => {
+    if (e.defaultPrevented) return;
+    if (!blank.hidden && (e.key === 'b' || e.key === 'B' || e.key === '.' || e.key === 'Escape')) {
+      blank.hidden = true;
+      e.preventDefault();
+      return;
+    }
+    if (isEditingTarget(e.target, e.key)) return;
+    const action = keyAction(e);
+    if (!action) return;
+    e.preventDefault();
+    switch (action.type) {
+      case 'next':
+        to.step(to.currentStep() + 1);
+        break;
+      case 'prev':
+        to.step(to.currentStep() - 1);
+        break;
+      case 'first':
+        to.step(1);
+        break;
+      case 'last':
+        to.step(to.stepCount());
+        break;
+      case 'fullscreen':
+        if (document.fullscreenElement) void document.exitFullscreen().catch(() => undefined);
+        else void document.documentElement.requestFullscreen?.().catch(() => undefined);
+        break;
+      case 'blank':
+        blank.hidden = !blank.hidden;
+        break;
+      case 'projector':
+        to.projector();
+        break;
+      case 'help':
+        to.help();
+        break;
+      case 'scene':
+        to.scene(action.index);
+        break;
+    }
+  });
+}
