@@ -2,7 +2,7 @@
  * Isometries of ℝ³ (Lecture 2.1): reflections in planes, their compositions, and the classification
  * of an isometry matrix (Chasles' screw theorem, Cartan–Dieudonné's "at most four reflections").
  *
- * Conventions (types.ts, notes.md §0): the plane (n, d) is x·n = d, a non-unit n is normalised and
+ * Conventions (types.ts, docs/lecture-notes.md §0): the plane (n, d) is x·n = d, a non-unit n is normalised and
  * (n, d), (−n, −d) are one plane; an isometry's 4x4 is [[1, 0], [v, A]] (homogeneous coordinate
  * first, row-major), T(x) = A x + v; compositions read right to left, so S2∘S1 applies plane 1 first.
  */
@@ -67,7 +67,7 @@ export function normalizePlane(plane: Plane): Plane {
 
 /**
  * The reflection in the plane x·n = d: S(x) = x + 2(d − x·n) n, n unit (Lecture 2.1 d, corrected:
- * the print drops the minus sign, notes.md W1). A non-unit normal is normalised.
+ * the print drops the minus sign, docs/lecture-notes.md W1). A non-unit normal is normalised.
  * @throws RangeError for a zero normal or non-finite plane data.
  */
 export function reflectPoint(plane: Plane, x: Vec3, out: MutVec3 = [0, 0, 0]): MutVec3 {
@@ -87,7 +87,7 @@ export function reflectPoint(plane: Plane, x: Vec3, out: MutVec3 = [0, 0, 0]): M
 
 /**
  * The 4x4 matrix of the reflection in x·n = d, in the lecture's layout: [[1, 0], [2dn, Â]] with
- * Â = I − 2nnᵀ (det Â = −1, ÂÂᵀ = I, Â = Âᵀ). Lecture 2.1 d (corrected sign, notes.md W1).
+ * Â = I − 2nnᵀ (det Â = −1, ÂÂᵀ = I, Â = Âᵀ). Lecture 2.1 d (corrected sign, docs/lecture-notes.md W1).
  * @throws RangeError for a zero normal or non-finite plane data.
  */
 export function reflectionMatrix(plane: Plane): number[];
@@ -157,7 +157,7 @@ export function reflectPure(n: Quat, x: Quat, out: MutQuat = [0, 0, 0, 0]): MutQ
 
 /**
  * S_last ∘ … ∘ S_first as a 4x4 in the lecture's layout: the first plane acts first (Lecture 2.1 c,
- * f, g; notes.md §0 "T = S2∘S1"). No planes give the identity.
+ * f, g; docs/lecture-notes.md §0 "T = S2∘S1"). No planes give the identity.
  * @throws RangeError for a plane with a zero normal or non-finite data.
  */
 export function composeReflections(planes: readonly Plane[]): number[];
@@ -235,14 +235,14 @@ function perpUnit(u0: number, u1: number, u2: number, out: MutVec3): MutVec3 {
 }
 
 /**
- * Classifies the isometry m = [[1, 0], [v, A]] (Lecture 2.1 b, c, g; notes.md W5 and the
+ * Classifies the isometry m = [[1, 0], [v, A]] (Lecture 2.1 b, c, g; docs/lecture-notes.md W5 and the
  * "exactly 4 reflections" remark): identity, translation, rotation, screw (det A = +1) or
  * reflection, glide-reflection, rotoreflection (det A = −1), with the fields listed at
  * `IsometryInfo`. An angle (radians) or a length (relative to max(1, |v|)) below ISOMETRY_EPS = 1e-10
  * counts as zero: a rotation by 1e-7 rad is still a rotation, two coincident planes compose to the
  * identity. Axes come from Shepperd's method (stable at π); the axis point p ⊥ u solves
  * (I − R)p = v − h u: p = ½(v⊥ + cot(θ/2) u×v⊥). For nearly parallel planes that point is far away
- * (|d2 − d1|/δ, notes.md 4.8) and ill-conditioned, but finite.
+ * (|d2 − d1|/δ, docs/lecture-notes.md §4.8) and ill-conditioned, but finite.
  * @throws RangeError when m is not a finite isometry matrix (first row (1, 0, 0, 0), A orthogonal).
  */
 export function classifyIsometry(m: MatLike): IsometryInfo {
@@ -339,7 +339,7 @@ export function classifyIsometry(m: MatLike): IsometryInfo {
   };
 }
 
-/** p = ½(v⊥ + cot(θ/2) u × v⊥), v⊥ = v − h u (notes.md W5). */
+/** p = ½(v⊥ + cot(θ/2) u × v⊥), v⊥ = v − h u (docs/lecture-notes.md W5). */
 function axisPoint(
   v0: number,
   v1: number,
@@ -363,7 +363,7 @@ function axisPoint(
 /**
  * Chasles' screw parameters of an orientation-preserving isometry m = [[1, 0], [v, R]]:
  * T(x) = R(x − p) + p + h u with R u = u, angle θ in [0, π] (u flipped to make it so), h = v·u and
- * p ⊥ u, p = ½(v⊥ + cot(θ/2) u×v⊥) (Lecture 2.1 g, corrected: notes.md W5). A pure translation has
+ * p ⊥ u, p = ½(v⊥ + cot(θ/2) u×v⊥) (Lecture 2.1 g, corrected: docs/lecture-notes.md W5). A pure translation has
  * θ = 0, u = v/|v|, p = null, h = |v|; the identity has u = p = null and θ = h = 0. Zero thresholds as
  * in `classifyIsometry`.
  * @throws RangeError when m is not an isometry or reverses orientation (det A = −1).
@@ -398,7 +398,7 @@ export function screwOf(m: MatLike): ScrewParams {
 /**
  * The 4x4 (lecture layout) of the screw motion T(x) = R(x − p) + p + h u, R the rotation by
  * `angleRad` about the unit u (Theorem 2.1, right-hand rule): [[1, 0], [p − R p + h u, R]]
- * (notes.md W5). `axisPoint` null means the origin; `axisDirection` null (with angle and slide 0)
+ * (docs/lecture-notes.md W5). `axisPoint` null means the origin; `axisDirection` null (with angle and slide 0)
  * gives the identity. A non-unit direction is normalised. Inverse of `screwOf`.
  * @throws RangeError for a zero direction, or a null direction with a non-zero angle or slide.
  */
@@ -454,7 +454,7 @@ export function screwMatrix<T extends MutMat>(params: ScrewParams, out?: T): T {
  * isometry m (Lecture 2.1 c, Cartan–Dieudonné; constructive):
  * identity → []; translation v → two planes ⟂ v, |v|/2 apart; rotation (p, u, θ) → two planes
  * through the axis with n1 ⟂ u and n2 = n1 turned by θ/2 about u (so n1·n2 = cos θ/2,
- * n1×n2 = sin θ/2 u: the corrected Theorem 2.1, notes.md W2); screw → those two, then two planes ⟂ u,
+ * n1×n2 = sin θ/2 u: the corrected Theorem 2.1, docs/lecture-notes.md W2); screw → those two, then two planes ⟂ u,
  * h/2 apart; reflection → its plane; glide-reflection → its plane, then two planes ⟂ g;
  * rotoreflection → its plane, then the two rotation planes. Exactly four are needed iff the motion
  * is a screw with angle ≠ 0 and slide ≠ 0.

@@ -33,6 +33,8 @@ export interface PlaneGizmo {
   /** The unit normal (after the last `set`). */
   readonly normal: THREE.Vector3;
   readonly arrowLength: number;
+  /** Resizes the disc and its rim (world units); the handles keep their size. */
+  setRadius(radius: number): void;
   /** Emphasises a handle (hover or drag), or none. */
   highlight(handle: PlaneHandle | null): void;
   /** Thicker rim and arrow for the projector theme. */
@@ -111,13 +113,18 @@ export function createPlaneGizmo(options: PlaneGizmoOptions): PlaneGizmo {
       group.quaternion.setFromUnitVectors(_z, normal);
       group.updateMatrixWorld(true);
     },
+    setRadius(r) {
+      const k = r / radius;
+      disc.scale.set(k, k, 1);
+      rim.scale.set(k, k, rim.scale.z);
+    },
     highlight(handle) {
       handleMat.emissive.setHex(handle === 'tilt' ? 0x555555 : 0x000000);
       slideMat.emissive.setHex(handle === 'slide' ? 0x555555 : 0x000000);
     },
     setBold(bold) {
       const k = bold ? 2.2 : 1;
-      rim.scale.set(1, 1, k);
+      rim.scale.z = k;
       shaft.scale.set(k, 1, k);
     },
     dispose() {

@@ -6,6 +6,10 @@
 import { expect, test, type Page } from '@playwright/test';
 import * as THREE from 'three';
 import { classifyIsometry, composeReflections, screwMatrix, screwOf, type Plane } from '../../src/math';
+import { boundingSphere, fitDistance } from '../../src/render/framing';
+import { compose } from '../../src/scenes/reflections/model';
+import { FRAME_SHARE } from '../../src/scenes/reflections/layout';
+import { PARAMS, type Params } from '../../src/scenes/reflections/params';
 import {
   expectDrawn,
   expectFormulas,
@@ -36,6 +40,8 @@ type Derived = {
     slide: number;
   } | null;
 };
+
+const defaults = Object.fromEntries(Object.entries(PARAMS).map(([k, spec]) => [k, spec.default]));
 
 function derivedOf(s: QlabState): Derived {
   expect(s.scene).toBe('reflections');
@@ -207,16 +213,29 @@ test('presenter keys apply each step’s planes; the proof of Theorem 2.1 says �
 test('dragging a plane’s handles tilts its normal and slides its offset, committed to the URL', async ({
   page,
 }) => {
+  test.setTimeout(150_000); // software WebGL on shared cores: each pointer move re-typesets the derivation
   const console = watchConsole(page);
   await openScene(page, 'scene=reflections', 'reflections');
   const box = (await page.locator('canvas.qlab-canvas').boundingBox())!;
-  // Where the tilt handle of plane 1 (n = i, d = 0) is on screen: the viewport's default camera.
+  // Where plane 1's handles (n = i, d = 0) are on screen: the viewport's default camera direction,
+  // framed on the figure's box as the scene frames it (layout.ts), computed here from the same model.
+  const figure = (params: Record<string, unknown>) =>
+    compose({ ...defaults, ...params } as unknown as Params).layout;
+  const start = figure((await getState(page)).params);
+  const { centre, radius } = boundingSphere(start.box);
+  const dist = fitDistance(radius, 45, box.width / box.height, FRAME_SHARE);
+  const dir = new THREE.Vector3(4.5, 3.2, 5.5).normalize();
   const camera = new THREE.PerspectiveCamera(45, box.width / box.height, 0.05, 500);
-  camera.position.set(4.5, 3.2, 5.5);
+  const target = new THREE.Vector3(...centre);
+  camera.position.copy(target).addScaledVector(dir, dist);
   camera.up.set(0, 0, 1);
-  camera.lookAt(0, 0, 0);
+  camera.lookAt(target);
   camera.updateMatrixWorld();
-  const tip = new THREE.Vector3(1.16, 0, 0).project(camera);
+  const disc = new THREE.Vector3(...start.discCentres[0]);
+  const tip = disc
+    .clone()
+    .add(new THREE.Vector3(1.16, 0, 0))
+    .project(camera);
   const x = box.x + ((tip.x + 1) / 2) * box.width;
   const y = box.y + ((1 - tip.y) / 2) * box.height;
   await page.mouse.move(x, y);
@@ -230,13 +249,14 @@ test('dragging a plane’s handles tilts its normal and slides its offset, commi
   expectMatchesMath(s);
   expect(new URL(page.url()).searchParams.get('n1')).not.toBe('1,0,0');
 
-  // The slide handle sits at the disc's centre d·n = 0; dragging it along n's image moves d.
+  // The slide handle sits at the disc's centre; dragging it along n's image moves d.
   const screen = (v: THREE.Vector3): [number, number] => {
     const p = v.clone().project(camera);
     return [box.x + ((p.x + 1) / 2) * box.width, box.y + ((1 - p.y) / 2) * box.height];
   };
-  const [ox, oy] = screen(new THREE.Vector3(0, 0, 0));
-  const [nx, ny] = screen(new THREE.Vector3(n1[0], n1[1], n1[2]).multiplyScalar(0.6));
+  const puck = new THREE.Vector3(...figure(s.params).discCentres[0]);
+  const [ox, oy] = screen(puck);
+  const [nx, ny] = screen(puck.clone().addScaledVector(new THREE.Vector3(n1[0], n1[1], n1[2]), 0.6));
   await page.mouse.move(ox, oy);
   await page.mouse.down();
   for (let k = 1; k <= 6; k++) await page.mouse.move(ox + ((nx - ox) * k) / 6, oy + ((ny - oy) * k) / 6);

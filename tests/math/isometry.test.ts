@@ -1,5 +1,5 @@
 /**
- * Isometries (Lecture 2.1 a–g, Theorem 2.1 with its corrected proof, notes.md W1, W2, W5, 4.8):
+ * Isometries (Lecture 2.1 a–g, Theorem 2.1 with its corrected proof, docs/lecture-notes.md W1, W2, W5, 4.8):
  * reflections, their compositions, the classification, Chasles' screw parameters and the
  * decomposition into at most four reflections; three.js Matrix4 as an oracle.
  */
@@ -440,7 +440,7 @@ describe('classifyIsometry and screwOf', () => {
       axisPoint: null,
       slide: 5,
     });
-    // notes.md W5 formula p = ½(v⊥ + cot(θ/2) u×v⊥) on a worked case: R = Rz(π/2), v = (1, 0, 2)
+    // docs/lecture-notes.md W5 formula p = ½(v⊥ + cot(θ/2) u×v⊥) on a worked case: R = Rz(π/2), v = (1, 0, 2)
     const m = M.isometryMatrix(M.eulerMatrix3([0, 0, Math.PI / 2]), [1, 0, 2]);
     const s = M.screwOf(m);
     expect(s.angleRad).toBeCloseTo(Math.PI / 2, 15);

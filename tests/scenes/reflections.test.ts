@@ -16,26 +16,37 @@ import {
   type Plane,
   type Quat,
 } from '../../src/math';
-import type { ParamValue, SceneState } from '../../src/app/types';
+import type { ParamValue, SceneState, Snapshot } from '../../src/app/types';
+import { validateParam } from '../../src/app/params';
 import {
   allPlanes,
   compose,
   decomposeMotion,
+  derive as deriveSnap,
   deriveFrom,
+  model,
   motionMatrix,
   padToFour,
-  planeOf,
   VIEW_RADIUS,
+  type Model,
 } from '../../src/scenes/reflections/model';
-import { derivation, derivationOf } from '../../src/scenes/reflections/derivation';
-import { DEFAULT_PARAMS, PLANE_PARAM_NAMES, STEPS } from '../../src/scenes/reflections/presets';
+import { derivation as derivationSnap, derivationOf } from '../../src/scenes/reflections/derivation';
+import { PARAMS, PLANE_PARAM_NAMES, STEPS, type Params } from '../../src/scenes/reflections/params';
+import { describe as describeSnap } from '../../src/scenes/reflections/describe';
+import { defaultsOf, sceneState, maxDiff } from './helpers';
 
-const derive = (s: SceneState): Record<string, unknown> => deriveFrom(compose(s.params));
-import { describe } from '../../src/scenes/reflections/describe';
-import { sceneState, maxDiff } from './helpers';
-
-const state = (params: Record<string, ParamValue> = {}, extra: Partial<SceneState> = {}): SceneState =>
-  sceneState(DEFAULT_PARAMS, params, extra);
+const DEFAULT_PARAMS = defaultsOf(PARAMS) as unknown as Params;
+type Snap = Snapshot<Params, Model>;
+/** Loose parameters (as the old untyped tests wrote them) over the defaults, typed for the model. */
+const P = (params: Record<string, unknown> = {}): Params => ({ ...DEFAULT_PARAMS, ...params }) as Params;
+const state = (params: Record<string, unknown> = {}, extra: Partial<SceneState> = {}): Snap => {
+  const s = sceneState(DEFAULT_PARAMS, params, extra) as unknown as SceneState<Params>;
+  return { ...s, model: model(s) };
+};
+const derive = (s: Snap): Record<string, unknown> => deriveSnap(s);
+const derivation = (s: Snap) => derivationSnap(s);
+const describe = (s: Snap): string => describeSnap(s);
+const presetOf = (i: number): Record<string, ParamValue> => STEPS[i].preset as Record<string, ParamValue>;
 
 const unitish = fc
   .tuple(
@@ -61,7 +72,7 @@ group('compose', () => {
     fc.assert(
       fc.property(planesArb, fc.integer({ min: 1, max: 4 }), (planes, count) => {
         const params = paramsOf(planes, count);
-        const c = compose(params);
+        const c = compose(P(params));
         const expected = composeReflections(
           planes.slice(0, count).map(([n, d]) => ({ normal: [n[0], n[1], n[2]], offset: d }) as Plane),
         );
@@ -76,7 +87,7 @@ group('compose', () => {
   });
 
   it('defaults are the lecture’s S_i: the reflection in the yz-plane', () => {
-    const c = compose(DEFAULT_PARAMS);
+    const c = compose(P());
     expect(c.count).toBe(1);
     expect(c.info.type).toBe('reflection');
     expect(c.determinant).toBe(-1);
@@ -85,7 +96,7 @@ group('compose', () => {
   });
 
   it('two intersecting planes: rotation by 2φ about n1×n2, quaternion −n2n1 = (n1·n2, n1×n2)', () => {
-    const c = compose({ ...DEFAULT_PARAMS, count: 2, n2: [0.6, 0.64, 0.48], d2: 0 });
+    const c = compose(P({ count: 2, n2: [0.6, 0.64, 0.48], d2: 0 }));
     expect(c.pair).toBe('intersecting');
     expect(c.phiRad).toBeCloseTo(Math.acos(0.6), 14);
     expect(c.info.type).toBe('rotation');
@@ -100,15 +111,15 @@ group('compose', () => {
 
   it('parallel planes translate by 2(d2 − d1)n, also when n2 = −n1; coincident planes give the identity', () => {
     // 2x = 0.5 is the plane x = 0.25.
-    const par = compose({ ...DEFAULT_PARAMS, count: 2, n1: [2, 0, 0], d1: 0.5, n2: [1, 0, 0], d2: 1 });
+    const par = compose(P({ count: 2, n1: [2, 0, 0], d1: 0.5, n2: [1, 0, 0], d2: 1 }));
     expect(par.pair).toBe('parallel');
     expect(par.planes[0].offset).toBe(0.25);
     expect(maxDiff(par.info.translation!, [1.5, 0, 0])).toBeLessThan(1e-14);
-    const anti = compose({ ...DEFAULT_PARAMS, count: 2, n1: [0, 1, 0], d1: 0.5, n2: [0, -1, 0], d2: 0.5 });
+    const anti = compose(P({ count: 2, n1: [0, 1, 0], d1: 0.5, n2: [0, -1, 0], d2: 0.5 }));
     expect(anti.pair).toBe('parallel');
     // Plane 2 is y = −0.5: from y = 0.5 towards it, twice the distance 1.
     expect(maxDiff(anti.info.translation!, [0, -2, 0])).toBeLessThan(1e-14);
-    const same = compose({ ...DEFAULT_PARAMS, count: 2, n1: [0, 0, 1], d1: 1, n2: [0, 0, -3], d2: -3 });
+    const same = compose(P({ count: 2, n1: [0, 0, 1], d1: 1, n2: [0, 0, -3], d2: -3 }));
     expect(same.pair).toBe('coincident');
     expect(same.info.type).toBe('identity');
     expect(same.phiRad).toBeNull();
@@ -139,12 +150,13 @@ group('compose', () => {
     expect(d.axisInView).toBe(false);
   });
 
-  it('a zero normal that slipped through falls back to the default plane', () => {
-    expect(
-      maxDiff(planeOf({ ...DEFAULT_PARAMS, n2: [0, 0, 0] }, 2).normal, DEFAULT_PARAMS.n2 as number[]),
-    ).toBeLessThan(1e-15);
-    expect(planeOf({ ...DEFAULT_PARAMS, n3: 'x' }, 3).normal).toEqual([0, 0, 1]);
-    expect(allPlanes({})).toHaveLength(4);
+  it('a zero normal never reaches the model: the shell refuses it, and the default plane stands', () => {
+    // Validation is the shell's, once (src/app/params.ts); the model trusts the typed params.
+    expect(validateParam('n2', PARAMS.n2, [0, 0, 0]).ok).toBe(false);
+    expect(validateParam('n3', PARAMS.n3, 'x').ok).toBe(false);
+    expect(maxDiff(allPlanes(DEFAULT_PARAMS)[1].normal, DEFAULT_PARAMS.n2)).toBeLessThan(1e-15);
+    expect(allPlanes(DEFAULT_PARAMS)[2].normal).toEqual([0, 0, 1]);
+    expect(allPlanes(DEFAULT_PARAMS)).toHaveLength(4);
   });
 });
 
@@ -156,14 +168,14 @@ group('motion', () => {
         fc.constantFrom(2, 4),
         fc.double({ min: 0, max: 1, noNaN: true }),
         (planes, count, t) => {
-          const c = compose(paramsOf(planes, count));
+          const c = compose(P(paramsOf(planes, count)));
           if (!c.screw) throw new Error('an even count is a motion');
           const out = new Float64Array(16);
           expect(motionMatrix(c.screw, 0, out)).toBe(out);
           expect(maxDiff(out, [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])).toBeLessThan(1e-9);
           motionMatrix(c.screw, 1, out);
           expect(maxDiff(out, c.matrix)).toBeLessThan(1e-6 * Math.max(1, c.axisDistance ?? 1));
-          // At time t: the screw with angle·t and slide·t (Chasles, notes.md W5).
+          // At time t: the screw with angle·t and slide·t (Chasles, docs/lecture-notes.md W5).
           motionMatrix(c.screw, t, out);
           const s = c.screw;
           const expected = screwMatrix({ ...s, angleRad: s.angleRad * t, slide: s.slide * t });
@@ -181,29 +193,30 @@ group('motion', () => {
 
 group('steps', () => {
   it('each step’s preset composes to what the step says', () => {
-    const types = STEPS.map((s) => compose({ ...DEFAULT_PARAMS, ...s.params }).info.type);
+    const types = STEPS.map((s) => compose(P(s.preset)).info.type);
     expect(types).toEqual(['reflection', 'rotation', 'rotation', 'translation', 'screw', 'rotation']);
-    const two = compose({ ...DEFAULT_PARAMS, ...STEPS[1].params });
+    const two = compose(P(STEPS[1].preset));
     expect(two.info.angleRad).toBeCloseTo(Math.PI / 3, 12); // φ = 30°, 2φ = 60°
-    const three = compose({ ...DEFAULT_PARAMS, ...STEPS[2].params });
+    const three = compose(P(STEPS[2].preset));
     expect(three.info.angleRad).toBeCloseTo(Math.PI / 2, 12);
-    const four = compose({ ...DEFAULT_PARAMS, ...STEPS[3].params });
+    const four = compose(P(STEPS[3].preset));
     expect(maxDiff(four.info.translation!, [1.5, 0, 0])).toBeLessThan(1e-14);
-    const five = compose({ ...DEFAULT_PARAMS, ...STEPS[4].params });
+    const five = compose(P(STEPS[4].preset));
     expect(five.screw!.angleRad).toBeCloseTo(Math.PI / 2, 12);
     expect(five.screw!.slide).toBeCloseTo(1.5, 12);
     expect(maxDiff(five.screw!.axisPoint!, [0.5, -0.5, 0])).toBeLessThan(1e-12);
   });
 
   it('presets only set plane parameters; the defaults are step 1', () => {
-    for (const s of STEPS) for (const k of Object.keys(s.params)) expect(PLANE_PARAM_NAMES).toContain(k);
-    for (const [k, v] of Object.entries(STEPS[0].params)) expect(DEFAULT_PARAMS[k]).toEqual(v);
+    for (const s of STEPS)
+      for (const k of Object.keys(s.preset ?? {})) expect(PLANE_PARAM_NAMES).toContain(k);
+    for (const [k, v] of Object.entries(presetOf(0))) expect(DEFAULT_PARAMS[k as keyof Params]).toEqual(v);
   });
 });
 
 group('derived', () => {
   it('holds the classification and the composed matrix, as plain JSON', () => {
-    const s = state({ ...STEPS[4].params });
+    const s = state({ ...presetOf(4) });
     const d = derive(s);
     expect(JSON.parse(JSON.stringify(d))).toEqual(d);
     const planes = allPlanes(s.params);
@@ -252,8 +265,9 @@ group('decomposeMotion', () => {
           });
           // Exact planes compose back; the rounded params (6 digits) come within 1e-5.
           expect(maxDiff(composeReflections(r.planes), m)).toBeLessThan(1e-9);
-          expect(maxDiff(compose(r.params).matrix, m)).toBeLessThan(1e-4);
-          for (let i = 1; i <= 4; i++) expect(Math.abs(r.params[`d${i}`] as number)).toBeLessThanOrEqual(5);
+          expect(maxDiff(compose(P(r.params)).matrix, m)).toBeLessThan(1e-4);
+          for (let i = 1; i <= 4; i++)
+            expect(Math.abs((r.params as Record<string, number>)[`d${i}`])).toBeLessThanOrEqual(5);
         },
       ),
       { numRuns: 200 },
@@ -277,7 +291,7 @@ group('decomposeMotion', () => {
 
   it('pads with a coincident pair: the identity needs no plane but the scene shows four', () => {
     const r = decomposeMotion([1, 0, 0], [0, 0, 0], 0, 0);
-    expect(r.ok && compose(r.params).info.type).toBe('identity');
+    expect(r.ok && compose(P(r.params)).info.type).toBe('identity');
     expect(padToFour([])).toHaveLength(4);
   });
 });
@@ -286,12 +300,12 @@ group('derivation and describe', () => {
   const cases: [string, Record<string, ParamValue>, number][] = [
     ['one plane', {}, 1],
     ['one plane off the origin', { d1: 1.5 }, 1],
-    ['rotation', STEPS[1].params, 2],
-    ['translation', STEPS[3].params, 4],
+    ['rotation', presetOf(1), 2],
+    ['translation', presetOf(3), 4],
     ['coincident', { count: 2, n2: [-1, 0, 0], d2: 0 }, 3],
-    ['screw', STEPS[4].params, 5],
-    ['proof', STEPS[5].params, 6],
-    ['proof without a rotation', STEPS[3].params, 6],
+    ['screw', presetOf(4), 5],
+    ['proof', presetOf(5), 6],
+    ['proof without a rotation', presetOf(3), 6],
     ['three planes', { count: 3 }, 1],
     ['nearly parallel', { count: 2, n2: [1, 1e-6, 0], d2: 1 }, 3],
   ];
@@ -321,12 +335,12 @@ group('derivation and describe', () => {
         .map((l) => l.erratum?.en ?? '')
         .join(' ');
     expect(errata({}, 1)).toMatch(/minus sign/);
-    expect(errata(STEPS[5].params, 6)).toMatch(/−q̄, not −q/);
-    expect(errata(STEPS[4].params, 5)).toMatch(/R\(x − p\) \+ p \+ hu/);
+    expect(errata(presetOf(5), 6)).toMatch(/−q̄, not −q/);
+    expect(errata(presetOf(4), 5)).toMatch(/R\(x − p\) \+ p \+ hu/);
   });
 
   it('the proof’s numbers: n2n1 = −q with q = (cos θ/2, sin θ/2 u) for the step-6 planes', () => {
-    const c = compose({ ...DEFAULT_PARAMS, ...STEPS[5].params });
+    const c = compose(P(STEPS[5].preset));
     const lines = derivationOf(c, 6);
     const proofLines = lines.filter((l) => l.highlight);
     expect(proofLines.length).toBe(4);
@@ -344,7 +358,7 @@ group('derivation and describe', () => {
   });
 
   it('describe names the type and its parameters', () => {
-    expect(describe(state(STEPS[2].params))).toMatch(/2 planes compose to a rotation\. 90\.0° about/);
+    expect(describe(state(presetOf(2)))).toMatch(/2 planes compose to a rotation\. 90\.0° about/);
     expect(describe(state({}, { lang: 'es' }))).toMatch(/Un plano da una reflexión/);
   });
 });

@@ -1,13 +1,16 @@
 /**
  * The derivation panel of `reflections`: lecture 2.1 d)–g) and the proof of Theorem 2.1, corrected
- * as notes.md says (W1 the reflection's minus sign, W2 the proof's −q̄, W3 the sense of rotation,
- * W5 Chasles' screw), with live numbers from the composite. Data only: TeX templates filled with
- * formatted numbers (src/app/tex.ts); prose is plain text in both languages.
+ * as docs/lecture-notes.md says (W1 the reflection's minus sign, W2 the proof's −q̄, W3 the sense of
+ * rotation, W5 Chasles' screw), with live numbers from the model. Data only: TeX templates filled
+ * with formatted numbers (src/app/tex.ts); prose comes from strings.ts.
  */
 import { colored, degTex, matTex, num, quatIjkTex, quatTex, vecTex } from '../../app/tex';
-import { tr, type DerivationLine, type Lang, type SceneState, type Text } from '../../app/types';
+import { fmt } from '../../app/format';
+import { tr, type DerivationLine, type Lang, type Snapshot } from '../../app/types';
 import { reflectPure, type Quat } from '../../math';
-import { compose, type Composite } from './model';
+import type { Composite, Model } from './model';
+import type { Params } from './params';
+import { fillText, STR, THEOREM_STATEMENT_STEP, TYPE_NAMES } from './strings';
 
 const PLANE_TOKENS = ['plane1', 'plane2', 'plane3', 'plane4'] as const;
 
@@ -16,15 +19,10 @@ function nTex(i: number): string {
   return colored(PLANE_TOKENS[i - 1], `\\mathbf n_{${i}}`);
 }
 
-const TYPE_NAMES: Record<string, Text> = {
-  identity: { en: 'the identity', es: 'la identidad' },
-  reflection: { en: 'a reflection', es: 'una reflexión' },
-  rotation: { en: 'a rotation', es: 'un giro' },
-  translation: { en: 'a translation', es: 'una traslación' },
-  screw: { en: 'a screw motion', es: 'un movimiento helicoidal' },
-  'glide-reflection': { en: 'a glide reflection', es: 'una reflexión con deslizamiento' },
-  rotoreflection: { en: 'a rotoreflection', es: 'una rotorreflexión' },
-};
+/** The sine as the language writes it: sin, or sen in Spanish. */
+function sinTex(lang: Lang): string {
+  return lang === 'es' ? '\\operatorname{sen}' : '\\sin';
+}
 
 /** The isometry type in words ("a screw motion"). */
 export function typeName(type: string, lang: Lang): string {
@@ -67,118 +65,111 @@ function oneReflection(c: Composite, step: number): DerivationLine[] {
   const p = c.planes[0];
   const n = p.normal;
   const d = p.offset;
-  const m = c.matrix;
+  const N = nTex(1);
   const lines: DerivationLine[] = [
     {
-      title: { en: 'One reflection (2.1 d)', es: 'Una reflexión (2.1 d)' },
+      title: STR.oneTitle,
       tex: gathered(
-        `S(\\mathbf x) = \\mathbf x + 2\\,(d - \\mathbf x\\cdot${nTex(1)})\\,${nTex(1)}`,
-        `${nTex(1)} = ${vecTex(n)},\\quad d = ${num(d)}`,
+        `S(\\mathbf x) = \\mathbf x + 2\\,(d - \\mathbf x\\cdot${N})\\,${N}`,
+        `${N} = ${vecTex(n)},\\quad d = ${num(d)}`,
       ),
-      note: {
-        en: 'Plane 1 is x·n = d. The body goes to its mirror image: the other hand, which no motion reaches.',
-        es: 'El plano 1 es x·n = d. El cuerpo va a su imagen especular: la otra mano, que ningún movimiento alcanza.',
-      },
-      erratum: {
-        en: 'The printed formula reads S(x) = x + 2(d x·n)n: it drops the minus sign. Without it the map is not even an involution.',
-        es: 'La fórmula impresa dice S(x) = x + 2(d x·n)n: le falta el signo menos. Sin él la aplicación ni siquiera es una involución.',
-      },
+      note: STR.oneNote,
+      erratum: STR.oneErratum,
       highlight: step === 1,
     },
     {
-      title: { en: 'Its 4x4 matrix', es: 'Su matriz 4x4' },
-      tex:
-        `\\begin{pmatrix}1 & 0\\\\ 2d\\,${nTex(1)} & I - 2\\,${nTex(1)}${nTex(1)}^{\\mathsf T}\\end{pmatrix} = ` +
-        `${matTex(m, 4, 4)},\\quad \\det\\hat A = ${num(c.determinant, 0)}`,
-      note: {
-        en: 'Â = I − 2nnᵀ is symmetric and orthogonal (ÂÂᵀ = I) with det Â = −1: orientation-reversing. (The print’s “de(Â)” is det.)',
-        es: 'Â = I − 2nnᵀ es simétrica y ortogonal (ÂÂᵀ = I) con det Â = −1: invierte la orientación. (El «de(Â)» impreso es det.)',
-      },
+      title: STR.matrixDerivTitle,
+      tex: gathered(
+        `S(\\mathbf x) = 2d\\,${N} + \\mathbf x - 2\\,${N}\\,(${N}^{\\mathsf T}\\mathbf x) = 2d\\,${N} + (I - 2\\,${N}${N}^{\\mathsf T})\\,\\mathbf x`,
+        `\\begin{pmatrix}1\\\\ S(\\mathbf x)\\end{pmatrix} = \\begin{pmatrix}1 & 0\\\\ 2d\\,${N} & I - 2\\,${N}${N}^{\\mathsf T}\\end{pmatrix}\\begin{pmatrix}1\\\\ \\mathbf x\\end{pmatrix}`,
+      ),
+      note: STR.matrixDerivNote,
+    },
+    {
+      title: STR.matrixTitle,
+      tex: `\\begin{pmatrix}1 & 0\\\\ 2d\\,${N} & I - 2\\,${N}${N}^{\\mathsf T}\\end{pmatrix} = ${matTex(c.matrix, 4, 4)}`,
+    },
+    {
+      title: STR.detTitle,
+      tex: gathered(
+        `\\hat A\\,${N} = ${N} - 2\\,${N}\\,(${N}\\cdot${N}) = -${N},\\qquad \\hat A\\,\\mathbf w = \\mathbf w\\ \\ (\\mathbf w\\perp${N})`,
+        `\\det\\hat A = (-1)\\cdot 1\\cdot 1 = ${num(c.determinant, 0)}`,
+      ),
+      note: STR.detNote,
+    },
+    {
+      title: STR.quatTitle,
+      tex: gathered(
+        `n\\,x = (-\\mathbf n\\cdot\\mathbf x,\\ \\mathbf n\\times\\mathbf x)`,
+        `n\\,x\\,n = \\big(-(\\mathbf n\\times\\mathbf x)\\cdot\\mathbf n,\\ -(\\mathbf n\\cdot\\mathbf x)\\,\\mathbf n + (\\mathbf n\\times\\mathbf x)\\times\\mathbf n\\big) = \\big(0,\\ \\mathbf x - 2(\\mathbf x\\cdot\\mathbf n)\\,\\mathbf n\\big)`,
+      ),
+      note: STR.quatNote,
     },
   ];
-  const sn = (x: Quat) => quatIjkTex(reflectPure([0, n[0], n[1], n[2]], x));
   if (d === 0) {
+    const sn = (x: Quat): string => quatIjkTex(reflectPure([0, n[0], n[1], n[2]], x));
     lines.push({
-      title: { en: 'In quaternions (2.1 e)', es: 'Con cuaterniones (2.1 e)' },
+      title: STR.quatHereTitle,
       tex: gathered(
         `S_{n}(x) = -n\\,x\\,\\bar n = n\\,x\\,n`,
         `S_n(\\mathbf i) = ${sn(I)},\\quad S_n(\\mathbf j) = ${sn(J)}`,
         `S_n(\\mathbf k) = ${sn(K)}`,
       ),
-      note: {
-        en: 'For a pure unit quaternion n = (0, n), n x n = (0, x − 2(x·n)n): the reflection in the plane x·n = 0 through the origin.',
-        es: 'Para un cuaternión puro unitario n = (0, n), n x n = (0, x − 2(x·n)n): la reflexión en el plano x·n = 0 que pasa por el origen.',
-      },
+      note: STR.quatHereNote,
     });
   } else {
     lines.push({
-      title: {
-        en: 'In quaternions (2.1 e), off the origin',
-        es: 'Con cuaterniones (2.1 e), fuera del origen',
-      },
+      title: STR.quatOffTitle,
       tex: gathered(
-        `S(x) = n\\,x\\,n + 2d\\,${nTex(1)}`,
-        `2d\\,${nTex(1)} = ${vecTex([2 * d * n[0], 2 * d * n[1], 2 * d * n[2]])}`,
+        `S(x) = n\\,x\\,n + 2d\\,${N}`,
+        `2d\\,${N} = ${vecTex([2 * d * n[0], 2 * d * n[1], 2 * d * n[2]])}`,
       ),
-      note: {
-        en: 'n x n alone is the reflection in the parallel plane through the origin (d = 0); the translation 2dn moves it to x·n = d.',
-        es: 'n x n sola es la reflexión en el plano paralelo por el origen (d = 0); la traslación 2dn la lleva a x·n = d.',
-      },
+      note: STR.quatOffNote,
     });
   }
   lines.push({
-    title: { en: 'The lecture’s worked examples', es: 'Los ejemplos de la lección' },
+    title: STR.examplesTitle,
     tex: gathered(
       `S_{\\mathbf i}(\\mathbf j) = \\mathbf{iji} = \\mathbf{ki} = ${pureTex(reflectPure(I, J))}`,
       `S_{\\mathbf i}(\\mathbf k) = \\mathbf{iki} = -\\mathbf{ji} = ${pureTex(reflectPure(I, K))}`,
       `S_{\\mathbf i}(\\mathbf i) = \\mathbf{iii} = ${pureTex(reflectPure(I, I))}`,
     ),
-    note: {
-      en: 'The reflection in the yz-plane (n = i), computed: it fixes j and k and sends i to −i.',
-      es: 'La reflexión en el plano yz (n = i), calculada: fija j y k y lleva i a −i.',
-    },
+    note: STR.examplesNote,
   });
   return lines;
 }
 
 function matrixLine(c: Composite): DerivationLine {
   return {
-    title: { en: 'The composite, plane 1 first', es: 'La composición, primero el plano 1' },
+    title: STR.compositeTitle,
     tex: `T = ${compositeTex(c.count)} = ${matTex(c.matrix, 4, 4)}`,
-    note: {
-      en: 'Matrices in the lecture’s layout [[1, 0], [v, Â]]; the product runs right to left, so plane 1 acts first.',
-      es: 'Matrices con la disposición de la lección [[1, 0], [v, Â]]; el producto va de derecha a izquierda: actúa primero el plano 1.',
-    },
+    note: STR.compositeNote,
   };
 }
 
+/** The relative shift ε/θ of an ill-conditioned axis for ε = 1e-7 (a float32-sized error). */
 function conditioningLine(c: Composite): DerivationLine | null {
   if (!c.illConditioned) return null;
+  const theta = c.info.angleRad ?? 0;
   const dist = c.axisDistance ?? 0;
   return {
-    title: { en: 'Ill-conditioned axis (notes 4.8)', es: 'Eje mal condicionado (notas 4.8)' },
-    tex: `\\theta = ${num(c.info.angleRad ?? 0, 8)}\\ \\text{rad},\\quad |\\mathbf p| = ${num(dist, 1)}`,
-    note: {
-      en: 'The planes are nearly parallel: the motion is almost a translation, and its axis lies far away and moves a lot for a tiny change of a normal (by about ε/θ). The view draws the body from the composed matrix, which is well-conditioned.',
-      es: 'Los planos son casi paralelos: el movimiento es casi una traslación, y su eje está lejos y se mueve mucho con un cambio mínimo de una normal (del orden de ε/θ). La vista dibuja el cuerpo con la matriz compuesta, que está bien condicionada.',
-    },
+    title: STR.condTitle,
+    tex: gathered(
+      `\\theta = ${num(theta, 8)}\\ \\text{rad},\\quad |\\mathbf p| = ${num(dist, 1)}`,
+      `\\tfrac{\\varepsilon}{\\theta} = ${num(1e-7 / theta, 3)},\\quad |\\mathbf p|\\,\\tfrac{\\varepsilon}{\\theta} = ${num((dist * 1e-7) / theta, 3)}\\quad(\\varepsilon = 10^{-7})`,
+    ),
+    note: fillText(STR.condNote, { shift: fmt(1e-7 / theta, 3) }),
   };
 }
 
-function twoPlanes(c: Composite, step: number): DerivationLine[] {
+function twoPlanes(c: Composite, step: number, lang: Lang): DerivationLine[] {
   const [p1, p2] = c.planes;
   const lines: DerivationLine[] = [matrixLine(c)];
   if (c.pair === 'coincident') {
     lines.push({
-      title: {
-        en: 'Coincident planes: the identity (2.1 g)',
-        es: 'Planos coincidentes: la identidad (2.1 g)',
-      },
+      title: STR.coincidentTitle,
       tex: `S_{${nTex(2)}}\\circ S_{${nTex(1)}} = S\\circ S = I`,
-      note: {
-        en: 'A reflection undoes itself. (n, d) and (−n, −d) are the same plane.',
-        es: 'Una reflexión se deshace a sí misma. (n, d) y (−n, −d) son el mismo plano.',
-      },
+      note: STR.coincidentNote,
     });
     return lines;
   }
@@ -187,19 +178,17 @@ function twoPlanes(c: Composite, step: number): DerivationLine[] {
     // With n2 = −n1 the second plane is (n1, −d2): the same plane written the other way.
     const same = p1.normal[0] * p2.normal[0] + p1.normal[1] * p2.normal[1] + p1.normal[2] * p2.normal[2] > 0;
     const d2 = same ? p2.offset : -p2.offset;
+    const note = fillText(STR.parallelNote, {
+      len: fmt(c.info.slide ?? 0),
+      dist: fmt(Math.abs(d2 - p1.offset)),
+    });
     lines.push({
-      title: {
-        en: 'Parallel planes: a translation by twice their distance (2.1 g)',
-        es: 'Planos paralelos: una traslación del doble de su distancia (2.1 g)',
-      },
+      title: STR.parallelTitle,
       tex: gathered(
         `T(\\mathbf x) = \\mathbf x + 2\\,(d_2 - d_1)\\,${nTex(1)}`,
         `= \\mathbf x + 2\\,(${num(d2)} - ${num(p1.offset)})\\,${vecTex(p1.normal)} = \\mathbf x + ${vecTex(v)}`,
       ),
-      note: {
-        en: `From plane 1 towards plane 2, length ${num(c.info.slide ?? 0)} = 2 × ${num(Math.abs(d2 - p1.offset))}.${same ? '' : ' Here n₂ = −n₁, so d₂ is read as −d₂.'}`,
-        es: `Del plano 1 hacia el plano 2, longitud ${num(c.info.slide ?? 0)} = 2 × ${num(Math.abs(d2 - p1.offset))}.${same ? '' : ' Aquí n₂ = −n₁, así que d₂ se lee como −d₂.'}`,
-      },
+      note: same ? note : { en: note.en + STR.parallelFlipped.en, es: note.es + STR.parallelFlipped.es },
       highlight: step === 4,
     });
     return lines;
@@ -208,62 +197,68 @@ function twoPlanes(c: Composite, step: number): DerivationLine[] {
   const phi = c.phiRad ?? 0;
   const u = c.pairAxis ?? [0, 0, 1];
   const pnt = c.info.axisPoint ?? [0, 0, 0];
+  const obtuse = phi > Math.PI / 2;
+  const obtuseNote = fillText(STR.obtuseNote, {
+    twoPhi: `${fmt((360 * phi) / Math.PI, 1)}°`,
+    rest: `${fmt(360 - (360 * phi) / Math.PI, 1)}°`,
+  });
   lines.push({
-    title: {
-      en: 'Intersecting planes: a rotation by 2φ about their line (2.1 g)',
-      es: 'Planos que se cortan: un giro de 2φ alrededor de su recta (2.1 g)',
-    },
+    title: STR.intersectTitle,
     tex: gathered(
       `\\varphi = \\angle(${nTex(1)}, ${nTex(2)}) = ${angleTex(phi)},\\quad 2\\varphi = ${angleTex(2 * phi)}`,
       `\\mathbf u = \\frac{${nTex(1)}\\times ${nTex(2)}}{|${nTex(1)}\\times ${nTex(2)}|} = ${vecTex(u)},\\quad \\mathbf p = ${vecTex(pnt)}`,
     ),
-    note: {
-      en: 'The axis is the planes’ line of intersection, through p; the sense is from n₁ towards n₂, counter-clockwise seen from the tip of u.',
-      es: 'El eje es la recta de intersección de los planos, por p; el sentido va de n₁ hacia n₂, antihorario visto desde la punta de u.',
-    },
+    note: obtuse
+      ? { en: STR.intersectNote.en + obtuseNote.en, es: STR.intersectNote.es + obtuseNote.es }
+      : STR.intersectNote,
     highlight: step === 2 || step === 3,
   });
   if (c.n2n1) {
     const q: Quat = [-c.n2n1[0], -c.n2n1[1], -c.n2n1[2], -c.n2n1[3]];
     lines.push({
-      title: { en: 'The quaternion of the rotation (2.1 f)', es: 'El cuaternión del giro (2.1 f)' },
+      title: STR.quatRotTitle,
       tex: gathered(
         `q = -n_2 n_1 = (${nTex(1)}\\cdot ${nTex(2)},\\; ${nTex(1)}\\times ${nTex(2)})`,
-        `= ${quatTex(q)} = (\\cos\\varphi,\\ \\sin\\varphi\\,\\mathbf u)`,
+        `= ${quatTex(q)} = (\\cos\\varphi,\\ ${sinTex(lang)}\\varphi\\,\\mathbf u)`,
       ),
-      note: {
-        en: 'S₂S₁(x) = (n₂n₁) x (n₂n₁)⁻¹, and −n₂n₁ gives the same rotation: the polar form with θ = 2φ.',
-        es: 'S₂S₁(x) = (n₂n₁) x (n₂n₁)⁻¹, y −n₂n₁ da el mismo giro: la forma polar con θ = 2φ.',
-      },
+      note: STR.quatRotNote,
     });
   } else {
-    const q = c.quaternion ?? [1, 0, 0, 0];
     lines.push({
-      title: { en: 'Its linear part', es: 'Su parte lineal' },
-      tex: `T(\\mathbf x) = R_q(\\mathbf x - \\mathbf p) + \\mathbf p,\\quad q = ${quatTex(q)}`,
-      note: {
-        en: 'The planes miss the origin, so the axis does too: the rotation R_q about the parallel axis through the origin, conjugated by the shift to p.',
-        es: 'Los planos no pasan por el origen, ni el eje: el giro R_q alrededor del eje paralelo por el origen, conjugado por el desplazamiento a p.',
-      },
+      title: STR.linearTitle,
+      tex: `T(\\mathbf x) = R_q(\\mathbf x - \\mathbf p) + \\mathbf p,\\quad q = ${quatTex(c.quaternion ?? [1, 0, 0, 0])}`,
+      note: STR.linearNote,
     });
   }
   const cond = conditioningLine(c);
   if (cond) lines.push(cond);
-  if (step === 6) lines.push(...proof(c));
+  if (step === 6) lines.push(...proof(c, lang));
   return lines;
 }
 
-/** The proof of Theorem 2.1, corrected (notes.md W2, W3), with the current planes' numbers. */
-function proof(c: Composite): DerivationLine[] {
+/** Theorem 2.1's statement, as the double-cover scene shows it; the proof below proves it. */
+function statementLine(lang: Lang): DerivationLine {
+  const s = sinTex(lang);
+  return {
+    title: STR.statementTitle,
+    tex: gathered(
+      `q = \\left(\\cos\\tfrac\\theta2,\\ ${s}\\tfrac\\theta2\\,\\mathbf u\\right),\\quad |\\mathbf u| = 1`,
+      `R_q(x) = q\\,x\\,q^{-1} = \\operatorname{Rot}_{\\mathbf u,\\,\\theta}(x)`,
+    ),
+    note: fillText(STR.statementNote, { step: THEOREM_STATEMENT_STEP }),
+  };
+}
+
+/** The proof of Theorem 2.1, corrected (docs/lecture-notes.md W2, W3), with the current planes' numbers. */
+function proof(c: Composite, lang: Lang): DerivationLine[] {
+  const s = sinTex(lang);
   if (!c.n2n1 || c.pair !== 'intersecting') {
     return [
+      statementLine(lang),
       {
-        title: { en: 'The proof of Theorem 2.1', es: 'La demostración del teorema 2.1' },
-        tex: `\\mathbf n_1\\cdot\\mathbf n_2 = \\cos\\tfrac\\theta2,\\quad \\mathbf n_1\\times\\mathbf n_2 = \\sin\\tfrac\\theta2\\,\\mathbf u`,
-        note: {
-          en: 'The proof needs two planes through the origin (d₁ = d₂ = 0) that meet: set them, or go back to this step.',
-          es: 'La demostración necesita dos planos por el origen (d₁ = d₂ = 0) que se corten: fíjelos, o vuelva a este paso.',
-        },
+        title: STR.proofTitle,
+        tex: `\\mathbf n_1\\cdot\\mathbf n_2 = \\cos\\tfrac\\theta2,\\quad \\mathbf n_1\\times\\mathbf n_2 = ${s}\\tfrac\\theta2\\,\\mathbf u`,
+        note: STR.proofNeeds,
         highlight: true,
       },
     ];
@@ -276,63 +271,43 @@ function proof(c: Composite): DerivationLine[] {
   const nq = c.n2n1;
   const q: Quat = [-nq[0], -nq[1], -nq[2], -nq[3]];
   return [
+    statementLine(lang),
     {
-      title: {
-        en: 'Theorem 2.1, proof: the hypothesis (corrected)',
-        es: 'Teorema 2.1, demostración: la hipótesis (corregida)',
-      },
+      title: STR.hypTitle,
       tex: gathered(
         `\\mathbf n_1\\cdot\\mathbf n_2 = \\cos\\tfrac\\theta2 = ${num(cosH)},\\quad \\theta = ${degTex(theta)}`,
-        `\\mathbf n_1\\times\\mathbf n_2 = \\sin\\tfrac\\theta2\\,\\mathbf u = ${num(sinH)}\\,${vecTex(u)}`,
+        `\\mathbf n_1\\times\\mathbf n_2 = ${s}\\tfrac\\theta2\\,\\mathbf u = ${num(sinH)}\\,${vecTex(u)}`,
       ),
-      note: {
-        en: 'n₂ is n₁ turned by θ/2 about u: the planes meet at the angle θ/2, and q = (cos θ/2, sin θ/2 u).',
-        es: 'n₂ es n₁ girado θ/2 alrededor de u: los planos forman el ángulo θ/2, y q = (cos θ/2, sin θ/2 u).',
-      },
-      erratum: {
-        en: 'The printed proof assumes n₂·n₁ = cos(θ/2) and n₂×n₁ = sin(θ/2)u. With that hypothesis n₂n₁ = (−cos θ/2, sin θ/2 u) = −q̄, not −q, and S_{n₂}S_{n₁} = R_q̄, the rotation by −θ. Taking n₁×n₂ = sin(θ/2)u, as here, makes the rest of the proof right.',
-        es: 'La demostración impresa supone n₂·n₁ = cos(θ/2) y n₂×n₁ = sin(θ/2)u. Con esa hipótesis n₂n₁ = (−cos θ/2, sin θ/2 u) = −q̄, no −q, y S_{n₂}S_{n₁} = R_q̄, el giro de −θ. Tomando n₁×n₂ = sin(θ/2)u, como aquí, el resto de la demostración es correcto.',
-      },
+      note: STR.hypNote,
+      erratum: STR.hypErratum,
       highlight: true,
     },
     {
-      title: { en: 'The product of the normals', es: 'El producto de las normales' },
+      title: STR.productTitle,
       tex: gathered(
         `n_2 n_1 = (-\\mathbf n_2\\cdot\\mathbf n_1,\\ \\mathbf n_2\\times\\mathbf n_1)`,
-        `= (-\\cos\\tfrac\\theta2,\\ -\\sin\\tfrac\\theta2\\,\\mathbf u) = -q = ${quatTex(nq)}`,
+        `= (-\\cos\\tfrac\\theta2,\\ -${s}\\tfrac\\theta2\\,\\mathbf u) = -q = ${quatTex(nq)}`,
       ),
-      note: {
-        en: 'For pure quaternions xy = (−x·y, x×y) (property 6), and n₂×n₁ = −n₁×n₂.',
-        es: 'Para cuaterniones puros xy = (−x·y, x×y) (propiedad 6), y n₂×n₁ = −n₁×n₂.',
-      },
+      note: STR.productNote,
       highlight: true,
     },
     {
-      title: { en: 'Two reflections are a rotation', es: 'Dos reflexiones son un giro' },
+      title: STR.twoReflTitle,
       tex: gathered(
         `S_{n_2}S_{n_1}(x) = n_2\\,(n_1\\,x\\,n_1)\\,n_2 = (n_2n_1)\\,x\\,(n_2n_1)^{-1}`,
         `= (-q)\\,x\\,(-q)^{-1} = q\\,x\\,q^{-1} = R_q(x)`,
       ),
-      note: {
-        en: 'n₁n₂ is the conjugate of n₂n₁, a unit quaternion, hence its inverse. The minus signs of S_n(x) = −n x n̄ cancel in pairs: the lecture’s (−1)².',
-        es: 'n₁n₂ es el conjugado de n₂n₁, un cuaternión unitario, luego su inverso. Los signos menos de S_n(x) = −n x n̄ se cancelan por pares: el (−1)² de la lección.',
-      },
+      note: STR.twoReflNote,
       highlight: true,
     },
     {
-      title: { en: 'So R_q turns by θ about u', es: 'Así R_q gira θ alrededor de u' },
+      title: STR.senseTitle,
       tex: gathered(
         `q = ${quatTex(q)}`,
-        `= (\\cos ${degTex(theta / 2)},\\ \\sin ${degTex(theta / 2)}\\,${vecTex(u)})`,
+        `= (\\cos ${degTex(theta / 2)},\\ ${s} ${degTex(theta / 2)}\\,${vecTex(u)})`,
       ),
-      note: {
-        en: 'R_q is the rotation by θ about u, counter-clockwise seen from the tip of u (right-hand rule); the view plays it.',
-        es: 'R_q es el giro de θ alrededor de u, antihorario visto desde la punta de u (regla de la mano derecha); la vista lo reproduce.',
-      },
-      erratum: {
-        en: 'Theorem 2.1 as printed says “clockwise”: that holds only for a viewer looking along +u, towards the origin’s far side.',
-        es: 'El teorema 2.1 impreso dice «horario»: solo es así para quien mira a lo largo de +u.',
-      },
+      note: STR.senseNote,
+      erratum: STR.senseErratum,
       highlight: true,
     },
   ];
@@ -341,14 +316,7 @@ function proof(c: Composite): DerivationLine[] {
 function threePlanes(c: Composite): DerivationLine[] {
   return [
     matrixLine(c),
-    {
-      title: { en: 'Three reflections reverse orientation', es: 'Tres reflexiones invierten la orientación' },
-      tex: `\\det\\hat A = ${num(c.determinant, 0)}`,
-      note: {
-        en: 'An odd number of reflections gives the other hand: a reflection, a glide reflection or a rotoreflection. No continuous motion reaches it, so the view shows the image only.',
-        es: 'Un número impar de reflexiones da la otra mano: una reflexión, una reflexión con deslizamiento o una rotorreflexión. Ningún movimiento continuo la alcanza; la vista muestra solo la imagen.',
-      },
-    },
+    { title: STR.threeTitle, tex: `\\det\\hat A = ${num(c.determinant, 0)}`, note: STR.threeNote },
   ];
 }
 
@@ -359,23 +327,14 @@ function fourPlanes(c: Composite, step: number): DerivationLine[] {
     const u = s.axisDirection ?? [0, 0, 1];
     const p = s.axisPoint ?? [0, 0, 0];
     lines.push({
-      title: {
-        en: 'Four planes: a screw motion (Chasles)',
-        es: 'Cuatro planos: un movimiento helicoidal (Chasles)',
-      },
+      title: STR.screwTitle,
       tex: gathered(
         `T(\\mathbf x) = R(\\mathbf x - \\mathbf p) + \\mathbf p + h\\,\\mathbf u`,
         `\\theta = ${degTex(s.angleRad)},\\quad \\mathbf u = ${vecTex(u)}`,
         `\\mathbf p = ${vecTex(p)},\\quad h = ${num(s.slide)}`,
       ),
-      note: {
-        en: 'R turns by θ about the axis through p along u; h = v·u is the slide along it; p ⊥ u solves (I − R)p = v − hu. A point of the body traces a helix. Exactly four planes are needed only when θ ≠ 0 and h ≠ 0.',
-        es: 'R gira θ alrededor del eje por p en la dirección u; h = v·u es el avance a lo largo de él; p ⊥ u resuelve (I − R)p = v − hu. Un punto del cuerpo traza una hélice. Hacen falta exactamente cuatro planos solo si θ ≠ 0 y h ≠ 0.',
-      },
-      erratum: {
-        en: 'The lecture writes T(x) = R(x) + v with v along the axis of R: that holds only for screw axes through the origin. In general T(x) = R(x − p) + p + hu.',
-        es: 'La lección escribe T(x) = R(x) + v con v en la dirección del eje de R: solo vale para ejes que pasan por el origen. En general T(x) = R(x − p) + p + hu.',
-      },
+      note: STR.screwNote,
+      erratum: STR.screwErratum,
       highlight: step === 5,
     });
   }
@@ -384,28 +343,29 @@ function fourPlanes(c: Composite, step: number): DerivationLine[] {
   return lines;
 }
 
-export function derivationOf(c: Composite, step: number): DerivationLine[] {
+/** The derivation's lines for a composite at a step (in the language's notation). */
+export function derivationOf(c: Composite, step: number, lang: Lang = 'en'): DerivationLine[] {
   const lines =
     c.count === 1
       ? oneReflection(c, step)
       : c.count === 2
-        ? twoPlanes(c, step)
+        ? twoPlanes(c, step, lang)
         : c.count === 3
           ? threePlanes(c)
           : fourPlanes(c, step);
   return [
     ...lines,
     {
-      title: { en: 'Classification', es: 'Clasificación' },
+      title: STR.classTitle,
       tex: `\\det\\hat A = ${num(c.determinant, 0)}`,
       note: {
-        en: `The composite is ${typeName(c.info.type, 'en')}.`,
-        es: `La composición es ${typeName(c.info.type, 'es')}.`,
+        en: fillText(STR.classNote, { type: typeName(c.info.type, 'en') }).en,
+        es: fillText(STR.classNote, { type: typeName(c.info.type, 'es') }).es,
       },
     },
   ];
 }
 
-export function derivation(state: SceneState): readonly DerivationLine[] {
-  return derivationOf(compose(state.params), state.step);
+export function derivation(snap: Snapshot<Params, Model>): readonly DerivationLine[] {
+  return derivationOf(snap.model, snap.step, snap.lang);
 }

@@ -1,92 +1,88 @@
 /**
  * The scene's state in words: the classification's parameters for the panel's readout, its notes
  * (orientation, conditioning, an axis outside the view), and `describe` for the aria-live region.
- * Pure; numbers come from `compose`.
+ * Pure; numbers come from the model, written by src/app/format.ts.
  */
-import type { Lang, SceneState } from '../../app/types';
+import { fill, fmt, fmtVec } from '../../app/format';
+import { tr, type Lang, type Snapshot } from '../../app/types';
 import { typeName } from './derivation';
-import { compose, VIEW_RADIUS, type Composite } from './model';
+import { VIEW_RADIUS, type Composite, type Model } from './model';
+import type { Params } from './params';
+import { STR } from './strings';
 
-function fmt(x: number, digits = 2): string {
-  const s = x.toFixed(digits);
-  return /^-0(\.0*)?$/.test(s) ? s.slice(1) : s;
+const FIXED = { trim: false } as const;
+
+function vec(v: readonly number[] | null | undefined): string {
+  return v ? fmtVec(v, 2, FIXED) : '—';
 }
-function fmtVec(v: readonly number[] | null | undefined): string {
-  return v ? `(${fmt(v[0])}, ${fmt(v[1])}, ${fmt(v[2])})` : '—';
-}
+
+/** An angle in degrees with one decimal; a tiny one with two significant digits (never "0.0°"). */
 function deg(rad: number): string {
   const d = (rad * 180) / Math.PI;
-  return Math.abs(d) < 0.1 && d !== 0 ? `${d.toExponential(2)}°` : `${fmt(d, 1)}°`;
+  if (Math.abs(d) < 0.1 && d !== 0) return `${fmt(d, Math.ceil(-Math.log10(Math.abs(d))) + 1)}°`;
+  return `${fmt(d, 1, FIXED)}°`;
 }
 
-/** The classification's parameters in words, e.g. "90.0° about the axis through (0, 0, 0) along (0, 0, 1)". */
+/** The classification's parameters in words, e.g. "90.0° about the axis through (0.00, 0.00, 0.00) along …". */
 export function detailOf(c: Composite, lang: Lang): string {
   const i = c.info;
-  const es = lang === 'es';
-  switch (i.type) {
-    case 'identity':
-      return es ? 'Cada punto queda fijo.' : 'Every point stays where it is.';
-    case 'reflection':
-      return es
-        ? `En el plano x·n = d con n = ${fmtVec(i.plane?.normal)}, d = ${fmt(i.plane?.offset ?? 0)}.`
-        : `In the plane x·n = d with n = ${fmtVec(i.plane?.normal)}, d = ${fmt(i.plane?.offset ?? 0)}.`;
-    case 'translation':
-      return es
-        ? `Por v = ${fmtVec(i.translation)}, longitud ${fmt(i.slide ?? 0)}.`
-        : `By v = ${fmtVec(i.translation)}, length ${fmt(i.slide ?? 0)}.`;
-    case 'rotation':
-      return es
-        ? `${deg(i.angleRad ?? 0)} alrededor del eje por ${fmtVec(i.axisPoint)} con dirección ${fmtVec(i.axisDirection)}.`
-        : `${deg(i.angleRad ?? 0)} about the axis through ${fmtVec(i.axisPoint)} along ${fmtVec(i.axisDirection)}.`;
-    case 'screw':
-      return es
-        ? `${deg(i.angleRad ?? 0)} alrededor del eje por ${fmtVec(i.axisPoint)} con dirección ${fmtVec(i.axisDirection)}, avanzando ${fmt(i.slide ?? 0)}.`
-        : `${deg(i.angleRad ?? 0)} about the axis through ${fmtVec(i.axisPoint)} along ${fmtVec(i.axisDirection)}, sliding ${fmt(i.slide ?? 0)}.`;
-    case 'glide-reflection':
-      return es
-        ? `Reflexión en el plano n = ${fmtVec(i.plane?.normal)}, d = ${fmt(i.plane?.offset ?? 0)}, y deslizamiento ${fmtVec(i.translation)}.`
-        : `Reflection in the plane n = ${fmtVec(i.plane?.normal)}, d = ${fmt(i.plane?.offset ?? 0)}, then the glide ${fmtVec(i.translation)}.`;
-    case 'rotoreflection':
-      return es
-        ? `Giro de ${deg(i.angleRad ?? 0)} alrededor del eje por ${fmtVec(i.axisPoint)} con dirección ${fmtVec(i.axisDirection)}, y reflexión en el plano perpendicular por ese punto.`
-        : `Rotation by ${deg(i.angleRad ?? 0)} about the axis through ${fmtVec(i.axisPoint)} along ${fmtVec(i.axisDirection)}, and reflection in the perpendicular plane through that point.`;
-  }
+  const slots = {
+    angle: deg(i.angleRad ?? 0),
+    p: vec(i.axisPoint),
+    u: vec(i.axisDirection),
+    n: vec(i.plane?.normal),
+    d: fmt(i.plane?.offset ?? 0, 2, FIXED),
+    v: vec(i.translation),
+    len: fmt(i.slide ?? 0, 2, FIXED),
+    h: fmt(i.slide ?? 0, 2, FIXED),
+  };
+  const key = (
+    {
+      identity: 'identity',
+      reflection: 'reflection',
+      translation: 'translation',
+      rotation: 'rotation',
+      screw: 'screw',
+      'glide-reflection': 'glide',
+      rotoreflection: 'rotoreflection',
+    } as const
+  )[i.type];
+  return fill(tr(STR[key], lang), slots);
 }
 
+/** The readout's notes: orientation, an ill-conditioned axis, an axis outside the view. */
 export function notesOf(c: Composite, lang: Lang): string[] {
-  const es = lang === 'es';
   const out: string[] = [];
-  if (c.determinant === -1) {
-    out.push(
-      es
-        ? 'Invierte la orientación (det Â = −1): la imagen es la otra mano.'
-        : 'Orientation-reversing (det Â = −1): the image is the other hand.',
-    );
-  }
+  if (c.determinant === -1) out.push(tr(STR.noteReversing, lang));
   if (c.illConditioned) {
     out.push(
-      es
-        ? `Eje mal condicionado (notas 4.8): el ángulo es ${deg(c.info.angleRad ?? 0)}, así que un error ε en una normal mueve el eje del orden de ε/θ. El cuerpo se dibuja con la matriz compuesta.`
-        : `Ill-conditioned axis (notes 4.8): the angle is ${deg(c.info.angleRad ?? 0)}, so an error ε in a normal moves the axis by about ε/θ. The body is drawn from the composed matrix.`,
+      fill(tr(STR.noteIll, lang), {
+        angle: deg(c.info.angleRad ?? 0),
+        dist: fmt(c.axisDistance ?? 0, 0),
+      }),
     );
   }
   if (c.axisDistance !== null && c.axisDistance > VIEW_RADIUS) {
-    const d = c.axisDistance.toExponential(2);
-    out.push(
-      es
-        ? `El eje está a distancia ${d} del origen, fuera de la vista: no se dibuja.`
-        : `The axis lies ${d} from the origin, outside the view: it is not drawn.`,
-    );
+    out.push(fill(tr(STR.noteFar, lang), { dist: fmt(c.axisDistance, 0) }));
   }
   return out;
 }
 
-export function describe(state: SceneState): string {
-  const c = compose(state.params);
-  const lang = state.lang;
+/** "The composite is a rotation." */
+export function kindOf(c: Composite, lang: Lang): string {
+  return fill(tr(STR.compositeIs, lang), { type: typeName(c.info.type, lang) });
+}
+
+export function describe(snap: Snapshot<Params, Model>): string {
+  return describeModel(snap.model, snap.lang);
+}
+
+/** The sentence for a model (the scene's canvas label also uses it for a drag's frames). */
+export function describeModel(c: Composite, lang: Lang): string {
+  const type = typeName(c.info.type, lang);
   const head =
-    lang === 'es'
-      ? `${c.count === 1 ? 'Un plano da' : `${c.count} planos componen`} ${typeName(c.info.type, lang)}.`
-      : `${c.count === 1 ? 'One plane gives' : `${c.count} planes compose to`} ${typeName(c.info.type, lang)}.`;
+    c.count === 1
+      ? fill(tr(STR.headOne, lang), { type })
+      : fill(tr(STR.headMany, lang), { count: c.count, type });
   return `${head} ${detailOf(c, lang)}`;
 }

@@ -1,11 +1,12 @@
 /**
- * The scene's state logic, pure (no three.js, no DOM): the planes the state holds, what their
- * reflections compose to (from src/math: composeReflections, classifyIsometry, screwOf), the motion
- * the composite plays as, and `derived` for `qlab:state`. The view and the derivation both read
- * what `compose` returns; neither computes mathematics of its own.
+ * The scene's model, pure (no three.js, no DOM): the planes the state holds, what their reflections
+ * compose to (src/math: composeReflections, classifyIsometry, screwOf), the motion the composite
+ * plays as, and `derived` for `qlab:state`. The shell builds it once per state (`model`); view,
+ * panel, derivation and describe all read it, and none computes mathematics of its own.
  *
- * Conventions (notes.md §0): T = S_count ∘ … ∘ S_1, plane 1 acts first; matrices are 4x4 in the
- * lecture's layout [[1, 0], [v, A]], row-major; the plane (n, d) is x·n = d with n normalised.
+ * Conventions (docs/lecture-notes.md §0): T = S_count ∘ … ∘ S_1, plane 1 acts first; matrices are
+ * 4x4 in the lecture's layout [[1, 0], [v, A]], row-major; the plane (n, d) is x·n = d with n made
+ * unit.
  */
 import {
   classifyIsometry,
@@ -28,10 +29,12 @@ import {
   type ScrewParams,
   type Vec3,
 } from '../../math';
-import type { ParamValue, Text } from '../../app/types';
-import { DEFAULT_PARAMS, PLANE_COUNT } from './presets';
+import type { SceneState, Snapshot, Text } from '../../app/types';
+import { PLANE_COUNT, type Params } from './params';
+import { STR, fillText } from './strings';
+import { layoutOf, type Layout } from './layout';
 
-/** Below this rotation angle (radians) the axis is ill-conditioned: an input error ε moves it by about ε/θ (notes.md 4.8). */
+/** Below this rotation angle (radians) the axis is ill-conditioned: an error ε in a normal turns it by about ε/θ and moves it by about |p|·ε/θ (docs/lecture-notes.md §4.8). */
 export const AXIS_ILL_ANGLE_RAD = 1e-3;
 /** Axes farther than this from the origin are not drawn (the view shows a note instead). */
 export const VIEW_RADIUS = 12;
@@ -41,6 +44,8 @@ export type PlanePair = 'intersecting' | 'parallel' | 'coincident';
 
 export interface Composite {
   readonly count: number;
+  /** All four planes of the state, made unit (the first `count` act; the view draws those). */
+  readonly allPlanes: readonly Plane[];
   /** The acting planes, made unit: (n/|n|, d/|n|). */
   readonly planes: readonly Plane[];
   /** T = S_count ∘ … ∘ S_1 as a lecture-layout Mat4. */
@@ -66,55 +71,34 @@ export interface Composite {
   readonly illConditioned: boolean;
   /** Distance of the axis (or fixed point) from the origin, or null when there is none. */
   readonly axisDistance: number | null;
+  /** Where the body, its images and the discs stand in the figure (layout.ts). */
+  readonly layout: Layout;
 }
 
-function vec(params: Readonly<Record<string, ParamValue>>, name: string): Vec3 {
-  const v = params[name];
-  if (Array.isArray(v) && v.length === 3 && v.every((x) => Number.isFinite(x))) {
-    return [v[0], v[1], v[2]];
-  }
-  const d = DEFAULT_PARAMS[name] as readonly number[];
-  return [d[0], d[1], d[2]];
+export type PlaneIndex = 1 | 2 | 3 | 4;
+
+/** Plane i (1-based) of the parameters: x·n_i = d_i, made unit as src/math does, (n/|n|, d/|n|). */
+export function planeOf(params: Params, i: PlaneIndex): Plane {
+  return normalizePlane({ normal: params[`n${i}`], offset: params[`d${i}`] });
 }
 
-function scalar(params: Readonly<Record<string, ParamValue>>, name: string): number {
-  const v = params[name];
-  return typeof v === 'number' && Number.isFinite(v) ? v : (DEFAULT_PARAMS[name] as number);
-}
-
-/** How many planes act: an integer in 1..4. */
-export function planeCount(params: Readonly<Record<string, ParamValue>>): number {
-  const c = Math.round(scalar(params, 'count'));
-  return Math.min(PLANE_COUNT, Math.max(1, c));
-}
-
-/**
- * Plane i (1-based) of the state: x·n_i = d_i, made unit as src/math does, (n/|n|, d/|n|). The
- * shell has refused a zero normal already (ParamSpec `nonzero`); should one get through, the
- * default normal stands in.
- */
-export function planeOf(params: Readonly<Record<string, ParamValue>>, i: number): Plane {
-  const n = vec(params, `n${i}`);
-  const offset = scalar(params, `d${i}`);
-  if (!(vec3Length(n) > 0)) return normalizePlane({ normal: vec(DEFAULT_PARAMS, `n${i}`), offset });
-  return normalizePlane({ normal: n, offset });
-}
-
-/** All four planes of the state (the first `count` of them act). */
-export function allPlanes(params: Readonly<Record<string, ParamValue>>): Plane[] {
-  const out: Plane[] = [];
-  for (let i = 1; i <= PLANE_COUNT; i++) out.push(planeOf(params, i));
-  return out;
+/** All four planes of the parameters (the first `count` of them act). */
+export function allPlanes(params: Params): Plane[] {
+  return [planeOf(params, 1), planeOf(params, 2), planeOf(params, 3), planeOf(params, 4)];
 }
 
 function linearPart(m: readonly number[]): number[] {
   return [m[5], m[6], m[7], m[9], m[10], m[11], m[13], m[14], m[15]];
 }
 
-/** Composes the state's acting planes and reads off everything the view and the derivation show. */
-export function compose(params: Readonly<Record<string, ParamValue>>): Composite {
-  const count = planeCount(params);
-  const planes = allPlanes(params).slice(0, count);
+/**
+ * Composes the state's acting planes and reads off everything the view and the derivation show;
+ * `keep` holds a drag's figure in place (layout.ts).
+ */
+export function compose(params: Params, keep?: Layout): Composite {
+  const count = params.count;
+  const all = allPlanes(params);
+  const planes = all.slice(0, count);
   const matrix = Array.from(composeReflections(planes));
   const info = classifyIsometry(matrix);
   const a = linearPart(matrix);
@@ -149,6 +133,7 @@ export function compose(params: Readonly<Record<string, ParamValue>>): Composite
 
   return {
     count,
+    allPlanes: all,
     planes,
     matrix,
     info,
@@ -161,14 +146,28 @@ export function compose(params: Readonly<Record<string, ParamValue>>): Composite
     n2n1,
     illConditioned,
     axisDistance,
+    layout: layoutOf({ planes, matrix, info, pairAxis, phiRad }, keep),
   };
+}
+
+/** The scene's model of a state: what its planes compose to. */
+export type Model = Composite;
+
+/** Built once per state by the shell (and, for a drag's frames, by scene.ts from the dragged planes). */
+export function model(state: SceneState<Params>): Model {
+  return compose(state.params);
+}
+
+/** `qlab:state`'s `derived`. */
+export function derive(snap: Snapshot<Params, Model>): Record<string, unknown> {
+  return deriveFrom(snap.model);
 }
 
 const _screw: ScrewParams = { angleRad: 0, axisDirection: null, axisPoint: null, slide: 0 };
 
 /**
  * The motion at time t in [0, 1], written into `out` without allocating: the screw with angle·t and
- * slide·t about the same axis, T_t(x) = R_t(x − p) + p + t h u (Chasles, notes.md W5). For two
+ * slide·t about the same axis, T_t(x) = R_t(x − p) + p + t h u (Chasles, docs/lecture-notes.md W5). For two
  * intersecting planes with φ ≤ 90° this is the turn by 2φt about n1×n2; beyond 90° the same end
  * the short way. At t = 1 it equals the composite up to rounding; the view uses the composed matrix
  * itself there.
@@ -221,6 +220,9 @@ export function deriveFrom(c: Composite): Record<string, unknown> {
     illConditioned: c.illConditioned,
     axisDistance: c.axisDistance,
     axisInView: c.axisDistance === null ? null : c.axisDistance <= VIEW_RADIUS,
+    body: cleanVec(c.layout.body),
+    firstImage: c.count >= 2 ? cleanVec(c.layout.s1) : null,
+    image: cleanVec(c.layout.image),
   };
 }
 
@@ -237,7 +239,7 @@ export function padToFour(planes: readonly Plane[]): Plane[] {
 }
 
 export type DecomposeResult =
-  { ok: true; params: Record<string, ParamValue>; planes: Plane[] } | { ok: false; error: Text };
+  { ok: true; params: Partial<Params>; planes: Plane[] } | { ok: false; error: Text };
 
 const round = (x: number, digits: number): number => {
   const k = 10 ** digits;
@@ -253,25 +255,13 @@ const round = (x: number, digits: number): number => {
 export function decomposeMotion(axis: Vec3, point: Vec3, angleDeg: number, slide: number): DecomposeResult {
   const all = [...axis, ...point, angleDeg, slide];
   if (!all.every((x) => Number.isFinite(x))) {
-    return { ok: false, error: { en: 'Every field needs a number.', es: 'Cada campo necesita un número.' } };
+    return { ok: false, error: STR.errNumber };
   }
   if (!(vec3Length(axis) > 1e-9)) {
-    return {
-      ok: false,
-      error: {
-        en: 'The axis direction u cannot be the zero vector.',
-        es: 'La dirección del eje u no puede ser el vector cero.',
-      },
-    };
+    return { ok: false, error: STR.errZeroAxis };
   }
   if (vec3Length(point) > DECOMPOSE_MAX_POINT || Math.abs(slide) > DECOMPOSE_MAX_SLIDE) {
-    return {
-      ok: false,
-      error: {
-        en: `Keep |p| ≤ ${DECOMPOSE_MAX_POINT} and |h| ≤ ${DECOMPOSE_MAX_SLIDE}, so that every plane stays within d ∈ [−5, 5].`,
-        es: `Mantenga |p| ≤ ${DECOMPOSE_MAX_POINT} y |h| ≤ ${DECOMPOSE_MAX_SLIDE}, para que cada plano quede en d ∈ [−5, 5].`,
-      },
-    };
+    return { ok: false, error: fillText(STR.errRange, { p: DECOMPOSE_MAX_POINT, h: DECOMPOSE_MAX_SLIDE }) };
   }
   const m = screwMatrix({
     angleRad: (angleDeg * Math.PI) / 180,
@@ -280,10 +270,21 @@ export function decomposeMotion(axis: Vec3, point: Vec3, angleDeg: number, slide
     slide,
   });
   const planes = padToFour(reflectionsOf(m));
-  const params: Record<string, ParamValue> = { count: PLANE_COUNT };
-  planes.forEach((p, i) => {
-    params[`n${i + 1}`] = [round(p.normal[0], 6), round(p.normal[1], 6), round(p.normal[2], 6)];
-    params[`d${i + 1}`] = round(p.offset, 6);
-  });
+  const n = (i: number): readonly [number, number, number] => {
+    const v = planes[i].normal;
+    return [round(v[0], 6), round(v[1], 6), round(v[2], 6)];
+  };
+  const d = (i: number): number => round(planes[i].offset, 6);
+  const params: Partial<Params> = {
+    count: PLANE_COUNT,
+    n1: n(0),
+    d1: d(0),
+    n2: n(1),
+    d2: d(1),
+    n3: n(2),
+    d3: d(2),
+    n4: n(3),
+    d4: d(3),
+  };
   return { ok: true, params, planes };
 }

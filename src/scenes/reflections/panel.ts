@@ -1,11 +1,15 @@
 /**
- * The scene's own panel (beside the derivation): the classification readout with its notes, the
- * motion's Play and Repeat buttons, and "a rigid motion into four planes": axis, point, angle and
- * slide typed by the user, decomposed with `reflectionsOf` and handed back as n1..n4, d1..d4.
- * DOM built with textContent only; every control labelled and keyboard-operable.
+ * The scene's own panel (beside the derivation), DOM only: the classification readout with its
+ * notes, the motion's Play and Repeat buttons, at the proof (step 6) a link to the statement of
+ * Theorem 2.1, and "a rigid motion into four planes": axis, point, angle and slide typed by the user,
+ * handed to scene.ts, which turns them into n1..n4, d1..d4. Text through textContent only; every
+ * control labelled and keyboard-operable.
  */
+import { fill } from '../../app/format';
+import { h } from '../../app/dom';
 import { tr, type Lang, type Text } from '../../app/types';
 import type { Vec3 } from '../../math';
+import { STR, THEOREM_STATEMENT_STEP, type StringKey } from './strings';
 
 export interface PanelCallbacks {
   play(): void;
@@ -18,115 +22,100 @@ export interface PanelView {
   setLang(lang: Lang): void;
   setReadout(kind: string, detail: string, notes: readonly string[]): void;
   setMotion(canPlay: boolean, playing: boolean, repeating: boolean): void;
+  /** Shows the link to Theorem 2.1's statement (at the proof). */
+  setProofLink(shown: boolean): void;
   dispose(): void;
 }
 
-const T = {
-  heading: { en: 'What the planes compose to', es: 'Qué componen los planos' },
-  motion: { en: 'The motion', es: 'El movimiento' },
-  play: { en: 'Play the motion', es: 'Reproducir el movimiento' },
-  playing: { en: 'Playing…', es: 'Reproduciendo…' },
-  repeat: { en: 'Repeat', es: 'Repetir' },
-  noMotion: {
-    en: 'An odd number of reflections reverses orientation: no motion reaches the image.',
-    es: 'Un número impar de reflexiones invierte la orientación: ningún movimiento alcanza la imagen.',
-  },
-  decomposeHeading: { en: 'A rigid motion into four planes', es: 'Un movimiento rígido en cuatro planos' },
-  decomposeHelp: {
-    en: 'Set a screw T(x) = R(x − p) + p + h u: its axis direction u, a point p of the axis, the angle and the slide h. The scene finds four planes whose reflections compose to it (reflectionsOf).',
-    es: 'Fije un movimiento helicoidal T(x) = R(x − p) + p + h u: la dirección u del eje, un punto p del eje, el ángulo y el avance h. La escena halla cuatro planos cuyas reflexiones lo componen (reflectionsOf).',
-  },
-  axis: { en: 'Axis direction u', es: 'Dirección del eje u' },
-  point: { en: 'Point p on the axis', es: 'Punto p del eje' },
-  angle: { en: 'Angle θ (°)', es: 'Ángulo θ (°)' },
-  slide: { en: 'Slide h', es: 'Avance h' },
-  decompose: { en: 'Decompose into four planes', es: 'Descomponer en cuatro planos' },
-} satisfies Record<string, Text>;
-
-type Key = keyof typeof T;
+/** Where the statement of Theorem 2.1 is shown: the double-cover scene's step. */
+export const STATEMENT_HREF = `?scene=double-cover&step=${THEOREM_STATEMENT_STEP}`;
 
 export function createPanel(container: HTMLElement, lang: Lang, cb: PanelCallbacks): PanelView {
-  const root = document.createElement('div');
-  root.className = 'refl-panel';
-  const texts: [HTMLElement, Key, 'text' | 'aria'][] = [];
-  const el = <K extends keyof HTMLElementTagNameMap>(
-    tag: K,
-    cls?: string,
-    key?: Key,
-    parent: HTMLElement = root,
-  ): HTMLElementTagNameMap[K] => {
-    const e = document.createElement(tag);
-    if (cls) e.className = cls;
-    if (key) texts.push([e, key, 'text']);
-    parent.appendChild(e);
+  const texts: [HTMLElement, StringKey][] = [];
+  const t = <E extends HTMLElement>(e: E, key: StringKey): E => {
+    texts.push([e, key]);
     return e;
   };
 
-  el('h3', 'refl-heading', 'heading');
-  const readout = el('div', 'refl-readout');
-  readout.setAttribute('aria-live', 'polite');
-  const kindEl = el('p', 'refl-kind', undefined, readout);
-  kindEl.dataset.testid = 'refl-kind';
-  const detailEl = el('p', 'refl-detail', undefined, readout);
-  const notesEl = el('ul', 'refl-notes', undefined, readout);
+  const kindEl = h('p', { class: 'refl-kind', 'data-testid': 'refl-kind' });
+  const detailEl = h('p', { class: 'refl-detail' });
+  const notesEl = h('ul', { class: 'refl-notes' });
+  const readout = h('div', { class: 'refl-readout', 'aria-live': 'polite' }, kindEl, detailEl, notesEl);
 
-  el('h3', 'refl-heading', 'motion');
-  const motionRow = el('div', 'refl-row');
-  const playBtn = el('button', 'refl-play', 'play', motionRow);
-  playBtn.type = 'button';
+  const playBtn = h('button', { class: 'refl-play', type: 'button' });
   playBtn.addEventListener('click', () => cb.play());
-  const repeatBtn = el('button', 'refl-repeat', 'repeat', motionRow);
-  repeatBtn.type = 'button';
-  repeatBtn.setAttribute('aria-pressed', 'false');
+  const repeatBtn = t(
+    h('button', { class: 'refl-repeat', type: 'button', 'aria-pressed': 'false' }),
+    'repeat',
+  );
   repeatBtn.addEventListener('click', () => cb.toggleRepeat());
-  const noMotion = el('p', 'refl-note', 'noMotion');
+  const motionRow = h('div', { class: 'refl-row' }, playBtn, repeatBtn);
+  const noMotion = t(h('p', { class: 'refl-note' }), 'noMotion');
 
-  // Folded by default, so that the derivation keeps its room beside the view.
-  const details = el('details', 'refl-details');
-  const summary = el('summary', 'refl-summary', 'decomposeHeading', details);
-  summary.dataset.testid = 'refl-decompose-toggle';
-  el('p', 'refl-help', 'decomposeHelp', details);
-  const form = el('form', 'refl-form', undefined, details);
+  const proofLink = h('a', {
+    class: 'refl-link',
+    href: STATEMENT_HREF,
+    'data-testid': 'refl-statement-link',
+  });
+  const proofRow = h('p', { class: 'refl-link-row' }, proofLink);
+  proofRow.hidden = true;
+
+  // The decomposition form, folded by default so that the derivation keeps its room.
   let uid = 0;
-  const field = (key: Key, values: readonly number[], step: string): HTMLInputElement[] => {
-    const fs = el('fieldset', 'refl-fieldset', undefined, form);
-    const legend = el('legend', undefined, key, fs);
-    legend.className = 'refl-legend';
-    const inputs: HTMLInputElement[] = [];
+  const form = h('form', { class: 'refl-form' });
+  const field = (key: StringKey, values: readonly number[], step: string): HTMLInputElement[] => {
+    const legend = t(h('legend', { class: 'refl-legend', id: `refl-legend-${++uid}` }), key);
+    const fs = h('fieldset', { class: 'refl-fieldset' }, legend);
     const names = values.length === 3 ? ['x', 'y', 'z'] : [''];
-    values.forEach((v, i) => {
+    const inputs = values.map((v, i) => {
       const id = `refl-in-${++uid}`;
-      const label = el('label', 'refl-label', undefined, fs);
-      label.htmlFor = id;
-      label.textContent = names[i];
-      const input = el('input', 'refl-input', undefined, fs);
-      input.id = id;
-      input.type = 'number';
-      input.step = step;
-      input.value = String(v);
-      input.inputMode = 'decimal';
-      if (names[i] === '') input.setAttribute('aria-labelledby', legendId(legend));
-      inputs.push(input);
+      const input = h('input', {
+        class: 'refl-input',
+        id,
+        type: 'number',
+        step,
+        value: String(v),
+        inputmode: 'decimal',
+        'aria-labelledby': names[i] === '' ? legend.id : undefined,
+      });
+      fs.append(h('label', { class: 'refl-label', for: id }, names[i]), input);
+      return input;
     });
+    fs.dataset.field = inputs[0].id;
+    form.append(fs);
     return inputs;
   };
-  let legendUid = 0;
-  function legendId(legend: HTMLElement): string {
-    if (!legend.id) legend.id = `refl-legend-${++legendUid}`;
-    return legend.id;
-  }
   const axisIn = field('axis', [0, 0, 1], '0.1');
   const pointIn = field('point', [1, 0, 0], '0.1');
   const [angleIn] = field('angle', [120], '5');
   const [slideIn] = field('slide', [1], '0.1');
-  for (const i of [...axisIn, ...pointIn, angleIn, slideIn]) i.closest('fieldset')!.dataset.field = i.id;
-  const submit = el('button', 'refl-decompose', 'decompose', form);
-  submit.type = 'submit';
-  const error = el('p', 'refl-error', undefined, form);
-  error.setAttribute('role', 'alert');
+  const submit = t(h('button', { class: 'refl-decompose', type: 'submit' }), 'decompose');
+  const error = h('p', { class: 'refl-error', role: 'alert' });
   error.hidden = true;
+  form.append(submit, error);
+  const details = h(
+    'details',
+    { class: 'refl-details' },
+    t(h('summary', { class: 'refl-summary', 'data-testid': 'refl-decompose-toggle' }), 'decomposeHeading'),
+    t(h('p', { class: 'refl-help' }), 'decomposeHelp'),
+    form,
+  );
+
+  const root = h(
+    'div',
+    { class: 'refl-panel' },
+    t(h('h3', { class: 'refl-heading' }), 'heading'),
+    readout,
+    proofRow,
+    t(h('h3', { class: 'refl-heading' }), 'motion'),
+    motionRow,
+    noMotion,
+    details,
+  );
+
   let lastError: Text | null = null;
   let currentLang = lang;
+  let playingNow = false;
 
   const read = (inputs: HTMLInputElement[]): number[] => inputs.map((i) => Number(i.value));
   form.addEventListener('submit', (e) => {
@@ -145,7 +134,9 @@ export function createPanel(container: HTMLElement, lang: Lang, cb: PanelCallbac
 
   function setLang(l: Lang): void {
     currentLang = l;
-    for (const [e, key] of texts) e.textContent = tr(T[key], l);
+    for (const [e, key] of texts) e.textContent = tr(STR[key], l);
+    playBtn.textContent = tr(playingNow ? STR.playing : STR.play, l);
+    proofLink.textContent = fill(tr(STR.statementLink, l), { step: THEOREM_STATEMENT_STEP });
     showError();
   }
   setLang(lang);
@@ -155,22 +146,23 @@ export function createPanel(container: HTMLElement, lang: Lang, cb: PanelCallbac
     setReadout(kind, detail, notes) {
       if (kindEl.textContent !== kind) kindEl.textContent = kind;
       if (detailEl.textContent !== detail) detailEl.textContent = detail;
-      notesEl.replaceChildren(
-        ...notes.map((n) => {
-          const li = document.createElement('li');
-          li.textContent = n;
-          return li;
-        }),
-      );
+      const same =
+        notesEl.childElementCount === notes.length &&
+        notes.every((n, i) => notesEl.children[i].textContent === n);
+      if (!same) notesEl.replaceChildren(...notes.map((n) => h('li', {}, n)));
     },
     setMotion(canPlay, playing, repeating) {
+      playingNow = playing;
       playBtn.disabled = !canPlay || playing;
       repeatBtn.disabled = !canPlay;
       repeatBtn.setAttribute('aria-pressed', String(repeating));
       noMotion.hidden = canPlay;
       // An odd count has no motion: keep the note, drop the buttons (room for the derivation).
       motionRow.hidden = !canPlay;
-      playBtn.textContent = tr(playing ? T.playing : T.play, currentLang);
+      playBtn.textContent = tr(playing ? STR.playing : STR.play, currentLang);
+    },
+    setProofLink(shown) {
+      proofRow.hidden = !shown;
     },
     dispose() {
       root.remove();

@@ -1,59 +1,50 @@
 /**
- * Scene `reflections`, the loaded chunk: `mount` (the view, plane dragging, the motion and the
- * panel) and the pure `derive`, `derivation`, `describe` the shell calls. State flows one way: the
- * shell's validated params -> `compose` -> view, panel, derivation. A drag or the panel changes the
- * planes through `ctx.setParams` only; the motion's time stays inside the scene while it plays and
- * is committed (`t`) when it ends or pauses.
+ * Scene `reflections`, the loaded chunk: `mount` wires the view, the panel, plane dragging and the
+ * motion; `model`, `derive`, `derivation` and `describe` are the pure parts the shell calls. State
+ * flows one way: the shell's validated params -> `model` (once per state) -> view, panel,
+ * derivation. A drag or the panel changes the planes through `ctx.setParams` only; the motion's time
+ * stays inside the scene while it plays (shown with `ctx.live`) and is committed (`t`) when it ends
+ * or pauses.
  */
 import * as THREE from 'three';
-import type { ParamValue, SceneContext, SceneHandle, SceneHost, SceneState, Text } from '../../app/types';
-import { tr } from '../../app/types';
+import {
+  LIVE_THROTTLE_MS,
+  type SceneContext,
+  type SceneHandle,
+  type SceneHost,
+  type Snapshot,
+} from '../../app/types';
+import { h } from '../../app/dom';
 import { offsetFromRay, tiltFromRay, type PlaneHandle } from '../../render/plane-gizmo';
-import { allPlanes, compose, decomposeMotion, deriveFrom } from './model';
-import { derivation, typeName } from './derivation';
-import { describe, detailOf, notesOf } from './describe';
+import { compose, decomposeMotion, type Model } from './model';
+import type { Layout } from './layout';
+import { describeModel, detailOf, kindOf, notesOf } from './describe';
 import { createPanel } from './panel';
-import { DEFAULT_PARAMS, PLANE_PARAM_NAMES, STEPS } from './presets';
-import { ReflectionsView, type ViewLabels } from './view';
+import { PLANE_PARAM_NAMES, STEPS, type Params } from './params';
+import { ReflectionsView } from './view';
 import './reflections.css';
 
-export { derivation, describe };
+export { model, derive } from './model';
+export { derivation } from './derivation';
+export { describe } from './describe';
 
 /** How long the motion plays, in milliseconds (four planes get a little longer). */
 const PLAY_MS = 2600;
 const PLAY_MS_SCREW = 3400;
 /** While dragging, the URL and the shell hear of the planes at most this often. */
 const DRAG_COMMIT_MS = 120;
+/** The step whose derivation is the proof of Theorem 2.1 (its panel links to the statement). */
+const PROOF_STEP = 6;
 
-export function derive(state: SceneState): Record<string, unknown> {
-  return deriveFrom(compose(state.params));
-}
+type Snap = Snapshot<Params, Model>;
 
-function viewLabels(lang: SceneState['lang']): ViewLabels {
-  const es = lang === 'es';
-  return {
-    plane: (i) => `n${'₀₁₂₃₄'[i]}`,
-    mirror: es ? 'imagen especular (det −1)' : 'mirror image (det −1)',
-    s1: 'S₁(F)',
-    start: 'F',
-    axis: es ? 'eje' : 'axis',
-    phi: 'φ',
-    twoPhi: '2φ',
-    translation: 'v = 2(d₂ − d₁)n',
-  };
-}
-
-function sameValue(a: ParamValue | undefined, b: ParamValue | undefined): boolean {
+function sameValue(a: unknown, b: unknown): boolean {
   if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, i) => x === b[i]);
   return a === b;
 }
 
-function planeParamsChanged(a: SceneState['params'], b: SceneState['params']): boolean {
+function planeParamsChanged(a: Params, b: Params): boolean {
   return PLANE_PARAM_NAMES.some((k) => !sameValue(a[k], b[k]));
-}
-
-function allDefault(params: SceneState['params']): boolean {
-  return PLANE_PARAM_NAMES.every((k) => sameValue(params[k], DEFAULT_PARAMS[k]));
 }
 
 const _ray = new THREE.Raycaster();
@@ -61,18 +52,20 @@ const _ndc = new THREE.Vector2();
 const _camDir = new THREE.Vector3();
 const _n = new THREE.Vector3();
 
-export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): SceneHandle {
+export function mount(host: SceneHost, initial: Snap, ctx: SceneContext<Params>): SceneHandle<Params, Model> {
   const viewport = host.viewport;
-  let state = initial;
-  const view = new ReflectionsView(viewport, state.theme);
-  let composite = compose(state.params);
+  let snap = initial;
+  const view = new ReflectionsView(viewport, snap.theme);
+  /** What is drawn: the state's model, or during a drag the model of the dragged planes. */
+  let shown: Model = snap.model;
 
   // The motion: its time lives here while it plays (ctx.setParams only when it ends or pauses).
   let playing = false;
   let repeating = false;
   let direction = 1;
-  let tNow = Number(state.params.t);
+  let tNow = snap.params.t;
   let stopLoop: (() => void) | null = null;
+  let lastLive = 0;
 
   // A drag in progress overrides its plane's params until it is committed.
   let drag: {
@@ -83,10 +76,11 @@ export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): 
     normal: [number, number, number];
     offset: number;
     lastCommit: number;
-    timer: number;
+    /** The figure when the drag began: it stays put until the pointer lets go. */
+    layout: Layout;
   } | null = null;
 
-  const panel = createPanel(host.panel, state.lang, {
+  const panel = createPanel(host.panel, snap.lang, {
     play: () => play(),
     toggleRepeat: () => {
       if (repeating) stopMotion(true);
@@ -96,7 +90,7 @@ export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): 
       }
       syncPanel();
     },
-    decompose: (axis, point, angleDeg, slide): Text | null => {
+    decompose: (axis, point, angleDeg, slide) => {
       const r = decomposeMotion(axis, point, angleDeg, slide);
       if (!r.ok) return r.error;
       stopMotion(false);
@@ -105,41 +99,44 @@ export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): 
     },
   });
 
-  function effectiveParams(): SceneState['params'] {
-    if (!drag) return state.params;
-    return { ...state.params, [`n${drag.index + 1}`]: drag.normal, [`d${drag.index + 1}`]: drag.offset };
+  function dragParams(): Params {
+    if (!drag) return snap.params;
+    const i = drag.index + 1;
+    return { ...snap.params, [`n${i}`]: drag.normal, [`d${i}`]: drag.offset };
   }
 
   function redraw(): void {
-    const params = effectiveParams();
-    composite = compose(params);
-    view.setComposite(composite, allPlanes(params), viewLabels(state.lang));
-    view.setTime(playing ? tNow : Number(state.params.t));
+    // During a drag the planes on screen are not the state's yet: their model is built here, from
+    // the dragged planes, once per pointer move (the shell's model is of the committed state).
+    shown = drag ? compose(dragParams(), drag.layout) : snap.model;
+    view.setModel(shown, snap.lang);
+    view.setTime(playing ? tNow : snap.params.t);
     syncPanel();
     viewport.requestRender();
   }
 
   // Notes about the axis, over the view itself: it is ill-conditioned, or too far away to draw.
-  const viewNote = document.createElement('p');
-  viewNote.className = 'refl-view-note';
+  const viewNote = h('p', { class: 'refl-view-note' });
   viewNote.hidden = true;
   viewport.host.appendChild(viewNote);
 
   function syncPanel(): void {
-    const lang = state.lang;
-    const kind = `${tr({ en: 'The composite is', es: 'La composición es' }, lang)} ${typeName(composite.info.type, lang)}.`;
-    const notes = notesOf(composite, lang);
-    panel.setReadout(kind, detailOf(composite, lang), notes);
-    const axisNotes = notes.slice(composite.determinant === -1 ? 1 : 0);
+    const lang = snap.lang;
+    const notes = notesOf(shown, lang);
+    panel.setReadout(kindOf(shown, lang), detailOf(shown, lang), notes);
+    const axisNotes = notes.slice(shown.determinant === -1 ? 1 : 0);
     viewNote.hidden = axisNotes.length === 0;
-    viewNote.textContent = axisNotes.join(' ');
-    panel.setMotion(composite.screw !== null && composite.info.type !== 'identity', playing, repeating);
-    viewport.canvas.setAttribute('aria-label', describe({ ...state, params: effectiveParams() }));
+    const text = axisNotes.join(' ');
+    if (viewNote.textContent !== text) viewNote.textContent = text;
+    panel.setMotion(canPlay(), playing, repeating);
+    panel.setProofLink(snap.step === PROOF_STEP);
+    viewport.canvas.setAttribute('aria-label', describeModel(shown, lang));
   }
 
-  const durationMs = (): number => (composite.count === 4 ? PLAY_MS_SCREW : PLAY_MS);
+  const canPlay = (): boolean => shown.screw !== null && shown.info.type !== 'identity';
+  const durationMs = (): number => (shown.count === 4 ? PLAY_MS_SCREW : PLAY_MS);
 
-  function frame(dtMs: number): boolean {
+  function frame(dtMs: number, nowMs: number): boolean {
     if (!playing) return false;
     tNow += (direction * dtMs) / durationMs();
     if (tNow >= 1) {
@@ -153,16 +150,21 @@ export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): 
     if (tNow === 1 && !repeating) {
       playing = false;
       stopLoop = null;
+      ctx.live(null);
       ctx.setParams({ t: 1 });
       syncPanel();
       return false;
+    }
+    if (nowMs - lastLive >= LIVE_THROTTLE_MS) {
+      lastLive = nowMs;
+      ctx.live({ t: Math.round(tNow * 1000) / 1000 });
     }
     return true;
   }
 
   function play(): void {
-    if (!composite.screw || composite.info.type === 'identity') return;
-    if (state.reducedMotion) {
+    if (!canPlay()) return;
+    if (snap.reducedMotion) {
       // prefers-reduced-motion: the motion becomes a jump to its end.
       repeating = false;
       tNow = 1;
@@ -176,6 +178,7 @@ export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): 
     playing = true;
     direction = 1;
     tNow = 0;
+    lastLive = 0;
     view.setTime(0);
     stopLoop = viewport.animate(frame);
     syncPanel();
@@ -188,17 +191,13 @@ export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): 
     repeating = false;
     stopLoop?.();
     stopLoop = null;
+    if (was) ctx.live(null);
     if (was && commit) ctx.setParams({ t: Math.round(tNow * 1000) / 1000 });
     syncPanel();
   }
 
   // ---- Plane dragging: raycast the handles; the view's orbit stops while a handle is held. ----
   const canvas = viewport.canvas;
-  const handles = (): THREE.Object3D[] => {
-    const list: THREE.Object3D[] = [];
-    for (const g of view.gizmos) if (g.group.visible) list.push(...g.handles);
-    return list;
-  };
   function rayFrom(e: PointerEvent): THREE.Ray {
     const r = canvas.getBoundingClientRect();
     _ndc.set(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
@@ -207,22 +206,21 @@ export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): 
   }
   function pick(e: PointerEvent): { index: number; handle: PlaneHandle; point: THREE.Vector3 } | null {
     rayFrom(e);
-    const hit = _ray.intersectObjects(handles(), false)[0];
+    const hit = _ray.intersectObjects(view.handles(), false)[0];
     if (!hit) return null;
-    const group = hit.object.parent!;
     return {
-      index: group.userData.planeIndex as number,
+      index: hit.object.parent!.userData.planeIndex as number,
       handle: hit.object.userData.handle as PlaneHandle,
       point: hit.point.clone(),
     };
   }
   let hover: { index: number; handle: PlaneHandle } | null = null;
-  function setHover(h: { index: number; handle: PlaneHandle } | null): void {
-    if (hover?.index === h?.index && hover?.handle === h?.handle) return;
+  function setHover(next: { index: number; handle: PlaneHandle } | null): void {
+    if (hover?.index === next?.index && hover?.handle === next?.handle) return;
     if (hover) view.gizmos[hover.index].highlight(null);
-    hover = h;
-    if (h) view.gizmos[h.index].highlight(h.handle);
-    canvas.style.cursor = h ? 'grab' : '';
+    hover = next;
+    if (next) view.gizmos[next.index].highlight(next.handle);
+    canvas.style.cursor = next ? 'grab' : '';
     viewport.requestRender();
   }
 
@@ -245,7 +243,7 @@ export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): 
     e.stopPropagation();
     e.preventDefault();
     stopMotion(false);
-    const plane = allPlanes(state.params)[p.index];
+    const plane = snap.model.allPlanes[p.index];
     drag = {
       index: p.index,
       handle: p.handle,
@@ -254,7 +252,7 @@ export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): 
       normal: [plane.normal[0], plane.normal[1], plane.normal[2]],
       offset: plane.offset,
       lastCommit: 0,
-      timer: 0,
+      layout: shown.layout,
     };
     viewport.controls.enabled = false;
     canvas.setPointerCapture(e.pointerId);
@@ -280,8 +278,7 @@ export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): 
       if (Number.isFinite(d)) drag.offset = Math.max(-5, Math.min(5, d));
     }
     redraw();
-    const now = performance.now();
-    if (now - drag.lastCommit >= DRAG_COMMIT_MS) commitDrag();
+    if (performance.now() - drag.lastCommit >= DRAG_COMMIT_MS) commitDrag();
   };
   const onPointerUp = (e: PointerEvent): void => {
     if (!drag || e.pointerId !== drag.pointerId) return;
@@ -303,9 +300,12 @@ export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): 
   // Planes set by the scene itself (a step's preset, a decomposition) play their motion once the
   // shell hands them back through `update`.
   let playWhenPlanesArrive = false;
-  function setPlanesThenPlay(patch: Readonly<Record<string, ParamValue>>): void {
-    const changes = Object.keys(patch).some((k) => !sameValue(state.params[k], patch[k]));
+  function setPlanesThenPlay(patch: Partial<Params>): void {
+    const changes = (Object.keys(patch) as (keyof Params)[]).some(
+      (k) => !sameValue(snap.params[k], patch[k]),
+    );
     if (!changes) {
+      view.frame(snap.model, !snap.reducedMotion);
       play();
       return;
     }
@@ -313,30 +313,30 @@ export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): 
     ctx.setParams(patch);
   }
 
-  /** A step change that comes alone applies the step's planes (see presets.ts). */
-  function applyPreset(step: number): void {
-    const preset = STEPS[step - 1];
-    if (preset) setPlanesThenPlay(preset.params);
-  }
-
   redraw();
-  // At load: a URL that sets none of the plane parameters gets its step's planes.
-  if (state.step > 1 && allDefault(state.params)) queueMicrotask(() => applyPreset(state.step));
+  view.frame(snap.model, false);
 
   return {
     update(next) {
-      const prev = state;
-      state = next;
+      const prev = snap;
+      snap = next;
       if (next.theme !== prev.theme) view.setTheme(next.theme);
       if (next.lang !== prev.lang) panel.setLang(next.lang);
       const planesChanged = planeParamsChanged(prev.params, next.params);
       // New planes, or a time set from outside: the motion in progress no longer applies.
       if (playing && !drag && (planesChanged || !sameValue(prev.params.t, next.params.t))) stopMotion(false);
-      if (!playing) tNow = Number(next.params.t);
+      if (!playing) tNow = next.params.t;
       redraw();
-      if (next.step !== prev.step && !planesChanged) queueMicrotask(() => applyPreset(next.step));
+      const stepChanged = next.step !== prev.step;
+      const glide = !next.reducedMotion;
+      // A step change that comes alone moves to the step's planes: the shell queues this change
+      // and hands it back through `update`, where the figure is framed and the motion plays.
+      const preset = STEPS[next.step - 1]?.preset;
+      if (stepChanged && !planesChanged && preset) setPlanesThenPlay(preset);
+      else if (stepChanged) view.frame(next.model, glide);
       else if (planesChanged && playWhenPlanesArrive) {
         playWhenPlanesArrive = false;
+        view.frame(next.model, glide);
         play();
       }
     },
