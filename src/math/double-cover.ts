@@ -1,5 +1,5 @@
 /**
- * The double cover S³ → SO(3), q ↦ R_q (lecture 2.2; notes.md section 3 item 11, pitfall 4.10).
+ * The double cover S³ → SO(3), q ↦ R_q (lecture 2.2; docs/lecture-notes.md §3.11 and §4.10).
  *
  * Conventions are src/math's (see ./types.ts): scalar-first quaternions, Hamilton's product, active
  * rotation x ↦ q x q⁻¹, q = (cos θ/2, sin θ/2 u) turning by θ counter-clockwise seen from the tip of u.
@@ -134,7 +134,7 @@ export interface StereographicParts {
 }
 
 /**
- * The parts of the stereographic projection S³ → ℝ³ from −1 (notes.md section 3 item 11 and 4.10):
+ * The parts of the stereographic projection S³ → ℝ³ from −1 (docs/lecture-notes.md §3.11 and §4.10):
  * p(q) = x/(1 + a0) = x(1 − a0)/|x|², the second form being the accurate one where a0 < 0.
  */
 export function stereographicParts(q: Quat): StereographicParts {

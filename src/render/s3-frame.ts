@@ -1,6 +1,6 @@
 /**
  * The 3-sphere of unit quaternions, stereographically projected from −1 into ℝ³, as a reusable
- * gizmo: p(q) = x/(1 + a0) for q = (a0, x) (notes.md section 3 item 11; src/math `stereographic`).
+ * gizmo: p(q) = x/(1 + a0) for q = (a0, x) (docs/lecture-notes.md §3.11; src/math `stereographic`).
  *
  * What the frame draws (a sparse, readable picture of S³):
  * - the origin, which is 1;
@@ -14,7 +14,10 @@
  * Everything outside the ball of radius `bound` is "near −1": `project` clamps such points onto the
  * ball's surface (and says so) instead of drawing them far away, and returns 'infinity' for −1
  * itself. `createS3Trace` draws a path on S³ (a polyline of quaternions) through `project`, broken
- * where it leaves the bounded region, with no allocation per update.
+ * where it leaves the bounded region, with no allocation per update; `reveal` then draws a prefix
+ * of it (a path computed once, shown as far as an animation has gone: nothing recomputed per frame).
+ *
+ * Few draw objects (each costs per frame): the arrowheads and the points ±e of one unit are one mesh.
  *
  * The frame is translated only, never rotated: its i, j, k directions are the world's, so p(q) for a
  * rotation about u lies along u in the same picture as the body.
@@ -24,6 +27,7 @@ import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { stereographic } from '../math';
 import type { MutVec3, Quat } from '../math/types';
 import { COLORS } from './colors';
@@ -62,7 +66,8 @@ export interface S3Frame {
   project(q: Quat, out: THREE.Vector3): S3ProjectStatus;
   setLineWidth(px: number): void;
   setInfinityText(text: string): void;
-  setNeutralColor(color: THREE.ColorRepresentation): void;
+  /** The neutral colour of the sphere's circles and the 1 mark, and (when given) of the 1 and −1 labels. */
+  setNeutralColor(color: THREE.ColorRepresentation, labelColor?: string): void;
   /** Disposes the frame's geometries, materials and labels (and removes the group from its parent). */
   dispose(): void;
 }
@@ -110,6 +115,9 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
   const headGeometry = new THREE.ConeGeometry(0.07, 0.22, 16);
   const dotGeometry = new THREE.SphereGeometry(0.05, 16, 12);
   const up = new THREE.Vector3(0, 1, 0);
+  const place = new THREE.Matrix4();
+  const turn = new THREE.Quaternion();
+  const unit = new THREE.Vector3(1, 1, 1);
   for (const { name, dir, color } of units) {
     const [x, y, z] = dir;
     const line = fixedSegments(
@@ -120,26 +128,27 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
     line.name = `s3-line-${name}`;
     lines.push(line);
     group.add(line);
-    const material = new THREE.MeshBasicMaterial({ color });
+    // The arrowheads at the edge of the bounded region (the line runs on to −1 at infinity) and the
+    // points ±e on the unit sphere: one mesh per unit.
+    const parts: THREE.BufferGeometry[] = [];
     for (const sign of [1, -1]) {
-      // The arrowheads at the edge of the bounded region: the line runs on to −1 at infinity.
-      const head = new THREE.Mesh(headGeometry, material);
       const d = new THREE.Vector3(sign * x, sign * y, sign * z);
-      head.quaternion.setFromUnitVectors(up, d);
-      head.position.copy(d).multiplyScalar(bound);
-      group.add(head);
-      // The points ±e on the unit sphere.
-      const dot = new THREE.Mesh(dotGeometry, material);
-      dot.position.copy(d);
-      group.add(dot);
+      turn.setFromUnitVectors(up, d);
+      parts.push(
+        headGeometry.clone().applyMatrix4(place.compose(d.clone().multiplyScalar(bound), turn, unit)),
+      );
+      parts.push(dotGeometry.clone().translate(d.x, d.y, d.z));
       if (layer) {
         const text = sign > 0 ? name : `−${name}`;
         labels.push(layer.add(group, text, color, d.clone().multiplyScalar(1.16)));
       }
     }
+    const marks = new THREE.Mesh(mergeGeometries(parts), new THREE.MeshBasicMaterial({ color }));
+    for (const g of parts) g.dispose();
+    marks.name = `s3-marks-${name}`;
+    group.add(marks);
   }
-  // The dot geometry and the head geometry are shared: dispose them once, at the end (disposeObject
-  // disposing them several times is harmless in three.js).
+  headGeometry.dispose();
 
   // 1 at the origin.
   const oneMaterial = new THREE.MeshBasicMaterial({ color: neutral });
@@ -155,6 +164,9 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
       opacity: options.sphereOpacity ?? 0.12,
       depthWrite: false,
       side: THREE.DoubleSide,
+      // One pass for both sides: three.js's two-pass transparent double side rebuilds the program's
+      // parameters every frame (it flips `side` and `needsUpdate`); with depthWrite off, one pass looks the same.
+      forceSinglePass: true,
     }),
   );
   sphere.name = 's3-pure-sphere';
@@ -209,12 +221,12 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
     setInfinityText(text) {
       if (layer && infinityLabel) layer.setText(infinityLabel, text);
     },
-    setNeutralColor(color) {
+    setNeutralColor(color, labelColor) {
       neutral.set(color);
       oneMaterial.color.set(neutral);
       (sphere.material as THREE.MeshBasicMaterial).color.set(neutral);
       circles.material.color.set(neutral);
-      const css = `#${neutral.getHexString()}`;
+      const css = labelColor ?? `#${neutral.getHexString()}`;
       if (oneLabel) oneLabel.element.style.color = css;
       if (infinityLabel) infinityLabel.element.style.color = css;
     },
@@ -249,6 +261,12 @@ export interface S3Trace {
    * (the path jumped through infinity between two samples). No allocation.
    */
   setPath(quats: ArrayLike<number>, count: number): void;
+  /**
+   * Draws only the part of the last `setPath` path through its first `count` quaternions (all of
+   * it for count ≥ the path's length): the segments computed once are kept, nothing is recomputed
+   * and nothing allocated. `setPath` draws the whole path again.
+   */
+  reveal(count: number): void;
   setWidth(px: number): void;
   dispose(): void;
 }
@@ -262,6 +280,9 @@ export function createS3Trace(frame: S3Frame, options: S3TraceOptions): S3Trace 
   const maxSegments = Math.max(1, options.maxPoints - 1);
   const segments = new Float32Array(maxSegments * 6);
   const distances = new Float32Array(maxSegments * 2);
+  /** For each segment written, the index of its end point in the path. */
+  const segmentEnd = new Int32Array(maxSegments);
+  let segmentCount = 0;
   const geometry = new LineSegmentsGeometry();
   geometry.setPositions(segments);
   const start = geometry.getAttribute('instanceStart') as THREE.InterleavedBufferAttribute;
@@ -315,6 +336,7 @@ export function createS3Trace(frame: S3Frame, options: S3TraceOptions): S3Trace 
           distances[2 * written] = along;
           along += _pa.distanceTo(_pb);
           distances[2 * written + 1] = along;
+          segmentEnd[written] = i;
           written++;
         }
         _pa.copy(_pb);
@@ -322,7 +344,19 @@ export function createS3Trace(frame: S3Frame, options: S3TraceOptions): S3Trace 
       }
       buffer.needsUpdate = true;
       distanceBuffer.needsUpdate = true;
+      segmentCount = written;
       geometry.instanceCount = written;
+    },
+    reveal(count) {
+      // The segments are in path order: the first one whose end lies beyond `count - 1` (binary search).
+      let lo = 0;
+      let hi = segmentCount;
+      while (lo < hi) {
+        const mid = (lo + hi) >> 1;
+        if (segmentEnd[mid] < count) lo = mid + 1;
+        else hi = mid;
+      }
+      geometry.instanceCount = lo;
     },
     setWidth(px) {
       material.linewidth = px;

@@ -4,12 +4,23 @@ import katex from 'katex';
 import type { SceneState } from '../../src/app/types';
 import { fromAxisAngle, rotationMatrix3, sameRotation, stereographic, vec3Normalize } from '../../src/math';
 import definition from '../../src/scenes/double-cover/index';
-import { antipodeAngleDeg, readModel } from '../../src/scenes/double-cover/model';
-import { derive, derivation, describe as describeScene } from '../../src/scenes/double-cover/scene';
-import { sceneState, maxDiff } from './helpers';
+import { antipodeAngleDeg, type DoubleCoverSnapshot } from '../../src/scenes/double-cover/model';
+import type { Params } from '../../src/scenes/double-cover/params';
+import * as scene from '../../src/scenes/double-cover/scene';
+import { sceneState, snapshotOf, maxDiff } from './helpers';
 
-const state = (params: Record<string, unknown>, extra: Partial<SceneState> = {}): SceneState =>
-  sceneState({ axis: [0, 0, 1], angle: 120, untwist: 0 }, params, extra);
+const { model } = scene;
+
+/** A state over the scene's defaults, as the shell would validate it. */
+const state = (params: Record<string, unknown>, extra: Partial<SceneState> = {}): SceneState<Params> =>
+  sceneState({ axis: [0, 0, 1], angle: 120, untwist: 0 }, params, extra) as SceneState<Params>;
+
+/** The snapshot the shell hands the scene: the state with its model. */
+const snap = (params: Record<string, unknown>, extra: Partial<SceneState> = {}): DoubleCoverSnapshot =>
+  snapshotOf(scene, state(params, extra));
+const derive = (s: DoubleCoverSnapshot) => scene.derive(s);
+const derivation = (s: DoubleCoverSnapshot) => scene.derivation(s);
+const describeScene = (s: DoubleCoverSnapshot) => scene.describe(s);
 
 const axisArb = fc
   .tuple(
@@ -35,7 +46,7 @@ describe('double-cover derive', () => {
   it('matches src/math for random axes and angles', () => {
     fc.assert(
       fc.property(axisArb, fc.double({ min: 0, max: 720, noNaN: true }), (axis, angle) => {
-        const d = derive(state({ axis, angle })) as Record<string, number[] | null>;
+        const d = derive(snap({ axis, angle })) as Record<string, number[] | null>;
         const q = fromAxisAngle(axis, (angle * Math.PI) / 180);
         expect(maxDiff(d.quaternion!, q)).toBeLessThan(1e-12);
         expect(
@@ -75,7 +86,7 @@ describe('double-cover derive', () => {
     fc.assert(
       fc.property(axisArb, fc.double({ min: 0.01, max: 719.99, noNaN: true }), (axis, angle) => {
         fc.pre(Math.abs(angle - 360) > 0.01);
-        const d = derive(state({ axis, angle })) as Record<string, number[] | number>;
+        const d = derive(snap({ axis, angle })) as Record<string, number[] | number>;
         const p = d.projected as number[];
         const pm = d.projectedAntipode as number[];
         const np = Math.hypot(...p);
@@ -92,7 +103,7 @@ describe('double-cover derive', () => {
   it('is exact at 0°, 180°, 360°, 540° and 720°', () => {
     const axis = [1, -2, 2];
     const u = [1 / 3, -2 / 3, 2 / 3];
-    const at = (angle: number) => derive(state({ axis, angle })) as Record<string, unknown>;
+    const at = (angle: number) => derive(snap({ axis, angle })) as Record<string, unknown>;
     expect(at(0).quaternion).toEqual([1, 0, 0, 0]);
     expect(at(0).projected).toEqual([0, 0, 0]);
     expect(at(0).projectedAntipode).toBeNull();
@@ -119,10 +130,10 @@ describe('double-cover derive', () => {
     expect((at(540).quaternion as number[])[0]).toBe(0);
   });
 
-  it('stays accurate near −1 (the accurate form of notes 4.10)', () => {
+  it('stays accurate near −1 (the accurate form of docs/lecture-notes.md §4.10)', () => {
     // p(q) = tan(θ/4) u = cot((360° − θ)/4) u: 360 − θ is exact for these θ, so the oracle is sharp.
     for (const angle of [359.9999, 359.999999, 360 - 1e-9, 360 + 1e-7, 359.5]) {
-      const d = derive(state({ axis: [0, 0, 1], angle })) as Record<string, number[]>;
+      const d = derive(snap({ axis: [0, 0, 1], angle })) as Record<string, number[]>;
       const deltaRad = (((360 - angle) / 4) * Math.PI) / 180;
       const expected = 1 / Math.tan(deltaRad);
       expect(Math.abs(d.projected[2] / expected - 1)).toBeLessThan(1e-9);
@@ -131,18 +142,18 @@ describe('double-cover derive', () => {
   });
 
   it('carries the belt state: untwist only at 720°', () => {
-    expect(derive(state({ angle: 720, untwist: 0.5 })).untwist).toBe(0.5);
-    expect(derive(state({ angle: 700, untwist: 0.5 })).untwist).toBe(0);
-    expect(derive(state({ angle: 720 })).beltUntwistable).toBe(true);
-    expect(derive(state({ angle: 360 })).beltUntwistable).toBe(false);
+    expect(derive(snap({ angle: 720, untwist: 0.5 })).untwist).toBe(0.5);
+    expect(derive(snap({ angle: 700, untwist: 0.5 })).untwist).toBe(0);
+    expect(derive(snap({ angle: 720 })).beltUntwistable).toBe(true);
+    expect(derive(snap({ angle: 360 })).beltUntwistable).toBe(false);
   });
 
   it('falls back to the default axis when the axis is unusable', () => {
-    const m = readModel(state({ axis: [0, 0, 0] }).params);
+    const m = model(state({ axis: [0, 0, 0] }));
     expect(m.axisFellBack).toBe(true);
     expect(m.u).toEqual([0, 0, 1]);
-    expect(readModel(state({ axis: 'nonsense' }).params).axisFellBack).toBe(true);
-    expect(readModel(state({ axis: [1, 0, 0] }).params).axisFellBack).toBe(false);
+    expect(model(state({ axis: 'nonsense' })).axisFellBack).toBe(true);
+    expect(model(state({ axis: [1, 0, 0] })).axisFellBack).toBe(false);
   });
 });
 
@@ -153,8 +164,8 @@ describe('antipodeAngleDeg', () => {
         const other = antipodeAngleDeg(angle);
         expect(other).toBeGreaterThanOrEqual(0);
         expect(other).toBeLessThanOrEqual(720);
-        const q = derive(state({ axis, angle })).quaternion as number[];
-        const q2 = derive(state({ axis, angle: other })).quaternion as number[];
+        const q = derive(snap({ axis, angle })).quaternion as number[];
+        const q2 = derive(snap({ axis, angle: other })).quaternion as number[];
         expect(
           maxDiff(
             q2,
@@ -173,7 +184,7 @@ describe('double-cover derivation and description', () => {
     for (const angle of cases) {
       for (const lang of ['en', 'es'] as const) {
         const lines = derivation(
-          state({ axis: [1, 2, 3], angle, untwist: angle === 720 ? 0.3 : 0 }, { lang }),
+          snap({ axis: [1, 2, 3], angle, untwist: angle === 720 ? 0.3 : 0 }, { lang }),
         );
         expect(lines.length).toBeGreaterThanOrEqual(8);
         for (const l of lines) {
@@ -190,7 +201,7 @@ describe('double-cover derivation and description', () => {
 
   it('highlights some line at every step, and different lines at different steps', () => {
     const marks = [1, 2, 3, 4, 5, 6].map((step) =>
-      derivation(state({}, { step }))
+      derivation(snap({}, { step }))
         .map((l) => (l.highlight ? '1' : '0'))
         .join(''),
     );
@@ -199,7 +210,7 @@ describe('double-cover derivation and description', () => {
   });
 
   it('states the corrected Theorem 2.1 with an erratum on “clockwise”', () => {
-    const lines = derivation(state({}));
+    const lines = derivation(snap({}));
     const thm = lines.find((l) => l.title?.en.startsWith('Theorem 2.1'));
     expect(thm?.note?.en).toMatch(/counter-clockwise seen from the tip of u/);
     expect(thm?.erratum?.en).toMatch(/clockwise/);
@@ -208,7 +219,7 @@ describe('double-cover derivation and description', () => {
   });
 
   it('shows infinity rather than garbage at 360°', () => {
-    const tex = derivation(state({ angle: 360 }))
+    const tex = derivation(snap({ angle: 360 }))
       .map((l) => l.tex)
       .join(' ');
     expect(tex).toContain('\\infty');
@@ -216,8 +227,8 @@ describe('double-cover derivation and description', () => {
   });
 
   it('describes the state in words, in both languages', () => {
-    expect(describeScene(state({ angle: 360 }))).toMatch(/q = −1/);
-    expect(describeScene(state({ angle: 120 }, { lang: 'es' }))).toMatch(/Giro de 120°/);
-    expect(describeScene(state({ angle: 720, untwist: 1 }))).toMatch(/100% done/);
+    expect(describeScene(snap({ angle: 360 }))).toMatch(/q = −1/);
+    expect(describeScene(snap({ angle: 120 }, { lang: 'es' }))).toMatch(/Giro de 120°/);
+    expect(describeScene(snap({ angle: 720, untwist: 1 }))).toMatch(/100% done/);
   });
 });

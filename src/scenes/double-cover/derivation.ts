@@ -1,11 +1,21 @@
 /**
- * The derivation panel and the spoken summary: data, not code paths. TeX templates get their numbers
- * from the model (src/math), never from user text; prose is plain text in both languages.
+ * The derivation panel's lines: data, not code paths. TeX templates get their numbers from the model
+ * (src/math), never from user text; prose is plain text in both languages. Spanish TeX writes "sen"
+ * and has no English word inside \text{}.
  */
 import { colored, matTex, num, quatTex, vecTex } from '../../app/tex';
-import type { DerivationLine, SceneState, Text } from '../../app/types';
-import { STEPS } from './presets';
-import { atInfinity, readModel, type DoubleCoverModel } from './model';
+import type { DerivationLine, Lang } from '../../app/types';
+import { atInfinity, type DoubleCoverModel, type DoubleCoverSnapshot } from './model';
+
+/** Which derivation lines (by key) each presenter step highlights. */
+const STEP_HIGHLIGHT: readonly (readonly string[])[] = [
+  ['projection'],
+  ['antipode', 'sameMatrix'],
+  ['loop'],
+  ['loop'],
+  ['belt'],
+  ['quotient'],
+];
 
 const Q = colored('q', 'q');
 const MQ = colored('minusQ', '-q');
@@ -27,7 +37,13 @@ function degreesTex(deg: number): string {
 
 type Keyed = DerivationLine & { readonly key: string };
 
-function lines(m: DoubleCoverModel): Keyed[] {
+/** \sin, or \operatorname{sen} in Spanish. */
+function sinTex(lang: Lang): string {
+  return lang === 'es' ? '\\operatorname{sen}' : '\\sin';
+}
+
+function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
+  const sin = sinTex(lang);
   const th = degreesTex(m.angleDeg);
   const u = vecTex(m.u);
   const inf = atInfinity(m);
@@ -41,15 +57,15 @@ function lines(m: DoubleCoverModel): Keyed[] {
     },
     tex: gathered(
       `\\theta = ${th},\\quad \\mathbf u = ${u}`,
-      `${Q} = \\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\,\\mathbf u\\right) = ${colored('q', quatTex(m.q))}`,
+      `${Q} = \\left(\\cos\\tfrac{\\theta}{2},\\ ${sin}\\tfrac{\\theta}{2}\\,\\mathbf u\\right) = ${colored('q', quatTex(m.q))}`,
     ),
     note: {
-      en: 'R_q(x) = q x q⁻¹ is the rotation by θ about u, counter-clockwise seen from the tip of u looking back at the origin (right-hand rule). Whole multiples of 180° are computed exactly: 360° gives exactly q = −1, 0° and 720° exactly q = 1.',
-      es: 'R_q(x) = q x q⁻¹ es el giro de ángulo θ en torno a u, antihorario visto desde la punta de u mirando hacia el origen (regla de la mano derecha). Los múltiplos enteros de 180° se calculan exactamente: 360° da exactamente q = −1, 0° y 720° exactamente q = 1.',
+      en: 'Theorem 2.1: for a unit vector u and an angle θ, R_q(x) = q x q⁻¹ is the rotation by θ about u, counter-clockwise seen from the tip of u looking back at the origin (right-hand rule). Its proof, by two reflections, is in the reflections scene, step 6.',
+      es: 'Teorema 2.1: para un vector unitario u y un ángulo θ, R_q(x) = q x q⁻¹ es el giro de ángulo θ en torno a u, antihorario visto desde la punta de u mirando hacia el origen (regla de la mano derecha). Su demostración, con dos reflexiones, está en la escena de reflexiones, paso 6.',
     },
     erratum: {
-      en: 'The printed Theorem 2.1 says “clockwise”. With x ↦ q x q⁻¹ and right-handed axes the rotation is counter-clockwise seen from the tip of u; it looks clockwise only to someone looking along +u.',
-      es: 'El teorema 2.1 impreso dice «en sentido horario». Con x ↦ q x q⁻¹ y ejes dextrógiros el giro es antihorario visto desde la punta de u; solo parece horario a quien mira a lo largo de +u.',
+      en: 'The printed statement of Theorem 2.1 says “clockwise”. With x ↦ q x q⁻¹ and right-handed axes the rotation is counter-clockwise seen from the tip of u, looking back at the origin; it looks clockwise to someone who stands at the origin and looks out along u.',
+      es: 'El enunciado impreso del teorema 2.1 dice «en sentido horario». Con x ↦ q x q⁻¹ y ejes dextrógiros el giro es antihorario visto desde la punta de u, mirando hacia el origen; parece horario a quien está en el origen y mira hacia fuera en la dirección de u.',
     },
   });
 
@@ -57,7 +73,7 @@ function lines(m: DoubleCoverModel): Keyed[] {
     key: 'antipode',
     title: { en: 'The antipode −q', es: 'El antípoda −q' },
     tex:
-      `${MQ} = \\left(\\cos\\tfrac{\\theta + 2\\pi}{2},\\ \\sin\\tfrac{\\theta + 2\\pi}{2}\\,\\mathbf u\\right) = ` +
+      `${MQ} = \\left(\\cos\\tfrac{\\theta + 2\\pi}{2},\\ ${sin}\\tfrac{\\theta + 2\\pi}{2}\\,\\mathbf u\\right) = ` +
       colored('minusQ', quatTex(m.minusQ)),
     note: {
       en: '−q is the polar form of θ + 360° about the same axis (equally, 360° − θ about −u): a different point of S³, the same rotation.',
@@ -82,16 +98,16 @@ function lines(m: DoubleCoverModel): Keyed[] {
     key: 'quotient',
     title: { en: 'SO(3) ≅ S³/{±1} ≅ ℝP³', es: 'SO(3) ≅ S³/{±1} ≅ ℝP³' },
     tex: gathered(
-      `S^3 \\to SO(3),\\ q \\mapsto R_q\\ \\text{onto},\\quad \\ker = \\{1, -1\\}`,
+      `S^3 \\to SO(3),\\ q \\mapsto R_q\\ \\text{${lang === 'es' ? 'sobreyectiva' : 'onto'}},\\quad \\ker = \\{1, -1\\}`,
       `\\Longrightarrow\\ SO(3) \\cong S^3/\\{\\pm 1\\} \\cong \\mathbb{R}P^3`,
     ),
     note: {
       en: 'Onto: every rotation has an axis and an angle (Euler’s rotation theorem), and Theorem 2.1 gives a q for them. Kernel: R_q = I only for real q, so q = ±1 on S³. A rotation is a pair {q, −q} of antipodal points: as a manifold SO(3) is ℝP³, as a group S³/{±1}.',
-      es: 'Sobre: todo giro tiene eje y ángulo (teorema de rotación de Euler), y el teorema 2.1 da un q para ellos. Núcleo: R_q = I solo para q real, así que q = ±1 en S³. Un giro es un par {q, −q} de puntos antípodas: como variedad SO(3) es ℝP³, como grupo S³/{±1}.',
+      es: 'Sobreyectividad: todo giro tiene eje y ángulo (teorema de rotación de Euler), y el teorema 2.1 da un q para ellos. Núcleo: R_q = I solo para q real, así que q = ±1 en S³. Un giro es un par {q, −q} de puntos antípodas: como variedad SO(3) es ℝP³, como grupo S³/{±1}.',
     },
     erratum: {
-      en: 'The lecture credits the identification to Theorem 2.1 alone. The theorem gives the map onto SO(3); the kernel {±1} (observation (b) and its converse) is the other half.',
-      es: 'El texto atribuye la identificación solo al teorema 2.1. El teorema da la aplicación sobre SO(3); el núcleo {±1} (la observación (b) y su recíproco) es la otra mitad.',
+      en: 'The lecture credits the identification to Theorem 2.1 alone. The theorem shows that the map is onto SO(3); the kernel {±1} (observation (b) and its converse) is the other half.',
+      es: 'El texto atribuye la identificación solo al teorema 2.1. El teorema da la sobreyectividad de la aplicación en SO(3); el núcleo {±1} (la observación (b) y su recíproco) es la otra mitad.',
     },
   });
 
@@ -123,8 +139,8 @@ function lines(m: DoubleCoverModel): Keyed[] {
         : `${PQ} = \\frac{\\mathbf x\\,(1 - a_0)}{|\\mathbf x|^2} = ${colored('q', vecTex(pq, 6))}`,
     ),
     note: {
-      en: `Both forms agree on S³, since |x|² = (1 + a0)(1 − a0). When a0 < 0 (q near −1), 1 + a0 loses digits to cancellation (a relative error of 9e-5 at a rotation of 2π − 1e-6, notes 4.10); x(1 − a0)/|x|² stays accurate, and it is the form used ${parts.useAccurateForm ? 'now (a0 < 0)' : 'whenever a0 < 0 (now a0 ≥ 0, so x/(1 + a0) is used)'}.`,
-      es: `Las dos formas coinciden en S³, pues |x|² = (1 + a0)(1 − a0). Si a0 < 0 (q cerca de −1), 1 + a0 pierde cifras por cancelación (un error relativo de 9e-5 en un giro de 2π − 1e-6, notas 4.10); x(1 − a0)/|x|² sigue siendo precisa, y es la forma usada ${parts.useAccurateForm ? 'ahora (a0 < 0)' : 'siempre que a0 < 0 (ahora a0 ≥ 0, así que se usa x/(1 + a0))'}.`,
+      en: 'Both forms agree on S³, since |x|² = (1 + a0)(1 − a0). When a0 < 0 (q near −1), 1 + a0 loses digits to cancellation (a relative error of 9e-5 at a rotation of 2π − 1e-6); x(1 − a0)/|x|² stays accurate there.',
+      es: 'Las dos formas coinciden en S³, pues |x|² = (1 + a0)(1 − a0). Si a0 < 0 (q cerca de −1), 1 + a0 pierde cifras por cancelación (un error relativo de 9e-5 en un giro de 2π − 1e-6); x(1 − a0)/|x|² sigue siendo precisa ahí.',
     },
   });
 
@@ -144,8 +160,8 @@ function lines(m: DoubleCoverModel): Keyed[] {
           ? `${Q} = -1:\\ ${PQ} = \\infty,\\quad ${MQ} = 1:\\ ${PMQ} = ${colored('minusQ', pointTex(m.pMinus))}`
           : `${Q} = 1:\\ ${PQ} = ${colored('q', pointTex(m.p))},\\quad ${MQ} = -1:\\ ${PMQ} = \\infty`,
     note: {
-      en: 'p(−q) = −x/(1 − a0): the same direction as x, the other sign, and length 1/|p(q)|. Inside the unit sphere on one side, outside on the other; the further q is from 1, the closer −q is.',
-      es: 'p(−q) = −x/(1 − a0): la misma dirección que x, el otro signo, y longitud 1/|p(q)|. Dentro de la esfera unidad por un lado, fuera por el otro; cuanto más lejos está q de 1, más cerca está −q.',
+      en: 'p(−q) = −x/(1 − a0): the direction opposite to x, and length 1/|p(q)|. Inside the unit sphere on one side, outside on the other; the further q is from 1, the closer −q is.',
+      es: 'p(−q) = −x/(1 − a0): el sentido opuesto al de x, y longitud 1/|p(q)|. Dentro de la esfera unidad por un lado, fuera por el otro; cuanto más lejos está q de 1, más cerca está −q.',
     },
   });
 
@@ -167,8 +183,8 @@ function lines(m: DoubleCoverModel): Keyed[] {
     key: 'belt',
     title: { en: 'The belt trick (Dirac)', es: 'El truco del cinturón (Dirac)' },
     tex: gathered(
-      `F_\\tau(s) = R(2\\pi s, \\mathbf u)\\,R(2\\pi s, \\mathbf v_\\tau),\\quad \\mathbf v_\\tau = \\cos(\\pi\\tau)\\,\\mathbf u + \\sin(\\pi\\tau)\\,\\mathbf w`,
-      `\\tau = ${num(tau, 2)}:\\quad f_\\tau(1) = (\\cos\\pi, \\sin\\pi\\,\\mathbf u)(\\cos\\pi, \\sin\\pi\\,\\mathbf v_\\tau) = (-1)(-1) = 1`,
+      `F_\\tau(s) = R(2\\pi s, \\mathbf u)\\,R(2\\pi s, \\mathbf v_\\tau),\\quad \\mathbf v_\\tau = \\cos(\\pi\\tau)\\,\\mathbf u + ${sin}(\\pi\\tau)\\,\\mathbf w`,
+      `\\tau = ${num(tau, 2)}:\\quad f_\\tau(1) = (\\cos\\pi, ${sin}\\pi\\,\\mathbf u)(\\cos\\pi, ${sin}\\pi\\,\\mathbf v_\\tau) = (-1)(-1) = 1`,
     ),
     note: {
       en: `The belt is a path s ↦ F(s) in SO(3) from the wall (I, s = 0) to the body (R_q, s = 1). Turning the body by θ about u twists it: F(s) = R(sθ, u). At θ = 4π write the twist as two 2π twists and swing the second axis v from u through w (⊥ u) to −u: the ends never move (each factor is I at s = 1), and at τ = 1 the belt is flat, F = I. At θ = 2π no such deformation exists: its lift to S³ ends at −1, and a continuous deformation cannot move it to 1; try it at 360°: the same swing flattens the belt only by turning the body once more (about u × w), while q travels on from −1 back to 1, which is the 720° loop again. ${m.untwistable ? (m.angleDeg === 0 ? 'Now θ = 0: nothing to undo.' : 'Now θ = 720°: the belt can be untwisted.') : `Now θ = ${num(m.angleDeg, 4)}°: this twist cannot be undone with the body held still.`}`,
@@ -180,74 +196,10 @@ function lines(m: DoubleCoverModel): Keyed[] {
 }
 
 /** The derivation panel's lines for a state, the current step's lines highlighted. */
-export function derivationLines(state: SceneState): DerivationLine[] {
-  const m = readModel(state.params);
-  const step = STEPS[Math.min(STEPS.length, Math.max(1, state.step)) - 1];
-  return lines(m).map(({ key, ...line }) => ({ ...line, highlight: step.highlight.includes(key) }));
-}
-
-function vecWords(v: readonly number[]): string {
-  return `(${v.map((x) => fmt(x)).join(', ')})`;
-}
-
-function fmt(x: number): string {
-  const s = Math.abs(x) >= 1e6 ? x.toExponential(3) : x.toFixed(3).replace(/\.?0+$/, '');
-  return s === '-0' ? '0' : s.replace('-', '−');
-}
-
-const SAY: Record<string, Text> = {
-  rotation: { en: 'Rotation by {angle}° about u = {u}.', es: 'Giro de {angle}° en torno a u = {u}.' },
-  both: {
-    en: 'q = {q} and −q = {mq} give the same body.',
-    es: 'q = {q} y −q = {mq} dan el mismo cuerpo.',
-  },
-  points: {
-    en: 'p(q) = {p} and p(−q) = {pm} lie on one line through 1, on opposite sides; |p(q)|·|p(−q)| = {prod}.',
-    es: 'p(q) = {p} y p(−q) = {pm} están en una recta por 1, a lados opuestos; |p(q)|·|p(−q)| = {prod}.',
-  },
-  qInf: {
-    en: 'q = −1: the body is back where it started, but q is at the antipode of 1; p(q) is at infinity and p(−q) = p(1) is the origin.',
-    es: 'q = −1: el cuerpo ha vuelto a su sitio, pero q está en el antípoda de 1; p(q) está en el infinito y p(−q) = p(1) es el origen.',
-  },
-  mqInf: {
-    en: 'q = 1: p(q) is the origin and p(−q) is at infinity.',
-    es: 'q = 1: p(q) es el origen y p(−q) está en el infinito.',
-  },
-  beltStuck: {
-    en: 'The belt is twisted by {angle}°; it cannot be untwisted with the body held still.',
-    es: 'El cinturón está retorcido {angle}°; no se puede destorcer con el cuerpo quieto.',
-  },
-  beltFree: {
-    en: 'The belt is twisted by 720°, and it can be untwisted without turning the body ({pct}% done).',
-    es: 'El cinturón está retorcido 720° y se puede destorcer sin girar el cuerpo ({pct} % hecho).',
-  },
-};
-
-function say(key: string, lang: 'en' | 'es', vars: Record<string, string>): string {
-  let s = SAY[key][lang];
-  for (const [k, v] of Object.entries(vars)) s = s.split(`{${k}}`).join(v);
-  return s;
-}
-
-/** One or two sentences for the aria-live region. */
-export function describeState(state: SceneState): string {
-  const m = readModel(state.params);
-  const lang = state.lang;
-  const angle = fmt(m.angleDeg);
-  const parts = [say('rotation', lang, { angle, u: vecWords(m.u) })];
-  parts.push(say('both', lang, { q: vecWords(m.q), mq: vecWords(m.minusQ) }));
-  const inf = atInfinity(m);
-  if (inf === 'q') parts.push(say('qInf', lang, {}));
-  else if (inf === '-q') parts.push(say('mqInf', lang, {}));
-  else
-    parts.push(
-      say('points', lang, {
-        p: vecWords(m.p ?? [0, 0, 0]),
-        pm: vecWords(m.pMinus ?? [0, 0, 0]),
-        prod: fmt(m.normProduct ?? 0),
-      }),
-    );
-  if (m.angleDeg === 720) parts.push(say('beltFree', lang, { pct: String(Math.round(100 * m.untwist)) }));
-  else if (m.angleDeg > 0) parts.push(say('beltStuck', lang, { angle }));
-  return parts.join(' ');
+export function derivation(snap: DoubleCoverSnapshot): DerivationLine[] {
+  const marks = STEP_HIGHLIGHT[Math.min(STEP_HIGHLIGHT.length, Math.max(1, snap.step)) - 1];
+  return lines(snap.model, snap.lang).map(({ key, ...line }) => ({
+    ...line,
+    highlight: marks.includes(key),
+  }));
 }

@@ -1,9 +1,9 @@
 /**
- * The scene's state, read into numbers: pure (no three.js, no DOM), so the unit tests run it
- * directly. Every number the view, the panel, the derivation and `derive` show comes from here, and
- * everything here comes from src/math.
+ * The scene's model: the validated state read into numbers, pure (no three.js, no DOM), built once
+ * per state by the shell. Every number the view, the panel, the derivation and `derive` show comes
+ * from here, and everything here comes from src/math.
  */
-import type { ParamValue } from '../../app/types';
+import type { SceneState, Snapshot } from '../../app/types';
 import { rotationMatrix3, stereographic, type MutQuat, type MutVec3, type Vec3 } from '../../math';
 import {
   antipode,
@@ -14,13 +14,12 @@ import {
   unitAxis,
   type StereographicParts,
 } from '../../math/double-cover';
-import { DEFAULTS, P } from './presets';
+import { PARAMS, type Params } from './params';
 
 export interface DoubleCoverModel {
-  /** The axis as given (after the shell's validation), and its unit vector u. */
-  readonly axisInput: Vec3;
+  /** The unit vector u along the axis. */
   readonly u: MutVec3;
-  /** True when the axis could not be used (zero or not finite) and the default was taken. */
+  /** True when the axis could not be used (unitAxis refused it) and the default was taken. */
   readonly axisFellBack: boolean;
   readonly angleDeg: number;
   readonly angleRad: number;
@@ -42,16 +41,13 @@ export interface DoubleCoverModel {
   /** max |R_q − R_−q| entry (0 up to rounding). */
   readonly matrixDiff: number;
   readonly partsQ: StereographicParts;
-  readonly partsMinus: StereographicParts;
   /** Whether the belt can be untwisted with the body still: θ a whole multiple of 720° (0 or 720). */
   readonly untwistable: boolean;
   /** The belt trick's progress τ ∈ [0, 1] in effect (0 unless θ = 720°). */
   readonly untwist: number;
 }
 
-function finiteIn(x: unknown, min: number, max: number, fallback: number): number {
-  return typeof x === 'number' && Number.isFinite(x) ? Math.min(max, Math.max(min, x)) : fallback;
-}
+export type DoubleCoverSnapshot = Snapshot<Params, DoubleCoverModel>;
 
 /**
  * A projected point, or null when it is not finite. Within ~1e-154 of the pole, |x|² underflows in
@@ -65,22 +61,20 @@ function norm3(v: Vec3): number {
   return Math.hypot(v[0], v[1], v[2]);
 }
 
-/** Reads the scene's parameters (already validated by the shell; defensive all the same). */
-export function readModel(params: Readonly<Record<string, ParamValue>>): DoubleCoverModel {
-  const raw = params[P.axis];
-  let axisInput: Vec3 = DEFAULTS.axis;
-  let axisFellBack = false;
-  let u: MutVec3;
+/** u for the axis; the default axis (with `fellBack`) when unitAxis refuses it (a RangeError). */
+function axisOf(axis: Vec3): { u: MutVec3; fellBack: boolean } {
   try {
-    if (!Array.isArray(raw) || raw.length !== 3) throw new RangeError('axis');
-    axisInput = [raw[0], raw[1], raw[2]];
-    u = unitAxis(axisInput);
-  } catch {
-    axisFellBack = true;
-    axisInput = DEFAULTS.axis;
-    u = unitAxis(DEFAULTS.axis);
+    return { u: unitAxis(axis), fellBack: false };
+  } catch (err) {
+    if (!(err instanceof RangeError)) throw err;
+    return { u: unitAxis(PARAMS.axis.default), fellBack: true };
   }
-  const angleDeg = finiteIn(params[P.angle], 0, TWO_TURNS_DEG, DEFAULTS.angleDeg);
+}
+
+/** The model of a state (the shell calls it once per state). */
+export function model(state: SceneState<Params>): DoubleCoverModel {
+  const { axis, angle: angleDeg } = state.params;
+  const { u, fellBack } = axisOf(axis);
   const q = polarQuatDeg(u, angleDeg);
   const minusQ = antipode(q);
   const p = finiteOrNull(stereographic(q));
@@ -91,13 +85,9 @@ export function readModel(params: Readonly<Record<string, ParamValue>>): DoubleC
   const RMinus = rotationMatrix3(minusQ);
   let matrixDiff = 0;
   for (let i = 0; i < 9; i++) matrixDiff = Math.max(matrixDiff, Math.abs(R[i] - RMinus[i]));
-  const untwistable = beltUntwistable(angleDeg);
-  // At 0° there is no twist to undo; at 720° the belt trick's progress is a state of its own.
-  const untwist = angleDeg === TWO_TURNS_DEG ? finiteIn(params[P.untwist], 0, 1, 0) : 0;
   return {
-    axisInput,
     u,
-    axisFellBack,
+    axisFellBack: fellBack,
     angleDeg,
     angleRad: (angleDeg * Math.PI) / 180,
     q,
@@ -111,9 +101,9 @@ export function readModel(params: Readonly<Record<string, ParamValue>>): DoubleC
     RMinus,
     matrixDiff,
     partsQ: stereographicParts(q),
-    partsMinus: stereographicParts(minusQ),
-    untwistable,
-    untwist,
+    untwistable: beltUntwistable(angleDeg),
+    // At 0° there is no twist to undo; at 720° the belt trick's progress is a state of its own.
+    untwist: angleDeg === TWO_TURNS_DEG ? state.params.untwist : 0,
   };
 }
 
@@ -134,7 +124,8 @@ export function atInfinity(m: DoubleCoverModel): 'q' | '-q' | null {
 }
 
 /** The plain-JSON values of `qlab:state`'s `derived`. */
-export function deriveModel(m: DoubleCoverModel): Record<string, unknown> {
+export function derive(snap: DoubleCoverSnapshot): Record<string, unknown> {
+  const m = snap.model;
   return {
     quaternion: [...m.q],
     antipode: [...m.minusQ],

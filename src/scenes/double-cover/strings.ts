@@ -2,6 +2,7 @@
  * The scene's own interface strings, in both languages (plain text: they reach the page through
  * `textContent` or CSS2D labels, never as HTML).
  */
+import { fill } from '../../app/format';
 import type { Lang } from '../../app/types';
 
 export interface ViewText {
@@ -13,6 +14,7 @@ export interface ViewText {
   minusQInfinity: string;
   infinity: string;
   wall: string;
+  /** The body's label reads "{body}: R_q = R_−q", the subscripts set as subscripts. */
   body: string;
   line: string;
 }
@@ -27,7 +29,7 @@ export const VIEW_TEXT: Record<Lang, ViewText> = {
     minusQInfinity: '−q = −1 (at infinity)',
     infinity: '−1 (at infinity)',
     wall: 'wall',
-    body: 'body: R_q = R_−q',
+    body: 'body',
     line: '|p(q)|·|p(−q)| = 1',
   },
   es: {
@@ -39,7 +41,7 @@ export const VIEW_TEXT: Record<Lang, ViewText> = {
     minusQInfinity: '−q = −1 (en el infinito)',
     infinity: '−1 (en el infinito)',
     wall: 'pared',
-    body: 'cuerpo: R_q = R_−q',
+    body: 'cuerpo',
     line: '|p(q)|·|p(−q)| = 1',
   },
 };
@@ -117,12 +119,59 @@ export const PANEL_TEXT = {
     en: 'The axis could not be used (zero or not a number); the default axis (0, 0, 1) is shown.',
     es: 'No se pudo usar el eje (cero o no numérico); se muestra el eje por defecto (0, 0, 1).',
   },
+  proofLink: {
+    en: 'Theorem 2.1 is proved with reflections: see the reflections scene, step 6',
+    es: 'El teorema 2.1 se demuestra con reflexiones: vea la escena de reflexiones, paso 6',
+  },
+  howHeading: { en: 'How this is computed', es: 'Cómo se calcula' },
+  howExact: {
+    en: 'The angle is given in degrees, and whole multiples of 180° are computed exactly: 360° gives exactly q = −1, 0° and 720° exactly q = 1, so the point at infinity is really at infinity.',
+    es: 'El ángulo se da en grados, y los múltiplos enteros de 180° se calculan exactamente: 360° da exactamente q = −1, y 0° y 720° exactamente q = 1, de modo que el punto del infinito está de verdad en el infinito.',
+  },
+  howProjection: {
+    en: 'p(q) is computed as x/(1 + a0) while a0 ≥ 0 and as x(1 − a0)/|x|² while a0 < 0, where the first form would lose digits. Now: {form}.',
+    es: 'p(q) se calcula como x/(1 + a0) mientras a0 ≥ 0 y como x(1 − a0)/|x|² mientras a0 < 0, donde la primera forma perdería cifras. Ahora: {form}.',
+  },
+  howMatrices: {
+    en: 'R_q and R_−q are each computed from their own quaternion; they agree {agree}.',
+    es: 'R_q y R_−q se calculan cada una con su propio cuaternión; coinciden {agree}.',
+  },
+  agreeExactly: { en: 'to the last digit', es: 'hasta la última cifra' },
+  agreeTo: { en: 'to {diff}', es: 'hasta {diff}' },
 } as const satisfies Record<string, Record<Lang, string>>;
 
 export type PanelKey = keyof typeof PANEL_TEXT;
 
-export function ptext(key: PanelKey, lang: Lang, vars?: Record<string, string>): string {
-  let s: string = PANEL_TEXT[key][lang];
-  if (vars) for (const [k, v] of Object.entries(vars)) s = s.split(`{${k}}`).join(v);
-  return s;
+/** A panel string in `lang`, its `{slots}` filled. */
+export function ptext(key: PanelKey, lang: Lang, slots?: Readonly<Record<string, string>>): string {
+  return fill(PANEL_TEXT[key][lang], slots);
 }
+
+/** The screen-reader sentences (describe.ts). */
+export const SAY = {
+  rotation: { en: 'Rotation by {angle}° about u = {u}.', es: 'Giro de {angle}° en torno a u = {u}.' },
+  both: {
+    en: 'q = {q} and −q = {mq} give the same body.',
+    es: 'q = {q} y −q = {mq} dan el mismo cuerpo.',
+  },
+  points: {
+    en: 'p(q) = {p} and p(−q) = {pm} lie on one line through 1, on opposite sides; |p(q)|·|p(−q)| = {prod}.',
+    es: 'p(q) = {p} y p(−q) = {pm} están en una recta por 1, a lados opuestos; |p(q)|·|p(−q)| = {prod}.',
+  },
+  qInf: {
+    en: 'q = −1: the body is back where it started, but q is at the antipode of 1; p(q) is at infinity and p(−q) = p(1) is the origin.',
+    es: 'q = −1: el cuerpo ha vuelto a su sitio, pero q está en el antípoda de 1; p(q) está en el infinito y p(−q) = p(1) es el origen.',
+  },
+  mqInf: {
+    en: 'q = 1: p(q) is the origin and p(−q) is at infinity.',
+    es: 'q = 1: p(q) es el origen y p(−q) está en el infinito.',
+  },
+  beltStuck: {
+    en: 'The belt is twisted by {angle}°; it cannot be untwisted with the body held still.',
+    es: 'El cinturón está retorcido {angle}°; no se puede destorcer con el cuerpo quieto.',
+  },
+  beltFree: {
+    en: 'The belt is twisted by 720°, and it can be untwisted without turning the body ({pct}% done).',
+    es: 'El cinturón está retorcido 720° y se puede destorcer sin girar el cuerpo ({pct} % hecho).',
+  },
+} as const satisfies Record<string, Record<Lang, string>>;

@@ -1,126 +1,134 @@
 /**
  * The three.js side of the double-cover scene: the projected S³ (src/render/s3-frame) with q, −q,
  * their line through 1 and their traces, and beside it the chiral body hanging from a wall on a
- * belt. `setPose` is called once per animation frame and allocates nothing: module scratch
- * objects, preallocated Float32Array attributes, src/math calls with `out`.
+ * belt. `setPose` runs once per animation frame and allocates nothing: module scratch objects,
+ * geometry made once and updated in place, the traces computed once per axis and revealed as far as
+ * the animation has gone, labels written only when their text changes.
  */
 import * as THREE from 'three';
-import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
-import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
-import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+import { h } from '../../app/dom';
 import type { Lang } from '../../app/types';
 import type { MutQuat, MutVec3, Vec3 } from '../../math';
-import {
-  antipode,
-  BELT_SAMPLE_STRIDE,
-  beltCurve,
-  beltFrame,
-  perpendicularTowards,
-  polarQuatDeg,
-  type BeltBasis,
-} from '../../math/double-cover';
+import { antipode, beltFrame, perpendicularTowards, polarQuatDeg } from '../../math/double-cover';
 import { toThreeQuaternion } from '../../render/adapters';
 import { createChiralBody } from '../../render/chiral-body';
-import { COLORS, OKABE_ITO, THEME_VIEW, type ThemeName } from '../../render/colors';
+import { COLORS, THEME_VIEW, type ThemeName } from '../../render/colors';
+import type { Box3Like } from '../../render/framing';
 import type { LabelLayer } from '../../render/labels';
+import { createPolyline } from '../../render/polyline';
 import { createS3Frame, createS3Trace, type S3ProjectStatus } from '../../render/s3-frame';
 import { disposeObject, type Viewport } from '../../render/viewport';
+import type { DoubleCoverSnapshot } from './model';
+import { createBelt } from './belt';
+import { fillAttemptPath, fillLoopPath } from './paths';
 import { VIEW_TEXT } from './strings';
 
 /**
  * Where things sit in the world. The frame and the bench (wall, belt, body) are translated only,
  * never rotated, so i, j, k point the same way in both. Side by side on a wide view, stacked on a
- * tall one (a phone); the camera is fitted to the layout's box until the reader orbits or zooms.
+ * tall one (a phone).
  */
 const FRAME_BOUND = 2.4;
 const BELT_LENGTH = 3;
 interface Layout {
-  frame: THREE.Vector3;
+  readonly frame: readonly [number, number, number];
   /** The point where the belt meets the wall; the body hangs BELT_LENGTH below it. */
-  wall: THREE.Vector3;
-  box: THREE.Box3;
+  readonly wall: readonly [number, number, number];
   /** Direction from the look-at point towards the camera. */
-  cameraDir: THREE.Vector3;
+  readonly cameraDir: readonly [number, number, number];
 }
 // The camera looks from −y (a little from +x and above): x runs to the right, so the body's letter F
 // reads the right way round, and the belt's front face looks at the reader.
-const WIDE: Layout = {
-  frame: new THREE.Vector3(-2.2, 0, 0),
-  wall: new THREE.Vector3(2.4, 0, 1.9),
-  box: new THREE.Box3(new THREE.Vector3(-4.7, -1.2, -2.5), new THREE.Vector3(3.3, 1.2, 2.4)),
-  cameraDir: new THREE.Vector3(0.28, -1, 0.36).normalize(),
-};
-const TALL: Layout = {
-  frame: new THREE.Vector3(0, 0, -2.6),
-  wall: new THREE.Vector3(0, 0, 5.3),
-  box: new THREE.Box3(new THREE.Vector3(-2.6, -1.2, -5.1), new THREE.Vector3(2.6, 1.2, 5.5)),
-  cameraDir: new THREE.Vector3(0.3, -1, 0.2).normalize(),
-};
-const BELT_WIDTH = 0.55;
-const BELT_SAMPLES = 96;
-/** How much the belt's centre line follows its frames (see beltCurve); 1 is "as the frames say". */
-const BELT_BEND = 1.6;
-/** The belt hangs down from the wall; its front face, (0, 0, −1) × (1, 0, 0) = −y, looks at the camera. */
-const BELT_BASIS: BeltBasis = { along: [0, 0, -1], across: [1, 0, 0] };
+const WIDE: Layout = { frame: [-2.2, 0, 0], wall: [1.9, 0, 1.9], cameraDir: [0.28, -1, 0.36] };
+const TALL: Layout = { frame: [0, 0, -2.6], wall: [0, 0, 5.3], cameraDir: [0.3, -1, 0.2] };
+/** The frame's extent around its centre (its labels reach a little beyond the bounded region). */
+const FRAME_HALF = [FRAME_BOUND + 0.3, 0.6, FRAME_BOUND + 0.8] as const;
+/** The bench's extent around the wall point: the wall above, the body below, the belt's swing. */
+const BENCH_MIN = [-1.1, -0.9, -BELT_LENGTH - 1.0] as const;
+const BENCH_MAX = [1.1, 0.9, 0.7] as const;
+/** What each presenter step frames: the S³, the bench, or both. */
+const STEP_FRAMES: readonly ('frame' | 'bench' | 'both')[] = [
+  'frame',
+  'both',
+  'both',
+  'both',
+  'bench',
+  'frame',
+];
+/** Share of the view's shorter side the framed objects fill. */
+const FILL = 0.92;
+
 /** The untwist swings the second axis towards this side (in the picture's plane). */
 const TILT_TOWARDS: Vec3 = [1, 0, 0];
-/** Samples of the traced path of q (and of −q), 0 .. θ. */
-const TRACE_POINTS = 361;
-/** Samples of the attempt at 360°: the path of the body's end f(τ', 1), τ' from 0 to τ. */
-const ATTEMPT_POINTS = 60;
+/** The loop's trace: q(θ') for θ' = 0°, 1°, ..., 720° (computed once per axis). */
+const LOOP_POINTS = 721;
+/** The attempt at 360°: the body's end f(τ', 1) for τ' from 0 to 1 (computed once per axis). */
+const ATTEMPT_POINTS = 61;
 const MARKER_Q_RADIUS = 0.11;
 const MARKER_MQ_RADIUS = 0.15;
+/** How far the point labels sit beside their point, across the line along u. */
+const LABEL_SIDE = 0.5;
 
 export type PointName = 'q' | '-q';
 
 export interface DoubleCoverView {
+  /** Theme and language of the state (the pose is `setPose`'s). */
+  update(snap: DoubleCoverSnapshot): void;
   /** Draws the rotation θ = angleDeg about the unit axis u, with the belt trick at progress tau. */
   setPose(angleDeg: number, u: Vec3, tau: number): void;
-  setTheme(theme: ThemeName): void;
-  setLang(lang: Lang): void;
+  /** Frames what presenter step `step` is about (gliding there when `animate`). */
+  frameStep(step: number, animate: boolean): void;
   /** Which point (if any) is under the canvas pixel (clientX, clientY). */
   pick(clientX: number, clientY: number): PointName | null;
   dispose(): void;
 }
 
 // Scratch, shared by every frame (nothing allocates in setPose).
-const _q: MutQuat = [1, 0, 0, 0];
 const _qBody: MutQuat = [1, 0, 0, 0];
 const _mq: MutQuat = [-1, 0, 0, 0];
 const _w: MutVec3 = [1, 0, 0];
+const _side: MutVec3 = [1, 0, 0];
 const _v = new THREE.Vector3();
 const _threeQ = new THREE.Quaternion();
 const _ndc = new THREE.Vector2();
 const _hits: THREE.Intersection[] = [];
+const _two = new Float64Array(6);
 const Y_UP = new THREE.Vector3(0, 1, 0);
 
-function segments(count: number, color: THREE.ColorRepresentation, widthPx: number, dashed = false) {
-  const geometry = new LineSegmentsGeometry();
-  const array = new Float32Array(6 * count);
-  geometry.setPositions(array);
-  const material = new LineMaterial({
-    color: new THREE.Color(color).getHex(),
-    linewidth: widthPx,
-    dashed,
-    dashSize: 0.14,
-    gapSize: 0.1,
-  });
-  const line = new LineSegments2(geometry, material);
-  line.frustumCulled = false;
-  const start = geometry.getAttribute('instanceStart') as THREE.InterleavedBufferAttribute;
-  return { line, array, buffer: start.data as THREE.InstancedInterleavedBuffer };
+/** The box of the objects a step is about, in the layout. */
+function stepBox(layout: Layout, step: number): Box3Like {
+  const what = STEP_FRAMES[Math.min(STEP_FRAMES.length, Math.max(1, step)) - 1];
+  const min: [number, number, number] = [Infinity, Infinity, Infinity];
+  const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < 3; i++) {
+    if (what !== 'bench') {
+      min[i] = Math.min(min[i], layout.frame[i] - FRAME_HALF[i]);
+      max[i] = Math.max(max[i], layout.frame[i] + FRAME_HALF[i]);
+    }
+    if (what !== 'frame') {
+      min[i] = Math.min(min[i], layout.wall[i] + BENCH_MIN[i]);
+      max[i] = Math.max(max[i], layout.wall[i] + BENCH_MAX[i]);
+    }
+  }
+  return { min, max };
+}
+
+/** A label whose text has real subscripts: "body: R_q = R_−q" (DOM text nodes, never HTML strings). */
+function setBodyLabel(label: CSS2DObject, body: string): void {
+  label.element.replaceChildren(`${body}: R`, h('sub', {}, 'q'), ' = R', h('sub', {}, '−q'));
 }
 
 export function createDoubleCoverView(
   viewport: Viewport,
   labels: LabelLayer,
-  theme: ThemeName,
-  lang: Lang,
+  initial: DoubleCoverSnapshot,
 ): DoubleCoverView {
   const root = new THREE.Group();
   root.name = 'double-cover';
   viewport.scene.add(root);
+  let lang: Lang = initial.lang;
+  let theme: ThemeName = initial.theme;
   let text = VIEW_TEXT[lang];
   let widthPx: number = THEME_VIEW[theme].lineWidthPx;
 
@@ -130,33 +138,41 @@ export function createDoubleCoverView(
     labels,
     lineWidthPx: widthPx,
     infinityText: text.infinity,
+    neutralColor: COLORS.body,
   });
   root.add(frame.group);
 
   // The line through 1 along u: p(q) and p(−q) both lie on it (the great circle of q, projected).
-  const uLine = segments(1, '#8a8f98', Math.max(1, widthPx / 2), true);
-  frame.group.add(uLine.line);
-  // Its end on the −u side (where p(−q) is for θ < 360°) says what the line shows.
+  const uLine = createPolyline({
+    color: COLORS.body,
+    maxPoints: 2,
+    widthPx: Math.max(1, widthPx / 2),
+    dashed: true,
+    dashSize: 0.12,
+  });
+  frame.group.add(uLine.object);
+  // Its label sits beside the line, near its −u end, across from where −q's label goes.
   const lineTip = new THREE.Object3D();
   frame.group.add(lineTip);
-  const lineLabel = labels.add(lineTip, text.line, '#6b7079', new THREE.Vector3(1.15, 0, 0));
+  const lineLabel = labels.add(lineTip, text.line, THEME_VIEW[theme].text);
 
-  const qTrace = createS3Trace(frame, {
-    color: COLORS.q,
-    maxPoints: TRACE_POINTS + ATTEMPT_POINTS,
-    widthPx: widthPx + 2,
-  });
-  const mqTrace = createS3Trace(frame, {
-    color: COLORS.minusQ,
-    maxPoints: TRACE_POINTS + ATTEMPT_POINTS,
-    widthPx: widthPx + 1,
-    dashed: true,
+  const traceOptions = (color: string, width: number, dashed: boolean, points: number) => ({
+    color,
+    maxPoints: points,
+    widthPx: width,
+    dashed,
     dashSize: 0.16,
   });
-  mqTrace.object.renderOrder = 1;
-  frame.group.add(qTrace.object, mqTrace.object);
-  const tracePath = new Float64Array(4 * (TRACE_POINTS + ATTEMPT_POINTS));
-  const traceAntipodes = new Float64Array(4 * (TRACE_POINTS + ATTEMPT_POINTS));
+  const qLoop = createS3Trace(frame, traceOptions(COLORS.q, widthPx + 2, false, LOOP_POINTS));
+  const mqLoop = createS3Trace(frame, traceOptions(COLORS.minusQ, widthPx + 1, true, LOOP_POINTS));
+  const qAttempt = createS3Trace(frame, traceOptions(COLORS.q, widthPx + 2, false, ATTEMPT_POINTS));
+  const mqAttempt = createS3Trace(frame, traceOptions(COLORS.minusQ, widthPx + 1, true, ATTEMPT_POINTS));
+  const traces = [qLoop, mqLoop, qAttempt, mqAttempt];
+  mqLoop.object.renderOrder = 1;
+  mqAttempt.object.renderOrder = 1;
+  for (const t of traces) frame.group.add(t.object);
+  const pathQ = new Float64Array(4 * LOOP_POINTS);
+  const pathMinusQ = new Float64Array(4 * LOOP_POINTS);
 
   // q: a sphere; −q: a diamond (octahedron). Colour and shape and label.
   const qMarker = new THREE.Mesh(
@@ -172,8 +188,8 @@ export function createDoubleCoverView(
   mqMarker.name = 'point-minus-q';
   mqMarker.userData.point = '-q';
   frame.group.add(qMarker, mqMarker);
-  const qLabel = labels.add(qMarker, text.q, COLORS.q, new THREE.Vector3(0, 0, 0.26));
-  const mqLabel = labels.add(mqMarker, text.minusQ, COLORS.minusQ, new THREE.Vector3(0, 0, -0.3));
+  const qLabel = labels.add(qMarker, text.q, COLORS.q);
+  const mqLabel = labels.add(mqMarker, text.minusQ, COLORS.minusQ);
 
   // ---- The body, the wall and the belt ------------------------------------------------------
   const bench = new THREE.Group();
@@ -185,8 +201,8 @@ export function createDoubleCoverView(
   const body = createChiralBody({ scale: 1.2 });
   bodyRoot.add(body);
 
-  const axisLine = segments(1, COLORS.axis, widthPx);
-  bodyRoot.add(axisLine.line);
+  const axisLine = createPolyline({ color: COLORS.axis, maxPoints: 2, widthPx });
+  bodyRoot.add(axisLine.object);
   const axisHead = new THREE.Mesh(
     new THREE.ConeGeometry(0.07, 0.22, 16),
     new THREE.MeshBasicMaterial({ color: COLORS.axis }),
@@ -196,139 +212,96 @@ export function createDoubleCoverView(
 
   const wall = new THREE.Mesh(
     new THREE.BoxGeometry(1.6, 1.1, 0.12),
-    new THREE.MeshStandardMaterial({ color: '#9aa0a8', roughness: 0.8 }),
+    new THREE.MeshStandardMaterial({ color: COLORS.body, roughness: 0.8 }),
   );
   wall.position.set(0, 0, 0.06);
   bench.add(wall);
   const wallLabel = labels.add(wall, text.wall, undefined, new THREE.Vector3(0, 0, 0.3));
-  const bodyLabel = labels.add(bodyRoot, text.body, undefined, new THREE.Vector3(0, 0, -1.05));
+  const bodyLabel = labels.add(bodyRoot, '', undefined, new THREE.Vector3(0, 0, -1.05));
+  setBodyLabel(bodyLabel, text.body);
 
-  const beltVertices = 2 * (BELT_SAMPLES + 1);
-  const beltPositions = new Float32Array(3 * beltVertices);
-  const beltNormals = new Float32Array(3 * beltVertices);
-  const beltColors = new Float32Array(3 * beltVertices);
-  const beltSamples = new Float64Array(BELT_SAMPLE_STRIDE * (BELT_SAMPLES + 1));
-  const beltIndex: number[] = [];
-  for (let i = 0; i < BELT_SAMPLES; i++) {
-    const a = 2 * i;
-    beltIndex.push(a, a + 2, a + 1, a + 1, a + 2, a + 3);
-  }
-  // Bands across the front face (a second cue beside its colour): the twist is easy to count.
-  const bandA = new THREE.Color(OKABE_ITO.skyBlue);
-  const bandB = new THREE.Color(OKABE_ITO.blue);
-  for (let i = 0; i <= BELT_SAMPLES; i++) {
-    const c = Math.floor(i / 8) % 2 === 0 ? bandA : bandB;
-    for (let e = 0; e < 2; e++) c.toArray(beltColors, 3 * (2 * i + e));
-  }
-  const beltGeometry = new THREE.BufferGeometry();
-  const beltPosAttr = new THREE.BufferAttribute(beltPositions, 3);
-  const beltNormAttr = new THREE.BufferAttribute(beltNormals, 3);
-  beltPosAttr.setUsage(THREE.DynamicDrawUsage);
-  beltNormAttr.setUsage(THREE.DynamicDrawUsage);
-  beltGeometry.setAttribute('position', beltPosAttr);
-  beltGeometry.setAttribute('normal', beltNormAttr);
-  beltGeometry.setAttribute('color', new THREE.BufferAttribute(beltColors, 3));
-  beltGeometry.setIndex(beltIndex);
-  const beltFront = new THREE.Mesh(
-    beltGeometry,
-    new THREE.MeshStandardMaterial({ vertexColors: true, side: THREE.FrontSide, roughness: 0.6 }),
-  );
-  const beltBack = new THREE.Mesh(
-    beltGeometry,
-    new THREE.MeshStandardMaterial({ color: OKABE_ITO.yellow, side: THREE.BackSide, roughness: 0.6 }),
-  );
-  beltFront.frustumCulled = false;
-  beltBack.frustumCulled = false;
-  beltFront.name = 'belt-front';
-  beltBack.name = 'belt-back';
-  bench.add(beltFront, beltBack);
+  const belt = createBelt(BELT_LENGTH);
+  bench.add(belt.object);
 
-  // ---- Layout and camera ----------------------------------------------------------------------
+  // ---- Layout and framing -----------------------------------------------------------------
+  // Each step is framed once (animated when the step changes); the reader's orbit or zoom is then
+  // kept until the next step, and a resize re-frames only while the reader has not moved the view.
   let userMoved = false;
   const onControlsStart = (): void => {
     userMoved = true;
   };
   viewport.controls.addEventListener('start', onControlsStart);
-  let layoutNow: Layout | null = null;
-  function fit(): void {
+  let layout: Layout | null = null;
+  let framedStep = initial.step;
+  function applyLayout(): boolean {
     const w = Math.max(1, viewport.host.clientWidth);
-    const h = Math.max(1, viewport.host.clientHeight);
-    const aspect = w / h;
-    const layout = aspect < 0.95 ? TALL : WIDE;
-    if (layout !== layoutNow) {
-      layoutNow = layout;
-      frame.group.position.copy(layout.frame);
-      bench.position.copy(layout.wall);
-    }
-    if (userMoved) return;
-    // The smallest distance at which every corner of the layout's box is inside the view.
-    const camera = viewport.camera;
-    const dir = layout.cameraDir;
-    const center = layout.box.getCenter(new THREE.Vector3());
-    const right = new THREE.Vector3().crossVectors(dir, camera.up).negate().normalize();
-    const up = new THREE.Vector3().crossVectors(right, dir).negate().normalize();
-    const tanV = Math.tan(THREE.MathUtils.degToRad(camera.fov / 2));
-    const tanH = tanV * aspect;
-    let distance = 0;
-    const corner = new THREE.Vector3();
-    for (let c = 0; c < 8; c++) {
-      corner.set(
-        c & 1 ? layout.box.max.x : layout.box.min.x,
-        c & 2 ? layout.box.max.y : layout.box.min.y,
-        c & 4 ? layout.box.max.z : layout.box.min.z,
-      );
-      corner.sub(center);
-      const depth = corner.dot(dir);
-      distance = Math.max(
-        distance,
-        depth + Math.abs(corner.dot(right)) / tanH,
-        depth + Math.abs(corner.dot(up)) / tanV,
-      );
-    }
-    camera.position.copy(center).addScaledVector(dir, distance * 1.02);
-    viewport.controls.target.copy(center);
-    camera.lookAt(center);
-    viewport.controls.update();
-    viewport.requestRender();
+    const hgt = Math.max(1, viewport.host.clientHeight);
+    const next = w / hgt < 0.95 ? TALL : WIDE;
+    if (next === layout) return false;
+    layout = next;
+    frame.group.position.set(next.frame[0], next.frame[1], next.frame[2]);
+    bench.position.set(next.wall[0], next.wall[1], next.wall[2]);
+    return true;
   }
-  const resizeObserver = new ResizeObserver(() => fit());
+  function frameStep(step: number, animate: boolean): void {
+    applyLayout();
+    framedStep = step;
+    userMoved = false;
+    const l = layout ?? WIDE;
+    viewport.frameBox(stepBox(l, step), { fill: FILL, animate, direction: l.cameraDir });
+  }
+  const resizeObserver = new ResizeObserver(() => {
+    const changed = applyLayout();
+    if (!userMoved || changed) frameStep(framedStep, false);
+  });
   resizeObserver.observe(viewport.host);
-  fit();
+  frameStep(initial.step, false);
 
+  // ---- The pose ---------------------------------------------------------------------------
   let lastU0 = NaN;
   let lastU1 = NaN;
   let lastU2 = NaN;
   let qStatus: S3ProjectStatus | '' = '';
   let mqStatus: S3ProjectStatus | '' = '';
 
+  /** The line along u, the axis arrow, the label offsets and the traces: once per axis. */
   function placeAxis(u: Vec3): void {
     if (u[0] === lastU0 && u[1] === lastU1 && u[2] === lastU2) return;
     lastU0 = u[0];
     lastU1 = u[1];
     lastU2 = u[2];
     const b = FRAME_BOUND;
-    const l = uLine.array;
-    l[0] = -b * u[0];
-    l[1] = -b * u[1];
-    l[2] = -b * u[2];
-    l[3] = b * u[0];
-    l[4] = b * u[1];
-    l[5] = b * u[2];
-    uLine.buffer.needsUpdate = true;
-    uLine.line.computeLineDistances();
-    lineTip.position.set(-0.8 * b * u[0], -0.8 * b * u[1], -0.8 * b * u[2]);
+    for (let i = 0; i < 3; i++) {
+      _two[i] = -b * u[i];
+      _two[3 + i] = b * u[i];
+    }
+    uLine.setPoints(_two, 2);
     const a = 1.15;
-    const al = axisLine.array;
-    al[0] = -a * u[0];
-    al[1] = -a * u[1];
-    al[2] = -a * u[2];
-    al[3] = a * u[0];
-    al[4] = a * u[1];
-    al[5] = a * u[2];
-    axisLine.buffer.needsUpdate = true;
+    for (let i = 0; i < 6; i++) _two[i] *= a / b;
+    axisLine.setPoints(_two, 2);
     _v.set(u[0], u[1], u[2]);
     axisHead.position.copy(_v).multiplyScalar(a);
     axisHead.quaternion.setFromUnitVectors(Y_UP, _v);
+
+    // Labels beside the line, never on it: q's on one side, −q's and the line's on the other.
+    perpendicularTowards(u, TILT_TOWARDS, _side);
+    const s = LABEL_SIDE;
+    qLabel.position.set(s * _side[0], s * _side[1], s * _side[2]);
+    mqLabel.position.set(-s * _side[0], -s * _side[1], -s * _side[2]);
+    lineTip.position.set(
+      -0.85 * b * u[0] + 1.6 * s * _side[0],
+      -0.85 * b * u[1] + 1.6 * s * _side[1],
+      -0.85 * b * u[2] + 1.6 * s * _side[2],
+    );
+
+    // The loop's traces, 0° to 720° in whole degrees, and the attempt at 360°.
+    perpendicularTowards(u, TILT_TOWARDS, _w);
+    fillLoopPath(u, 1, LOOP_POINTS, pathQ, pathMinusQ);
+    qLoop.setPath(pathQ, LOOP_POINTS);
+    mqLoop.setPath(pathMinusQ, LOOP_POINTS);
+    fillAttemptPath(u, _w, 2 * Math.PI, ATTEMPT_POINTS, pathQ, pathMinusQ);
+    qAttempt.setPath(pathQ, ATTEMPT_POINTS);
+    mqAttempt.setPath(pathMinusQ, ATTEMPT_POINTS);
   }
 
   function placeMarker(
@@ -351,13 +324,12 @@ export function createDoubleCoverView(
 
   function setPose(angleDeg: number, u: Vec3, tau: number): void {
     placeAxis(u);
-    perpendicularTowards(u, TILT_TOWARDS, _w);
     const angleRad = (angleDeg * Math.PI) / 180;
     // The body hangs at the belt's end, f(τ, 1) (beltFrame): q itself while τ = 0, and exactly 1 at
     // 720° for every τ (computed exactly there). Only the attempt at 360° moves it with τ: the belt
     // comes flat only if the body turns once more, and q travels on from −1 back to 1.
-    const moving = tau > 0 && angleDeg % 720 !== 0;
-    if (moving) beltFrame(u, _w, angleRad, tau, 1, _qBody);
+    const attempt = tau > 0 && angleDeg % 720 !== 0;
+    if (attempt) beltFrame(u, _w, angleRad, tau, 1, _qBody);
     else polarQuatDeg(u, angleDeg, _qBody);
     antipode(_qBody, _mq);
 
@@ -375,72 +347,43 @@ export function createDoubleCoverView(
     mqStatus = ms;
 
     // The traces: q(θ') and −q(θ') for θ' from 0 to θ, then (the attempt) f(τ', 1) for τ' ≤ τ.
-    for (let i = 0; i < TRACE_POINTS + ATTEMPT_POINTS; i++) {
-      const o = 4 * i;
-      if (i < TRACE_POINTS) polarQuatDeg(u, (angleDeg * i) / (TRACE_POINTS - 1), _q);
-      else beltFrame(u, _w, angleRad, (tau * (i - TRACE_POINTS + 1)) / ATTEMPT_POINTS, 1, _q);
-      tracePath[o] = _q[0];
-      tracePath[o + 1] = _q[1];
-      tracePath[o + 2] = _q[2];
-      tracePath[o + 3] = _q[3];
-      traceAntipodes[o] = -_q[0];
-      traceAntipodes[o + 1] = -_q[1];
-      traceAntipodes[o + 2] = -_q[2];
-      traceAntipodes[o + 3] = -_q[3];
-    }
-    const n = angleDeg > 0 ? TRACE_POINTS + (moving ? ATTEMPT_POINTS : 0) : 0;
-    qTrace.setPath(tracePath, n);
-    mqTrace.setPath(traceAntipodes, n);
+    const loopCount = angleDeg > 0 ? Math.floor(angleDeg) + 1 : 0;
+    qLoop.reveal(loopCount);
+    mqLoop.reveal(loopCount);
+    const attemptCount = attempt ? Math.floor(tau * (ATTEMPT_POINTS - 1)) + 1 : 0;
+    qAttempt.reveal(attemptCount);
+    mqAttempt.reveal(attemptCount);
 
     // The body: R_q (= R_−q).
     body.quaternion.copy(toThreeQuaternion(_qBody, _threeQ));
 
     // The belt: its framing F(s) (beltFrame), bent along, from the wall down to the body.
-    beltCurve(u, _w, angleRad, tau, BELT_BASIS, BELT_SAMPLES, BELT_BEND, beltSamples);
-    const hw = BELT_WIDTH / 2;
-    for (let i = 0; i <= BELT_SAMPLES; i++) {
-      const o = BELT_SAMPLE_STRIDE * i;
-      const cx = BELT_LENGTH * beltSamples[o];
-      const cy = BELT_LENGTH * beltSamples[o + 1];
-      const cz = BELT_LENGTH * beltSamples[o + 2];
-      const ax = hw * beltSamples[o + 3];
-      const ay = hw * beltSamples[o + 4];
-      const az = hw * beltSamples[o + 5];
-      const v = 6 * i;
-      beltPositions[v] = cx - ax;
-      beltPositions[v + 1] = cy - ay;
-      beltPositions[v + 2] = cz - az;
-      beltPositions[v + 3] = cx + ax;
-      beltPositions[v + 4] = cy + ay;
-      beltPositions[v + 5] = cz + az;
-      for (let e = 0; e < 6; e += 3) {
-        beltNormals[v + e] = beltSamples[o + 6];
-        beltNormals[v + e + 1] = beltSamples[o + 7];
-        beltNormals[v + e + 2] = beltSamples[o + 8];
-      }
-    }
-    beltPosAttr.needsUpdate = true;
-    beltNormAttr.needsUpdate = true;
+    belt.update(u, _w, angleRad, tau);
     viewport.requestRender();
   }
 
   function setTheme(t: ThemeName): void {
+    theme = t;
     widthPx = THEME_VIEW[t].lineWidthPx;
     frame.setLineWidth(widthPx);
-    frame.setNeutralColor(t === 'light' ? '#6b7079' : '#b4b8bf');
-    uLine.line.material.linewidth = Math.max(1, widthPx / 2);
-    axisLine.line.material.linewidth = widthPx;
-    qTrace.setWidth(widthPx + 2);
-    mqTrace.setWidth(widthPx + 1);
+    frame.setNeutralColor(COLORS.body, THEME_VIEW[t].text);
+    lineLabel.element.style.color = THEME_VIEW[t].text;
+    uLine.setWidth(Math.max(1, widthPx / 2));
+    axisLine.setWidth(widthPx);
+    qLoop.setWidth(widthPx + 2);
+    qAttempt.setWidth(widthPx + 2);
+    mqLoop.setWidth(widthPx + 1);
+    mqAttempt.setWidth(widthPx + 1);
     viewport.requestRender();
   }
 
   function setLang(l: Lang): void {
+    lang = l;
     text = VIEW_TEXT[l];
     labels.setText(wallLabel, text.wall);
     labels.setText(lineLabel, text.line);
-    labels.setText(bodyLabel, text.body);
-    // Force the point labels to be rewritten at the next pose.
+    setBodyLabel(bodyLabel, text.body);
+    // The point labels are rewritten at the next pose.
     qStatus = '';
     mqStatus = '';
     viewport.requestRender();
@@ -454,9 +397,9 @@ export function createDoubleCoverView(
     _ndc.set(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
     raycaster.setFromCamera(_ndc, viewport.camera);
     _hits.length = 0;
-    // A generous pick: markers are small, so test against slightly enlarged bounding spheres too.
     raycaster.intersectObjects(pickables, false, _hits);
     if (_hits.length > 0) return (_hits[0].object.userData.point as PointName) ?? null;
+    // A generous pick: the markers are small, so a ray that passes near one picks it too.
     let best: PointName | null = null;
     let bestD = 0.25;
     for (const m of pickables) {
@@ -474,15 +417,19 @@ export function createDoubleCoverView(
   setTheme(theme);
 
   return {
+    update(snap) {
+      if (snap.theme !== theme) setTheme(snap.theme);
+      if (snap.lang !== lang) setLang(snap.lang);
+    },
     setPose,
-    setTheme,
-    setLang,
+    frameStep,
     pick,
     dispose() {
       resizeObserver.disconnect();
       viewport.controls.removeEventListener('start', onControlsStart);
-      qTrace.dispose();
-      mqTrace.dispose();
+      for (const t of traces) t.dispose();
+      uLine.dispose();
+      axisLine.dispose();
       frame.dispose();
       for (const l of [qLabel, mqLabel, axisLabel, wallLabel, bodyLabel, lineLabel]) {
         l.removeFromParent();
