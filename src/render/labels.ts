@@ -1,70 +1,504 @@
 /**
- * Text labels that follow 3D points (three.js's CSS2DRenderer), drawn as an overlay after each
- * render of the viewport. Labels are DOM text (`textContent`, never HTML): readable by screen
- * readers' users through the aria-live summary, crisp on a projector, and a second cue beside colour.
+ * Text labels that follow 3D points, drawn as an overlay after each render of the viewport. Labels
+ * are DOM text (text nodes and <sub>/<sup> elements, never HTML): readable by screen readers' users
+ * through the aria-live summary, crisp on a projector, and a second cue beside colour.
+ *
+ * The layer places them itself (no CSS2DRenderer): each frame it projects every label's anchor,
+ * declutters (a label that would overlap a more important one, or a body the scene asked it to keep
+ * clear of, moves to a free spot beside its anchor or hides), and writes a label's transform only
+ * when its position changed. Nothing allocates per frame: records and boxes are preallocated, sizes
+ * come from a ResizeObserver (read only when a label's content or font changed).
+ *
+ * A scene gives a label a `priority` (higher wins; equal priorities: the earlier label wins) and
+ * names the bodies labels must not cover with `avoid([...objects])`.
  */
 import * as THREE from 'three';
-import { CSS2DObject, CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import type { Viewport } from './viewport';
+
+/** Conventional priorities: coordinate-axis names give way to everything else. */
+export const LABEL_PRIORITY = { axis: -10, normal: 0, key: 10 } as const;
+
+export interface LabelOptions {
+  /** Higher wins a contested spot (default `LABEL_PRIORITY.normal`). */
+  readonly priority?: number;
+}
 
 export interface LabelLayer {
   /** Adds a label at `position` (in `parent`'s frame) and returns it; move it with `.position`. */
-  add(parent: THREE.Object3D, text: string, color?: string, position?: THREE.Vector3Like): CSS2DObject;
-  /** Changes a label's text. */
+  add(
+    parent: THREE.Object3D,
+    text: string,
+    color?: string,
+    position?: THREE.Vector3Like,
+    options?: LabelOptions,
+  ): CSS2DObject;
+  /** Changes a label's text (`q_s`, `n_{1}`, `x^2` are written with real subscripts and superscripts). */
   setText(label: CSS2DObject, text: string): void;
+  /** Changes a label's priority. */
+  setPriority(label: CSS2DObject, priority: number): void;
+  /** The objects (bodies) no label may be drawn over: their screen boxes, taken each frame. */
+  avoid(objects: readonly THREE.Object3D[]): void;
   dispose(): void;
 }
 
-export function createLabelLayer(viewport: Viewport): LabelLayer {
-  const renderer = new CSS2DRenderer();
-  const el = renderer.domElement;
-  el.classList.add('qlab-labels');
-  el.style.position = 'absolute';
-  el.style.inset = '0';
-  el.style.pointerEvents = 'none';
-  viewport.host.appendChild(el);
-  const labels = new Set<CSS2DObject>();
+// ---------- Text: real subscripts and symbols instead of TeX ----------
 
-  // The size CSS2DRenderer positions labels with (its own, set by setSize; the element's CSS box
-  // says nothing about it).
-  let width = -1;
-  let height = -1;
-  const sync = (): void => {
-    const w = viewport.host.clientWidth;
-    const h = viewport.host.clientHeight;
-    if (w !== width || h !== height) {
-      renderer.setSize(w, h);
-      width = w;
-      height = h;
-    }
-    renderer.render(viewport.scene, viewport.camera);
+export interface LabelSegment {
+  readonly kind: 'text' | 'sub' | 'sup';
+  readonly text: string;
+}
+
+const TEX_SYMBOLS: Readonly<Record<string, string>> = {
+  alpha: 'α',
+  beta: 'β',
+  gamma: 'γ',
+  delta: 'δ',
+  varepsilon: 'ε',
+  epsilon: 'ε',
+  theta: 'θ',
+  lambda: 'λ',
+  mu: 'μ',
+  pi: 'π',
+  sigma: 'σ',
+  tau: 'τ',
+  phi: 'φ',
+  varphi: 'φ',
+  psi: 'ψ',
+  omega: 'ω',
+  Omega: 'Ω',
+  cdot: '·',
+  circ: '∘',
+  times: '×',
+  infty: '∞',
+  to: '→',
+  pm: '±',
+  approx: '≈',
+  ne: '≠',
+  neq: '≠',
+  le: '≤',
+  ge: '≥',
+  mathbb: '',
+  mathrm: '',
+  text: '',
+  operatorname: '',
+};
+
+/** Replaces TeX commands by their symbols (unknown ones lose their backslash). */
+function symbols(text: string): string {
+  return text
+    .replace(/\\([A-Za-z]+)\s?/g, (_, name: string) => TEX_SYMBOLS[name] ?? name)
+    .replace(/[{}\\]/g, '');
+}
+
+/**
+ * Splits a label's text into plain runs, subscripts and superscripts: `q_s` -> q, sub s; `S_{n_2}`
+ * -> S, sub n2 (nested marks flatten); `-q_f` -> −q, sub f (a leading hyphen is a minus). Text with no
+ * `_`, `^` or `\` comes back as one run.
+ */
+export function parseLabelText(text: string): LabelSegment[] {
+  if (!/[_^\\]/.test(text)) return [{ kind: 'text', text: text.replace(/^-(?=\S)/, '−') }];
+  const out: LabelSegment[] = [];
+  let plain = '';
+  let i = 0;
+  const push = (kind: LabelSegment['kind'], s: string): void => {
+    if (s) out.push({ kind, text: s });
   };
-  const stop = viewport.onAfterRender(sync);
+  while (i < text.length) {
+    const c = text[i];
+    if ((c === '_' || c === '^') && i + 1 < text.length) {
+      let arg: string;
+      if (text[i + 1] === '{') {
+        let depth = 1;
+        let j = i + 2;
+        while (j < text.length && depth > 0) {
+          if (text[j] === '{') depth++;
+          else if (text[j] === '}') depth--;
+          j++;
+        }
+        arg = text.slice(i + 2, j - 1);
+        i = j;
+      } else if (text[i + 1] === '\\') {
+        const m = /^\\[A-Za-z]+/.exec(text.slice(i + 1));
+        arg = m ? m[0] : '\\';
+        i += 1 + arg.length;
+      } else {
+        arg = text[i + 1];
+        i += 2;
+      }
+      push('text', symbols(plain));
+      plain = '';
+      push(c === '_' ? 'sub' : 'sup', symbols(arg.replace(/[_^]/g, '')));
+    } else {
+      plain += c;
+      i++;
+    }
+  }
+  push('text', symbols(plain));
+  if (out.length > 0 && out[0].kind === 'text')
+    out[0] = { kind: 'text', text: out[0].text.replace(/^-(?=\S)/, '−') };
+  return out;
+}
+
+/** Writes a label's text into an element: text nodes and <sub>/<sup>, never HTML. */
+export function writeLabelText(el: HTMLElement, text: string): void {
+  const parts = parseLabelText(text);
+  if (parts.length === 1 && parts[0].kind === 'text') {
+    if (el.textContent !== parts[0].text || el.childElementCount > 0) el.textContent = parts[0].text;
+    return;
+  }
+  el.replaceChildren(
+    ...parts.map((p) => {
+      if (p.kind === 'text') return document.createTextNode(p.text);
+      const s = document.createElement(p.kind);
+      s.textContent = p.text;
+      return s;
+    }),
+  );
+}
+
+// ---------- Placement: pure, on preallocated buffers ----------
+
+/** Where a label may go relative to its anchor, in units of its own width / height (tried in order). */
+export const CANDIDATES: readonly (readonly [number, number])[] = [
+  [0, 0],
+  [0, -1.05],
+  [0, 1.05],
+  [0.75, 0],
+  [-0.75, 0],
+  [0.7, -1.05],
+  [-0.7, -1.05],
+  [0.7, 1.05],
+  [-0.7, 1.05],
+  [0, -2.1],
+  [0, 2.1],
+];
+
+/** The buffers placement works on; one slot per label, in priority order. */
+export interface Placement {
+  count: number;
+  /** Anchor on screen (px), the label's size (px), whether it is to be shown at all. */
+  cx: Float64Array;
+  cy: Float64Array;
+  w: Float64Array;
+  h: Float64Array;
+  want: Uint8Array;
+  /** Out: the chosen candidate (-1: hidden) and its offset. Also in: last frame's choice, tried first. */
+  choice: Int16Array;
+  dx: Float64Array;
+  dy: Float64Array;
+}
+
+export function createPlacement(capacity: number): Placement {
+  return {
+    count: 0,
+    cx: new Float64Array(capacity),
+    cy: new Float64Array(capacity),
+    w: new Float64Array(capacity),
+    h: new Float64Array(capacity),
+    want: new Uint8Array(capacity),
+    choice: new Int16Array(capacity).fill(0),
+    dx: new Float64Array(capacity),
+    dy: new Float64Array(capacity),
+  };
+}
+
+/** Overlap allowed between two boxes (px): a touch is not a collision. */
+const SLACK = 1;
+
+function hits(
+  p: Placement,
+  upTo: number,
+  x0: number,
+  y0: number,
+  x1: number,
+  y1: number,
+  obstacles: Float64Array,
+  obstacleCount: number,
+): boolean {
+  for (let j = 0; j < upTo; j++) {
+    if (p.choice[j] < 0 || !p.want[j]) continue;
+    const ax0 = p.cx[j] + p.dx[j] - p.w[j] / 2;
+    const ay0 = p.cy[j] + p.dy[j] - p.h[j] / 2;
+    if (x0 < ax0 + p.w[j] - SLACK && x1 > ax0 + SLACK && y0 < ay0 + p.h[j] - SLACK && y1 > ay0 + SLACK)
+      return true;
+  }
+  for (let k = 0; k < obstacleCount; k++) {
+    const o = k * 4;
+    if (x0 < obstacles[o + 2] && x1 > obstacles[o] && y0 < obstacles[o + 3] && y1 > obstacles[o + 1])
+      return true;
+  }
+  return false;
+}
+
+/** Gap (px) between a label moved off a body and the body's box. */
+const OFF_BODY_GAP = 3;
+
+/** Tries candidate `c` for slot `i` (offsets into dx/dy); true when it is free. */
+function tryCandidate(
+  p: Placement,
+  i: number,
+  c: number,
+  width: number,
+  height: number,
+  obstacles: Float64Array,
+  obstacleCount: number,
+  useObstacles: boolean,
+): boolean {
+  const w = p.w[i];
+  const h = p.h[i];
+  let ox: number;
+  let oy: number;
+  if (c < CANDIDATES.length) {
+    ox = CANDIDATES[c][0] * w;
+    oy = CANDIDATES[c][1] * h;
+  } else {
+    // Just outside obstacle k, on side s (above, below, right, left), nearest the anchor.
+    const k = (c - CANDIDATES.length) >> 2;
+    const s = (c - CANDIDATES.length) & 3;
+    if (k >= obstacleCount) return false;
+    const o = k * 4;
+    ox = 0;
+    oy = 0;
+    if (s === 0) oy = obstacles[o + 1] - OFF_BODY_GAP - h / 2 - p.cy[i];
+    else if (s === 1) oy = obstacles[o + 3] + OFF_BODY_GAP + h / 2 - p.cy[i];
+    else if (s === 2) ox = obstacles[o + 2] + OFF_BODY_GAP + w / 2 - p.cx[i];
+    else ox = obstacles[o] - OFF_BODY_GAP - w / 2 - p.cx[i];
+  }
+  const x0 = p.cx[i] + ox - w / 2;
+  const y0 = p.cy[i] + oy - h / 2;
+  // The anchor's own spot may run off the edge; a moved label must stay inside.
+  if (c !== 0 && (x0 < 0 || y0 < 0 || x0 + w > width || y0 + h > height)) return false;
+  if (hits(p, i, x0, y0, x0 + w, y0 + h, obstacles, useObstacles ? obstacleCount : 0)) return false;
+  p.dx[i] = ox;
+  p.dy[i] = oy;
+  return true;
+}
+
+/**
+ * Places labels in slot order (the most important first): each takes the first spot that overlaps
+ * no label placed before it and no obstacle (boxes `x0, y0, x1, y1` in `obstacles`: the bodies) and
+ * stays inside `width` x `height`: its anchor, last frame's spot, the spots around the anchor, then
+ * just outside each body. With none free of both, the first spot free of labels (over a body, rather
+ * than gone); with none at all it is hidden (`choice` -1). Allocation-free.
+ */
+export function placeLabels(
+  p: Placement,
+  width: number,
+  height: number,
+  obstacles: Float64Array,
+  obstacleCount: number,
+): void {
+  const total = CANDIDATES.length + 4 * obstacleCount;
+  for (let i = 0; i < p.count; i++) {
+    const prev = p.choice[i];
+    p.choice[i] = -1;
+    if (!p.want[i]) continue;
+    for (let pass = 0; pass < 2 && p.choice[i] < 0; pass++) {
+      const useObstacles = pass === 0;
+      if (tryCandidate(p, i, 0, width, height, obstacles, obstacleCount, useObstacles)) p.choice[i] = 0;
+      else if (
+        prev > 0 &&
+        prev < total &&
+        tryCandidate(p, i, prev, width, height, obstacles, obstacleCount, useObstacles)
+      )
+        p.choice[i] = prev;
+      else
+        for (let c = 1; c < total; c++) {
+          if (c === prev) continue;
+          if (tryCandidate(p, i, c, width, height, obstacles, obstacleCount, useObstacles)) {
+            p.choice[i] = c;
+            break;
+          }
+        }
+    }
+  }
+}
+
+// ---------- The layer ----------
+
+interface Rec {
+  obj: CSS2DObject;
+  el: HTMLElement;
+  priority: number;
+  order: number;
+  w: number;
+  h: number;
+  /** Last written: translate x, y (px) and whether shown. */
+  tx: number;
+  ty: number;
+  shown: boolean;
+}
+
+const _v = new THREE.Vector3();
+const _box = new THREE.Box3();
+
+/** Whether an object and all its ancestors are visible. */
+function reallyVisible(o: THREE.Object3D | null): boolean {
+  for (let a = o; a; a = a.parent) if (!a.visible) return false;
+  return true;
+}
+
+export function createLabelLayer(viewport: Viewport): LabelLayer {
+  const layer = document.createElement('div');
+  layer.className = 'qlab-labels';
+  viewport.host.appendChild(layer);
+  const recs: Rec[] = [];
+  const byObj = new Map<CSS2DObject, Rec>();
+  let order = 0;
+  let place = createPlacement(16);
+  let avoidList: readonly THREE.Object3D[] = [];
+  let obstacles = new Float64Array(16);
+
+  const sizes = new ResizeObserver((entries) => {
+    for (const e of entries) {
+      const r = byObj.get((e.target as HTMLElement & { __qlabLabel?: CSS2DObject }).__qlabLabel!);
+      if (!r) continue;
+      const b = e.borderBoxSize?.[0];
+      r.w = b ? b.inlineSize : (e.target as HTMLElement).offsetWidth;
+      r.h = b ? b.blockSize : (e.target as HTMLElement).offsetHeight;
+    }
+    viewport.requestRender();
+  });
+
+  function resort(): void {
+    recs.sort((a, b) => b.priority - a.priority || a.order - b.order);
+    if (place.cx.length < recs.length) {
+      const old = place;
+      place = createPlacement(recs.length * 2);
+      place.choice.set(old.choice);
+    }
+    place.choice.fill(0);
+  }
+
+  const frame = (): void => {
+    const width = viewport.host.clientWidth;
+    const height = viewport.host.clientHeight;
+    const camera = viewport.camera;
+    // The bodies to keep clear of: their world boxes, projected.
+    if (obstacles.length < avoidList.length * 4) obstacles = new Float64Array(avoidList.length * 8);
+    let nObs = 0;
+    for (let k = 0; k < avoidList.length; k++) {
+      const o = avoidList[k];
+      if (!reallyVisible(o)) continue;
+      _box.setFromObject(o);
+      if (_box.isEmpty()) continue;
+      let x0 = Infinity;
+      let y0 = Infinity;
+      let x1 = -Infinity;
+      let y1 = -Infinity;
+      for (let c = 0; c < 8; c++) {
+        _v.set(
+          c & 1 ? _box.max.x : _box.min.x,
+          c & 2 ? _box.max.y : _box.min.y,
+          c & 4 ? _box.max.z : _box.min.z,
+        );
+        _v.project(camera);
+        const sx = (_v.x * 0.5 + 0.5) * width;
+        const sy = (-_v.y * 0.5 + 0.5) * height;
+        if (sx < x0) x0 = sx;
+        if (sx > x1) x1 = sx;
+        if (sy < y0) y0 = sy;
+        if (sy > y1) y1 = sy;
+      }
+      obstacles[nObs * 4] = x0;
+      obstacles[nObs * 4 + 1] = y0;
+      obstacles[nObs * 4 + 2] = x1;
+      obstacles[nObs * 4 + 3] = y1;
+      nObs++;
+    }
+    place.count = recs.length;
+    for (let i = 0; i < recs.length; i++) {
+      const r = recs[i];
+      let want = r.el.firstChild !== null && reallyVisible(r.obj) && r.obj.layers.test(camera.layers);
+      if (want) {
+        _v.setFromMatrixPosition(r.obj.matrixWorld).project(camera);
+        want = _v.z >= -1 && _v.z <= 1;
+        place.cx[i] = (_v.x * 0.5 + 0.5) * width;
+        place.cy[i] = (-_v.y * 0.5 + 0.5) * height;
+      }
+      place.want[i] = want ? 1 : 0;
+      place.w[i] = r.w;
+      place.h[i] = r.h;
+    }
+    placeLabels(place, width, height, obstacles, nObs);
+    for (let i = 0; i < recs.length; i++) {
+      const r = recs[i];
+      const show = place.choice[i] >= 0;
+      if (show !== r.shown) {
+        r.el.style.visibility = show ? '' : 'hidden';
+        r.shown = show;
+      }
+      if (!show) continue;
+      const x = Math.round((place.cx[i] + place.dx[i] - r.w / 2) * 10) / 10;
+      const y = Math.round((place.cy[i] + place.dy[i] - r.h / 2) * 10) / 10;
+      if (x !== r.tx || y !== r.ty) {
+        r.el.style.transform = `translate(${x}px,${y}px)`;
+        r.tx = x;
+        r.ty = y;
+      }
+    }
+  };
+  const stop = viewport.onAfterRender(frame);
+
+  function remove(r: Rec): void {
+    sizes.unobserve(r.el);
+    r.obj.removeFromParent();
+    r.el.remove();
+    byObj.delete(r.obj);
+  }
 
   return {
-    add(parent, text, color, position) {
+    add(parent, text, color, position, options) {
       const div = document.createElement('div');
       div.className = 'qlab-label';
-      div.textContent = text;
+      writeLabelText(div, text);
       if (color) div.style.color = color;
       const label = new CSS2DObject(div);
+      div.style.pointerEvents = 'none';
+      (div as HTMLElement & { __qlabLabel?: CSS2DObject }).__qlabLabel = label;
       if (position) label.position.set(position.x, position.y, position.z);
       parent.add(label);
-      labels.add(label);
+      layer.appendChild(div);
+      const rec: Rec = {
+        obj: label,
+        el: div,
+        priority: options?.priority ?? LABEL_PRIORITY.normal,
+        order: order++,
+        w: div.offsetWidth,
+        h: div.offsetHeight,
+        tx: NaN,
+        ty: NaN,
+        shown: true,
+      };
+      recs.push(rec);
+      byObj.set(label, rec);
+      sizes.observe(div);
+      resort();
       viewport.requestRender();
       return label;
     },
     setText(label, text) {
-      if (label.element.textContent !== text) label.element.textContent = text;
+      writeLabelText(label.element, text);
+      viewport.requestRender();
+    },
+    setPriority(label, priority) {
+      const r = byObj.get(label);
+      if (!r || r.priority === priority) return;
+      r.priority = priority;
+      resort();
+      viewport.requestRender();
+    },
+    avoid(objects) {
+      avoidList = objects.slice();
+      viewport.requestRender();
     },
     dispose() {
       stop();
-      for (const l of labels) {
-        l.removeFromParent();
-        l.element.remove();
-      }
-      labels.clear();
-      el.remove();
+      sizes.disconnect();
+      for (const r of recs) remove(r);
+      recs.length = 0;
+      layer.remove();
     },
   };
 }

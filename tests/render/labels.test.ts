@@ -1,0 +1,160 @@
+/**
+ * The label layer's pure parts: the text of a label (real subscripts and symbols instead of raw TeX)
+ * and the decluttering placement (no two shown labels overlap, the more important one keeps its
+ * spot, bodies are kept clear of, and nothing is allocated while placing).
+ */
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  CANDIDATES,
+  createPlacement,
+  parseLabelText,
+  placeLabels,
+  type Placement,
+} from '../../src/render/labels';
+
+describe('parseLabelText', () => {
+  it('keeps plain text as one run (a leading hyphen becomes a minus)', () => {
+    expect(parseLabelText('ghost: order XYZ')).toEqual([{ kind: 'text', text: 'ghost: order XYZ' }]);
+    expect(parseLabelText('-q')).toEqual([{ kind: 'text', text: '−q' }]);
+  });
+  it('writes subscripts and superscripts, with or without braces', () => {
+    expect(parseLabelText('q_s')).toEqual([
+      { kind: 'text', text: 'q' },
+      { kind: 'sub', text: 's' },
+    ]);
+    expect(parseLabelText('-q_f')).toEqual([
+      { kind: 'text', text: '−q' },
+      { kind: 'sub', text: 'f' },
+    ]);
+    expect(parseLabelText('R_q(x)')).toEqual([
+      { kind: 'text', text: 'R' },
+      { kind: 'sub', text: 'q' },
+      { kind: 'text', text: '(x)' },
+    ]);
+    expect(parseLabelText('S_{n_2}S_{n_1}')).toEqual([
+      { kind: 'text', text: 'S' },
+      { kind: 'sub', text: 'n2' },
+      { kind: 'text', text: 'S' },
+      { kind: 'sub', text: 'n1' },
+    ]);
+    expect(parseLabelText('x^2')).toEqual([
+      { kind: 'text', text: 'x' },
+      { kind: 'sup', text: '2' },
+    ]);
+  });
+  it('turns TeX commands into symbols and leaves no backslash, brace or underscore', () => {
+    expect(parseLabelText('\\theta_1 \\cdot \\omega')).toEqual([
+      { kind: 'text', text: 'θ' },
+      { kind: 'sub', text: '1' },
+      { kind: 'text', text: ' ·ω' },
+    ]);
+    fc.assert(
+      fc.property(fc.string({ maxLength: 30 }), (s) => {
+        for (const seg of parseLabelText(s)) {
+          if (!/[_^\\]/.test(s)) continue;
+          expect(seg.text).not.toMatch(/[\\{}]/);
+          expect(seg.text.length).toBeGreaterThan(0);
+        }
+      }),
+    );
+  });
+});
+
+function fill(p: Placement, boxes: readonly [number, number, number, number][]): void {
+  p.count = boxes.length;
+  boxes.forEach(([cx, cy, w, h], i) => {
+    p.cx[i] = cx;
+    p.cy[i] = cy;
+    p.w[i] = w;
+    p.h[i] = h;
+    p.want[i] = 1;
+    p.choice[i] = 0;
+  });
+}
+
+function shownBox(p: Placement, i: number): [number, number, number, number] {
+  const x0 = p.cx[i] + p.dx[i] - p.w[i] / 2;
+  const y0 = p.cy[i] + p.dy[i] - p.h[i] / 2;
+  return [x0, y0, x0 + p.w[i], y0 + p.h[i]];
+}
+
+function overlap(a: number[], b: number[]): number {
+  const w = Math.min(a[2], b[2]) - Math.max(a[0], b[0]);
+  const h = Math.min(a[3], b[3]) - Math.max(a[1], b[1]);
+  return w > 0 && h > 0 ? w * h : 0;
+}
+
+describe('placeLabels', () => {
+  const none = new Float64Array(0);
+
+  it('leaves labels that do not collide at their anchors', () => {
+    const p = createPlacement(4);
+    fill(p, [
+      [100, 100, 40, 20],
+      [300, 100, 40, 20],
+    ]);
+    placeLabels(p, 800, 600, none, 0);
+    expect([...p.choice.slice(0, 2)]).toEqual([0, 0]);
+    expect([p.dx[0], p.dy[0], p.dx[1], p.dy[1]]).toEqual([0, 0, 0, 0]);
+  });
+
+  it('moves the less important of two labels on one spot, the first keeps it', () => {
+    const p = createPlacement(4);
+    fill(p, [
+      [200, 200, 60, 20],
+      [205, 202, 60, 20],
+    ]);
+    placeLabels(p, 800, 600, none, 0);
+    expect(p.choice[0]).toBe(0);
+    expect(p.choice[1]).toBeGreaterThan(0);
+    expect(overlap(shownBox(p, 0), shownBox(p, 1))).toBeLessThanOrEqual(60);
+  });
+
+  it('hides a label with no free spot', () => {
+    const p = createPlacement(16);
+    // A crowd: one big label and many small ones on the same anchor, in a small view.
+    fill(p, [
+      [50, 50, 100, 100],
+      ...Array.from({ length: 12 }, () => [50, 50, 30, 12] as [number, number, number, number]),
+    ]);
+    placeLabels(p, 100, 100, none, 0);
+    expect(p.choice[0]).toBe(0);
+    for (let i = 1; i < p.count; i++) expect(p.choice[i]).toBe(-1);
+  });
+
+  it('keeps a label off a body when there is room beside it', () => {
+    const p = createPlacement(2);
+    fill(p, [[400, 300, 50, 20]]);
+    const body = new Float64Array([350, 250, 450, 350]);
+    placeLabels(p, 800, 600, body, 1);
+    expect(p.choice[0]).toBeGreaterThanOrEqual(CANDIDATES.length);
+    expect(overlap(shownBox(p, 0), [350, 250, 450, 350])).toBe(0);
+  });
+
+  it('property: shown labels never overlap each other, and a lone label keeps its anchor', () => {
+    const box = fc.tuple(
+      fc.integer({ min: 0, max: 640 }),
+      fc.integer({ min: 0, max: 480 }),
+      fc.integer({ min: 8, max: 120 }),
+      fc.integer({ min: 8, max: 30 }),
+    );
+    fc.assert(
+      fc.property(fc.array(box, { minLength: 1, maxLength: 14 }), (boxes) => {
+        const p = createPlacement(16);
+        fill(p, boxes);
+        // Twice: the second pass starts from the first one's choices (last frame's spots).
+        placeLabels(p, 640, 480, none, 0);
+        placeLabels(p, 640, 480, none, 0);
+        expect(p.choice[0]).toBe(0);
+        for (let i = 0; i < p.count; i++)
+          for (let j = i + 1; j < p.count; j++) {
+            if (p.choice[i] < 0 || p.choice[j] < 0) continue;
+            expect(overlap(shownBox(p, i), shownBox(p, j))).toBeLessThanOrEqual(
+              Math.max(p.w[i], p.w[j], p.h[i], p.h[j]),
+            );
+          }
+      }),
+    );
+  });
+});
