@@ -1,5 +1,5 @@
 /**
- * Euler and Tait–Bryan angles (Lecture 2.1 h; notes.md W4, W6, §3.7, 4.6).
+ * Euler and Tait–Bryan angles (Lecture 2.1 h; docs/lecture-notes.md W4, W6, §3.7, §4.6).
  *
  * The 12 sequences, named as in scipy: the letters name the axes in the order the elementary
  * rotations are applied. Lowercase = extrinsic (fixed axes), uppercase = intrinsic (moving axes).
@@ -7,8 +7,9 @@
  * - proper Euler (first axis = last): xyx, xzx, yxy, yzy, zxz, zyz.
  * Extrinsic 'abc' with [α, β, γ] is M = R_c(γ) R_b(β) R_a(α); intrinsic 'ABC' is
  * M = R_A(α) R_B(β) R_C(γ), i.e. intrinsic 'ABC' [α, β, γ] = extrinsic 'cba' [γ, β, α].
- * The default 'xyz' with [θ, φ, ψ] is the lecture's M = roll(ψ)·pitch(φ)·yaw(θ) = Rz(ψ)Ry(φ)Rx(θ)
- * (yaw about x applied first; the lecture's names, notes.md W6). Each R_axis(α) is R_q of
+ * The default 'xyz' with [θ, φ, ψ] is M = roll(ψ)·pitch(φ)·yaw(θ) = Rz(ψ)Ry(φ)Rx(θ): this lab's
+ * convention (the lecture leaves the order open; this one matches its matrices), yaw about x applied
+ * first (the lecture's names, docs/lecture-notes.md W6). Each R_axis(α) is R_q of
  * q = (cos α/2, sin α/2 e_axis), counterclockwise by the right-hand rule.
  */
 import { mat3Mul } from './mat';
@@ -116,7 +117,7 @@ export function eulerMatrix3<T extends MutMat>(angles: EulerAngles, order: Euler
 /**
  * The unit quaternion of the Euler angles in `order` (default 'xyz'): extrinsic 'abc' gives
  * q_c(γ) q_b(β) q_a(α), intrinsic 'ABC' gives q_A(α) q_B(β) q_C(γ), with q_e(α) = (cos α/2, sin α/2 e).
- * Default 'xyz' [θ, φ, ψ]: q = q_z(ψ) q_y(φ) q_x(θ) (notes.md "Euler angles"). Lecture 2.1 h,
+ * Default 'xyz' [θ, φ, ψ]: q = q_z(ψ) q_y(φ) q_x(θ) (docs/lecture-notes.md §0, "Euler angles"). Lecture 2.1 h,
  * Theorem 2.1; R_q = eulerMatrix3(angles, order).
  * @throws RangeError for an unknown order or non-finite angles.
  */
@@ -148,11 +149,11 @@ function wrap(a: number): number {
  * The Euler angles of the rotation R_q (any non-zero q; q and −q give the same) in `order`
  * (default 'xyz': [θ, φ, ψ] with R_q = Rz(ψ) Ry(φ) Rx(θ)). Direct from the quaternion, by the method of
  * Bernardes & Viollet (2022) that scipy uses: every angle is an atan2, so it stays accurate near the
- * lock (notes.md 4.6: asin loses half the digits there). Ranges: the middle angle in [−π/2, π/2]
+ * lock (docs/lecture-notes.md §4.6: asin loses half the digits there). Ranges: the middle angle in [−π/2, π/2]
  * (Tait–Bryan) or [0, π] (proper Euler), the others in [−π, π].
  *
  * `gimbalLock` is true when the middle angle is within GIMBAL_LOCK_RAD = 1e-7 rad of its singular
- * value (±π/2 for Tait–Bryan, 0 or π for proper Euler; Lecture 2.1 h corrected, notes.md W4): only a
+ * value (±π/2 for Tait–Bryan, 0 or π for proper Euler; Lecture 2.1 h corrected, docs/lecture-notes.md W4): only a
  * sum or difference of the outer angles is then determined, and the FIRST angle is set to 0
  * (for 'xyz' at φ = ±π/2: θ = 0 and ψ carries ψ ∓ θ, ψ = atan2(−M01, M11)).
  * @throws RangeError for an unknown order, or a zero or non-finite q.

@@ -50,3 +50,12 @@ export const THEME_VIEW = {
 export function applyColorVariables(el: HTMLElement): void {
   for (const [name, value] of Object.entries(COLORS)) el.style.setProperty(`--c-${name}`, value);
 }
+
+/** Colours of materials that carry no meaning (machined parts, glass): one home, like the tokens. */
+export const MATERIAL_COLORS = {
+  metal: '#6b6f76',
+  darkMetal: '#4a4d52',
+  glass: '#1d3557',
+  /** A highlight (aligned gimbal axes): the palette's yellow, with a thicker solid line as second cue. */
+  highlight: OKABE_ITO.yellow,
+} as const;

@@ -10,6 +10,7 @@ import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
+import { MATERIAL_COLORS } from './colors';
 
 export interface GimbalRingOptions {
   /** Centre-line radius of the torus. */
@@ -45,7 +46,7 @@ export interface GimbalRing {
 
 const UP = new THREE.Vector3(0, 1, 0);
 const Z = new THREE.Vector3(0, 0, 1);
-const METAL = 0x6b6f76;
+const METAL = MATERIAL_COLORS.metal;
 
 function cylinderAlong(
   axis: THREE.Vector3,
@@ -126,8 +127,9 @@ export function createGimbalRing(options: GimbalRingOptions): GimbalRing {
   const apply = (): void => {
     ax.material.dashed = !highlighted;
     ax.material.linewidth = highlighted ? axisWidth * 2 : axisWidth;
-    ax.material.color.set(highlighted ? 0xf0e442 : color);
-    ringMaterial.emissive.set(highlighted ? color : 0x000000);
+    ax.material.color.set(highlighted ? MATERIAL_COLORS.highlight : color);
+    if (highlighted) ringMaterial.emissive.copy(color);
+    else ringMaterial.emissive.setScalar(0);
     ringMaterial.emissiveIntensity = highlighted ? 0.45 : 0;
     ax.material.needsUpdate = true;
   };
@@ -183,7 +185,11 @@ export function createGimbalStand(options: GimbalStandOptions): { object: THREE.
   const f = options.away.clone().addScaledVector(a, -options.away.dot(a)).normalize();
   const object = new THREE.Group();
   object.name = 'gimbal-stand';
-  const metal = new THREE.MeshStandardMaterial({ color: 0x4a4d52, roughness: 0.45, metalness: 0.6 });
+  const metal = new THREE.MeshStandardMaterial({
+    color: MATERIAL_COLORS.darkMetal,
+    roughness: 0.45,
+    metalness: 0.6,
+  });
   // TorusGeometry's arc starts at +X and turns towards +Y: with the basis X → axis, Y → away the arc
   // runs from +axis through `away` to −axis.
   const arc = new THREE.Mesh(new THREE.TorusGeometry(radius, tube, 14, 64, Math.PI), metal);

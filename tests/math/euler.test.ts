@@ -1,5 +1,5 @@
 /**
- * Euler and Tait–Bryan angles (Lecture 2.1 h; notes.md W4, W6, §3.7, 4.6): all 24 order names
+ * Euler and Tait–Bryan angles (Lecture 2.1 h; docs/lecture-notes.md W4, W6, §3.7, §4.6): all 24 order names
  * against products of the lecture's printed yaw/pitch/roll matrices, round trips, the lock and
  * accuracy near it, three.js Euler as an oracle for the orders it supports.
  */
@@ -175,7 +175,7 @@ describe('toEuler', () => {
         },
       ),
     );
-    // xyz at φ = +π/2: M = Rz(ψ − θ)Ry(π/2); θ = 0 and ψ = atan2(−M01, M11) (notes.md §3.7)
+    // xyz at φ = +π/2: M = Rz(ψ − θ)Ry(π/2); θ = 0 and ψ = atan2(−M01, M11) (docs/lecture-notes.md §3.7)
     const q = M.fromEuler([0.3, Math.PI / 2, 1.1]);
     const m = M.rotationMatrix3(q);
     const r = M.toEuler(q);

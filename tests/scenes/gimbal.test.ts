@@ -7,7 +7,7 @@ import * as THREE from 'three';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import type { SceneState, Snapshot } from '../../src/app/types';
-import { validateParam } from '../../src/app/params';
+import { parseQuery, validateParam } from '../../src/app/params';
 import {
   EULER_ORDERS,
   eulerMatrix3,
@@ -20,15 +20,16 @@ import {
   type Quat,
 } from '../../src/math';
 import def from '../../src/scenes/gimbal/index';
+import * as scene from '../../src/scenes/gimbal/scene';
 import { derivation, derive, describe as describeState } from '../../src/scenes/gimbal/scene';
-import { otherKind } from '../../src/scenes/gimbal/model';
+import { otherKind, type GimbalModel } from '../../src/scenes/gimbal/model';
+import type { Params } from '../../src/scenes/gimbal/params';
 import { createRig } from '../../src/scenes/gimbal/rig';
-import { maxDiff, sceneState } from './helpers';
+import { defaultsOf, maxDiff, sceneState, snapshotOf } from './helpers';
 
-const stateOf = (params: Record<string, unknown>, extra: Partial<SceneState> = {}): Snapshot => ({
-  ...sceneState({ yaw: 30, pitch: 40, roll: 20, order: 'xyz' }, params, extra),
-  model: undefined,
-});
+type Snap = Snapshot<Params, GimbalModel>;
+const stateOf = (params: Record<string, unknown>, extra: Partial<SceneState> = {}): Snap =>
+  snapshotOf(scene, sceneState(defaultsOf(def.params), params, extra) as SceneState<Params>);
 
 const DEG = Math.PI / 180;
 
@@ -140,8 +141,12 @@ describe('gimbal: derive', () => {
     expect(otherKind('ZXZ')).toBe('zxz');
   });
 
-  it('falls back to the defaults for values the shell would never pass', () => {
-    const d = derive(stateOf({ order: 'bogus', pitch: Number.NaN }));
+  it('falls back to the defaults for values the shell refuses (the model never sees them)', () => {
+    const parsed = parseQuery('scene=gimbal&order=bogus&pitch=NaN', [def], {
+      defaultLang: 'en',
+      defaultTheme: 'light',
+    });
+    const d = derive(stateOf(parsed.params));
     expect(d.order).toBe('xyz');
     expect((d.anglesDeg as number[])[1]).toBe(40);
   });

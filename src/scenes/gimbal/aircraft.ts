@@ -2,10 +2,10 @@
  * The body the gimbal carries: a small aircraft from three.js primitives, with a clear nose and top.
  * Its nose points along +x, its wings along ±y (the +y wing tip in the accent colour), its tail fin
  * and canopy up along +z, so the rotation about x is the aircraft's roll (aerospace usage; the lecture calls it
- * yaw, notes.md W6), about y its pitch and about z its yaw.
+ * yaw, docs/lecture-notes.md W6), about y its pitch and about z its yaw.
  */
 import * as THREE from 'three';
-import { COLORS } from '../../render/colors';
+import { COLORS, MATERIAL_COLORS } from '../../render/colors';
 
 export interface AircraftOptions {
   color?: THREE.ColorRepresentation;
@@ -32,7 +32,7 @@ export function createAircraft(options: AircraftOptions = {}): THREE.Group {
     ...common,
   });
   const glass = new THREE.MeshStandardMaterial({
-    color: 0x1d3557,
+    color: MATERIAL_COLORS.glass,
     roughness: 0.15,
     metalness: 0.4,
     ...common,

@@ -1,32 +1,30 @@
 /**
- * The gimbal scene's state logic, pure (no three.js, no DOM): from the validated state to every
- * number the view, the panel, the derivation and `derived` show. All mathematics comes from src/math.
+ * The gimbal scene's model, pure (no three.js, no DOM): from the validated state to every number the
+ * view, the panel, the derivation and `derived` show. All mathematics comes from src/math. The
+ * angles arrive in degrees (URL, controls); they become radians here, once.
  */
-import type { SceneState } from '../../app/types';
+import type { SceneState, Snapshot } from '../../app/types';
 import {
   angleBetween,
-  EULER_ORDERS,
   eulerMatrix3,
-  fromEuler,
-  rotationMatrix3,
-  toEuler,
-  type EulerOrder,
-  type EulerResult,
-  type MutQuat,
-} from '../../math';
-import {
   eulerRateDeterminant,
   eulerRateMatrix,
   eulerRateRank,
   eulerRatesFor,
+  fromEuler,
   isGimbalLock,
   lockCombination,
   lockDistance,
   nearestLockAngle,
   parseEulerOrder,
+  rotationMatrix3,
+  toEuler,
+  type EulerOrder,
+  type EulerResult,
   type EulerSequence,
+  type MutQuat,
 } from '../../math';
-import { DEFAULTS } from './params';
+import type { Params } from './params';
 
 export const DEG = Math.PI / 180;
 
@@ -41,12 +39,15 @@ export const NEAR_LOCK_DEG = 10;
 export const ANGLE_SYMBOLS = ['θ', 'φ', 'ψ'] as const;
 export const ANGLE_TEX = ['\\theta', '\\varphi', '\\psi'] as const;
 export const AXIS_NAMES = ['x', 'y', 'z'] as const;
+/** The URL parameter of each angle of the list. */
+export const ANGLE_PARAMS = ['yaw', 'pitch', 'roll'] as const;
 /** The lecture's names for the rotations about x, y, z (2.1 h). */
 export const LECTURE_WORD = ['yaw', 'pitch', 'roll'] as const;
 /** Aerospace names (x forward, z down) for the rotations about x, y, z: yaw and roll swapped (W6). */
 export const AEROSPACE_WORD = ['roll', 'pitch', 'yaw'] as const;
 
 export type Angles = [number, number, number];
+export type AxisRates = Record<'x' | 'y' | 'z', number[] | null>;
 
 export interface GimbalModel {
   readonly order: EulerOrder;
@@ -63,15 +64,19 @@ export interface GimbalModel {
   readonly gimbalLock: boolean;
   readonly rank: 2 | 3;
   readonly determinant: number;
-  readonly lockAngleRad: number;
-  readonly lockDistanceRad: number;
+  readonly lockAngleDeg: number;
+  readonly lockDistanceDeg: number;
   /** Within NEAR_LOCK_DEG of the lock (the panel's warning). */
   readonly nearLock: boolean;
   readonly lock: { sign: 1 | -1; combinationRad: number };
+  /** The lock combination at the nearest lock (the same as `lock` when locked). */
+  readonly lockAtNearest: { sign: 1 | -1; combinationRad: number };
   /** toEuler(quaternion, order): the angles recovered from the quaternion. */
   readonly recovered: EulerResult;
   /** The angular-velocity map J (row-major), ω = J α̇. */
   readonly rateMatrix: number[];
+  /** The angle rates for a unit rotation rate about x, y and z (null where out of reach). */
+  readonly ratesPerAxis: AxisRates;
   /** The same angles in the other kind of the same letters (fixed ↔ moving axes): the reversed product. */
   readonly ghostOrder: EulerOrder;
   readonly ghostQuaternion: MutQuat;
@@ -85,84 +90,79 @@ export function otherKind(order: EulerOrder): EulerOrder {
   return swapped as EulerOrder;
 }
 
-export function orderOf(state: SceneState): EulerOrder {
-  const o = state.params.order;
-  return (
-    typeof o === 'string' && (EULER_ORDERS as readonly string[]).includes(o) ? o : DEFAULTS.order
-  ) as EulerOrder;
+const UNIT_OMEGA: readonly Angles[] = [
+  [1, 0, 0],
+  [0, 1, 0],
+  [0, 0, 1],
+];
+
+function ratesPerAxis(anglesRad: Angles, order: EulerOrder): AxisRates {
+  const out = {} as AxisRates;
+  AXIS_NAMES.forEach((name, k) => {
+    const rates = eulerRatesFor(UNIT_OMEGA[k], anglesRad, order);
+    out[name] = rates.every(Number.isFinite) ? rates : null;
+  });
+  return out;
 }
 
-export function anglesDegOf(state: SceneState): Angles {
-  const get = (k: 'yaw' | 'pitch' | 'roll'): number => {
-    const v = state.params[k];
-    return typeof v === 'number' && Number.isFinite(v) ? v : DEFAULTS[k];
-  };
-  return [get('yaw'), get('pitch'), get('roll')];
-}
-
-/** Everything the scene shows, for angles in degrees and an order. */
-export function computeModel(anglesDeg: Angles, order: EulerOrder): GimbalModel {
+/** Everything the scene shows, built once per state by the shell. */
+export function model(state: SceneState<Params>): GimbalModel {
+  const { yaw, pitch, roll, order } = state.params;
   const seq = parseEulerOrder(order);
-  const anglesRad: Angles = [anglesDeg[0] * DEG, anglesDeg[1] * DEG, anglesDeg[2] * DEG];
+  const anglesDeg: Angles = [yaw, pitch, roll];
+  const anglesRad: Angles = [yaw * DEG, pitch * DEG, roll * DEG];
   const quaternion = fromEuler(anglesRad, order);
   const ghostOrder = otherKind(order);
   const ghostQuaternion = fromEuler(anglesRad, ghostOrder);
-  const lockDistanceRad = lockDistance(anglesRad[1], order);
+  const lockAngleRad = nearestLockAngle(anglesRad[1], order);
+  const lockDistanceDeg = lockDistance(anglesRad[1], order) / DEG;
+  const gimbalLock = isGimbalLock(anglesRad, order);
+  const lock = lockCombination(anglesRad, order);
   return {
     order,
     seq,
-    anglesDeg: [...anglesDeg],
+    anglesDeg,
     anglesRad,
     quaternion,
     matrix3: eulerMatrix3(anglesRad, order),
     rq: rotationMatrix3(quaternion),
-    gimbalLock: isGimbalLock(anglesRad, order),
+    gimbalLock,
     rank: eulerRateRank(anglesRad, order),
     determinant: eulerRateDeterminant(anglesRad, order),
-    lockAngleRad: nearestLockAngle(anglesRad[1], order),
-    lockDistanceRad,
-    nearLock: lockDistanceRad <= NEAR_LOCK_DEG * DEG,
-    lock: lockCombination(anglesRad, order),
+    lockAngleDeg: lockAngleRad / DEG,
+    lockDistanceDeg,
+    nearLock: lockDistanceDeg <= NEAR_LOCK_DEG,
+    lock,
+    lockAtNearest: gimbalLock ? lock : lockCombination([anglesRad[0], lockAngleRad, anglesRad[2]], order),
     recovered: toEuler(quaternion, order),
     rateMatrix: eulerRateMatrix(anglesRad, order),
+    ratesPerAxis: ratesPerAxis(anglesRad, order),
     ghostOrder,
     ghostQuaternion,
     ghostAngleRad: angleBetween(quaternion, ghostQuaternion),
   };
 }
 
-export function modelOf(state: SceneState): GimbalModel {
-  return computeModel(anglesDegOf(state), orderOf(state));
-}
-
 /** 'ψ − θ' or 'ψ + θ': the one combination of the outer and inner angles that matters at the lock. */
-export function lockExpression(m: GimbalModel, tex = false): string {
+export function lockExpression(
+  m: GimbalModel,
+  lock: { sign: 1 | -1 } = m.lockAtNearest,
+  tex = false,
+): string {
   const sym = tex ? ANGLE_TEX : ANGLE_SYMBOLS;
   const o = sym[m.seq.outer.angleIndex];
   const i = sym[m.seq.inner.angleIndex];
-  const op = m.lock.sign < 0 ? (tex ? '-' : '−') : '+';
+  const op = lock.sign < 0 ? (tex ? '-' : '−') : '+';
   return `${o} ${op} ${i}`;
 }
 
-/** The angle rates needed for a unit angular velocity about x, y and z (null at the lock). */
-export function ratesPerAxis(m: GimbalModel): Record<'x' | 'y' | 'z', number[] | null> {
-  const out = {} as Record<'x' | 'y' | 'z', number[] | null>;
-  AXIS_NAMES.forEach((name, k) => {
-    const w: [number, number, number] = [0, 0, 0];
-    w[k] = 1;
-    const rates = eulerRatesFor(w, m.anglesRad, m.order);
-    out[name] = rates.every(Number.isFinite) ? rates : null;
-  });
-  return out;
-}
-
-/** What `qlab:get-state` reports as `derived` (plain JSON). */
-export function deriveGimbal(state: SceneState): Record<string, unknown> {
-  const m = modelOf(state);
-  const ring = (g: { angleIndex: number; axis: number }) => ({
+/** What `qlab:state` reports as `derived` (plain JSON). */
+export function derive(snap: Snapshot<Params, GimbalModel>): Record<string, unknown> {
+  const m = snap.model;
+  const ring = (g: { angleIndex: 0 | 1 | 2; axis: number }) => ({
     axis: AXIS_NAMES[g.axis],
     angle: ANGLE_SYMBOLS[g.angleIndex],
-    param: (['yaw', 'pitch', 'roll'] as const)[g.angleIndex],
+    param: ANGLE_PARAMS[g.angleIndex],
   });
   return {
     order: m.order,
@@ -175,11 +175,11 @@ export function deriveGimbal(state: SceneState): Record<string, unknown> {
     gimbalLock: m.gimbalLock,
     rank: m.rank,
     determinant: m.determinant,
-    lockAngleDeg: m.lockAngleRad / DEG,
-    lockDistanceDeg: m.lockDistanceRad / DEG,
+    lockAngleDeg: m.lockAngleDeg,
+    lockDistanceDeg: m.lockDistanceDeg,
     nearLock: m.nearLock,
     lockCombination: {
-      expression: lockExpression(m),
+      expression: lockExpression(m, m.lock),
       sign: m.lock.sign,
       valueDeg: m.lock.combinationRad / DEG,
     },
@@ -189,7 +189,7 @@ export function deriveGimbal(state: SceneState): Record<string, unknown> {
       gimbalLock: m.recovered.gimbalLock,
     },
     rateMatrix: [...m.rateMatrix],
-    ratesPerUnitOmega: ratesPerAxis(m),
+    ratesPerUnitOmega: m.ratesPerAxis,
     gimbals: { outer: ring(m.seq.outer), middle: ring(m.seq.middle), inner: ring(m.seq.inner) },
     ghost: {
       order: m.ghostOrder,

@@ -1,29 +1,20 @@
 /**
- * The gimbal scene's parameters and presenter steps (small: the registry's main chunk holds them).
- * Angles are degrees in the URL and the controls, radians in the math.
+ * The gimbal scene's parameters and presenter steps (in the main chunk: keep it small). Angles are
+ * degrees in the URL, the controls and the whole scene; the model turns them into radians once.
  */
-import type { ParamSpec, StepSpec, Text } from '../../app/types';
+import type { ParamsOf, ParamSpecs, StepSpec, Text } from '../../app/types';
 import { EULER_ORDERS } from '../../math';
-
-export const ANGLE_PARAMS = ['yaw', 'pitch', 'roll'] as const;
-export type AngleParam = (typeof ANGLE_PARAMS)[number];
-
-export const DEFAULTS = { yaw: 30, pitch: 40, roll: 20, order: 'xyz' } as const;
 
 /** Labels of the 24 orders in the select: fixed (extrinsic) or moving (intrinsic) axes. */
 function orderLabels(): Record<string, Text> {
   const out: Record<string, Text> = {};
   for (const o of EULER_ORDERS) {
-    const intrinsic = o !== o.toLowerCase();
-    const proper = o[0].toLowerCase() === o[2].toLowerCase();
-    const kind: Text = proper ? { en: 'Euler', es: 'Euler' } : { en: 'Tait–Bryan', es: 'Tait–Bryan' };
-    const axes: Text = intrinsic
-      ? { en: 'moving axes', es: 'ejes móviles' }
-      : { en: 'fixed axes', es: 'ejes fijos' };
-    const lecture = o === 'xyz' ? { en: ', the lecture’s', es: ', la del texto' } : { en: '', es: '' };
+    const moving = o !== o.toLowerCase();
+    const kind = o[0].toLowerCase() === o[2].toLowerCase() ? 'Euler' : 'Tait–Bryan';
+    const lab = o === 'xyz';
     out[o] = {
-      en: `${o} (${kind.en}, ${axes.en}${lecture.en})`,
-      es: `${o} (${kind.es}, ${axes.es}${lecture.es})`,
+      en: `${o} (${kind}, ${moving ? 'moving' : 'fixed'} axes${lab ? ', this lab’s' : ''})`,
+      es: `${o} (${kind}, ejes ${moving ? 'móviles' : 'fijos'}${lab ? ', la de este laboratorio' : ''})`,
     };
   }
   return out;
@@ -34,12 +25,12 @@ const angleHelp = (pos: Text, def: Text): Text => ({
   es: `El ${pos.es} ángulo de la secuencia, en grados. ${def.es} El texto llama «yaw» (guiñada) al giro en torno a x y «roll» (alabeo) al giro en torno a z; en aeronáutica es al revés.`,
 });
 
-export const GIMBAL_PARAMS: Readonly<Record<string, ParamSpec>> = {
+export const PARAMS = {
   yaw: {
     kind: 'number',
     label: { en: 'θ, 1st angle (xyz: about x, “yaw”)', es: 'θ, 1.er ángulo (xyz: en torno a x, «yaw»)' },
     unit: '°',
-    default: DEFAULTS.yaw,
+    default: 30,
     min: -180,
     max: 180,
     step: 1,
@@ -58,7 +49,7 @@ export const GIMBAL_PARAMS: Readonly<Record<string, ParamSpec>> = {
       es: 'φ, 2.º ángulo, el del medio (xyz: en torno a y, «pitch»)',
     },
     unit: '°',
-    default: DEFAULTS.pitch,
+    default: 40,
     min: -180,
     max: 180,
     step: 1,
@@ -74,7 +65,7 @@ export const GIMBAL_PARAMS: Readonly<Record<string, ParamSpec>> = {
     kind: 'number',
     label: { en: 'ψ, 3rd angle (xyz: about z, “roll”)', es: 'ψ, 3.er ángulo (xyz: en torno a z, «roll»)' },
     unit: '°',
-    default: DEFAULTS.roll,
+    default: 20,
     min: -180,
     max: 180,
     step: 1,
@@ -89,20 +80,26 @@ export const GIMBAL_PARAMS: Readonly<Record<string, ParamSpec>> = {
   order: {
     kind: 'enum',
     label: { en: 'Order of the rotations', es: 'Orden de los giros' },
-    default: DEFAULTS.order,
+    default: 'xyz',
     options: EULER_ORDERS,
     optionLabels: orderLabels(),
     help: {
-      en: 'The axes in the order the rotations are applied: lowercase = fixed axes (extrinsic), uppercase = moving axes (intrinsic), as scipy names them. xyz is the lecture’s M = Rz(ψ)·Ry(φ)·Rx(θ).',
-      es: 'Los ejes en el orden en que se aplican los giros: minúsculas = ejes fijos (extrínseco), mayúsculas = ejes móviles (intrínseco), como en scipy. xyz es la M = Rz(ψ)·Ry(φ)·Rx(θ) del texto.',
+      en: 'The axes in the order the rotations are applied: lowercase = fixed axes (extrinsic), uppercase = moving axes (intrinsic), as scipy names them. The lecture leaves the order open; xyz, M = Rz(ψ)·Ry(φ)·Rx(θ), is this lab’s convention, chosen to match the lecture’s matrices.',
+      es: 'Los ejes en el orden en que se aplican los giros: minúsculas = ejes fijos (extrínseco), mayúsculas = ejes móviles (intrínseco), como en scipy. El texto deja el orden abierto; xyz, M = Rz(ψ)·Ry(φ)·Rx(θ), es la convención de este laboratorio, elegida para casar con las matrices del texto.',
     },
   },
-};
+} as const satisfies ParamSpecs;
 
-export const GIMBAL_STEPS: readonly StepSpec[] = [
-  { title: { en: 'One angle at a time', es: 'Un ángulo cada vez' } },
-  { title: { en: 'Order matters', es: 'El orden importa' } },
-  { title: { en: 'Approaching ±90°', es: 'Acercándose a ±90°' } },
-  { title: { en: 'The lock and the lost axis', es: 'El bloqueo y el eje perdido' } },
-  { title: { en: 'The quaternion alternative', es: 'La alternativa del cuaternión' } },
+export type Params = ParamsOf<typeof PARAMS>;
+
+/** The figures of the steps: the angles at the END of each step's animation (degrees). */
+const START = { yaw: 30, pitch: 40, roll: 20 } as const;
+const AT_LOCK = { yaw: 30, pitch: 90, roll: 20 } as const;
+
+export const STEPS: readonly StepSpec<Params>[] = [
+  { title: { en: 'One angle at a time', es: 'Un ángulo cada vez' }, preset: START },
+  { title: { en: 'Order matters', es: 'El orden importa' }, preset: START },
+  { title: { en: 'Approaching ±90°', es: 'Acercándose a ±90°' }, preset: { ...START, pitch: 82 } },
+  { title: { en: 'The lock and the lost axis', es: 'El bloqueo y el eje perdido' }, preset: AT_LOCK },
+  { title: { en: 'The quaternion alternative', es: 'La alternativa del cuaternión' }, preset: AT_LOCK },
 ];

@@ -20,7 +20,7 @@
  */
 import * as THREE from 'three';
 import type { EulerSequence } from '../../math';
-import { COLORS } from '../../render/colors';
+import { COLORS, MATERIAL_COLORS } from '../../render/colors';
 import { createGimbalRing, createGimbalStand, type GimbalRing } from '../../render/ring-gizmo';
 import { createAircraft } from './aircraft';
 
@@ -68,38 +68,30 @@ export function createRig(seq: EulerSequence, options: { axisWidthPx?: number } 
     tube: 0.07,
   });
   root.add(stand.object);
-  const outer = createGimbalRing({
-    radius: R_OUTER,
-    tube: TUBE,
-    color: AXIS_COLORS[seq.outer.axis],
-    pivotAxis: eo,
-    normal: outerNormal,
-    shaftTo: R_STAND,
-    childAxis: em,
-    axisLength: R_STAND + 0.55,
-    axisWidthPx: width,
-  });
-  const middle = createGimbalRing({
-    radius: R_MIDDLE,
-    tube: TUBE,
-    color: AXIS_COLORS[seq.middle.axis],
-    pivotAxis: em,
-    normal: middleNormal,
-    shaftTo: R_OUTER,
-    childAxis: ei,
-    axisLength: R_OUTER + 0.35,
-    axisWidthPx: width,
-  });
-  const inner = createGimbalRing({
-    radius: R_INNER,
-    tube: TUBE,
-    color: AXIS_COLORS[seq.inner.axis],
-    pivotAxis: ei,
-    normal: innerNormal,
-    shaftTo: R_MIDDLE,
-    axisLength: R_MIDDLE + 0.3,
-    axisWidthPx: width,
-  });
+  // Outer, middle, inner: each ring's shafts reach out to its parent (the stand, then the ring above).
+  const ring = (
+    g: { axis: number },
+    pivot: THREE.Vector3,
+    normal: THREE.Vector3,
+    radius: number,
+    parentRadius: number,
+    axisOut: number,
+    child?: THREE.Vector3,
+  ): GimbalRing =>
+    createGimbalRing({
+      radius,
+      tube: TUBE,
+      color: AXIS_COLORS[g.axis],
+      pivotAxis: pivot,
+      normal,
+      shaftTo: parentRadius,
+      childAxis: child,
+      axisLength: parentRadius + axisOut,
+      axisWidthPx: width,
+    });
+  const outer = ring(seq.outer, eo, outerNormal, R_OUTER, R_STAND, 0.55, em);
+  const middle = ring(seq.middle, em, middleNormal, R_MIDDLE, R_OUTER, 0.35, ei);
+  const inner = ring(seq.inner, ei, innerNormal, R_INNER, R_MIDDLE, 0.3);
   root.add(outer.object);
   outer.object.add(middle.object);
   middle.object.add(inner.object);
@@ -108,7 +100,11 @@ export function createRig(seq: EulerSequence, options: { axisWidthPx?: number } 
   inner.object.add(body);
   // Struts from the body to the inner ring, in the ring's plane, perpendicular to its pivot.
   const strutDir = new THREE.Vector3().crossVectors(ei, innerNormal).normalize();
-  const strutMat = new THREE.MeshStandardMaterial({ color: 0x6b6f76, roughness: 0.3, metalness: 0.7 });
+  const strutMat = new THREE.MeshStandardMaterial({
+    color: MATERIAL_COLORS.metal,
+    roughness: 0.3,
+    metalness: 0.7,
+  });
   for (const s of [1, -1]) {
     const len = R_INNER - 0.1;
     const strut = new THREE.Mesh(new THREE.CylinderGeometry(0.022, 0.022, len, 10), strutMat);
