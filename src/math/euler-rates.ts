@@ -1,10 +1,10 @@
 /**
  * Euler angle rates and angular velocity: the map whose rank drops at the gimbal lock
- * (Lecture 2.1 h; notes.md W4 and 4.6).
+ * (Lecture 2.1 h; docs/lecture-notes.md W4 and §4.6).
  *
  * An order names the axes in the order the elementary rotations are applied, as `fromEuler` and
  * scipy do: lowercase for fixed (extrinsic) axes, uppercase for moving (intrinsic) axes, e.g. `'xyz'`
- * (the lecture's M = Rz(ψ)·Ry(φ)·Rx(θ) with angles [θ, φ, ψ]) or `'ZXZ'`. Both kinds give one matrix
+ * (this lab's M = Rz(ψ)·Ry(φ)·Rx(θ) with angles [θ, φ, ψ], matching the lecture's matrices) or `'ZXZ'`. Both kinds give one matrix
  * product of three elementary rotations,
  *
  *   M = R_outer(α_outer) · R_middle(α_middle) · R_inner(α_inner),
@@ -22,14 +22,14 @@
  *
  * det J = ε(order) cos(α_middle) for Tait–Bryan orders (three distinct axes; ε the sign of the
  * permutation of xyz that the order names) and ±sin(α_middle) for proper Euler orders (first axis =
- * third): the lock is at a middle angle of ±π/2, respectively 0 or π, and only there (notes.md W4:
+ * third): the lock is at a middle angle of ±π/2, respectively 0 or π, and only there (docs/lecture-notes.md W4:
  * the lecture's "any of the angles" is an erratum). J's first two columns are always orthogonal, so
  * its rank is 3 or 2, never less.
  *
  * Pure: no three.js, no DOM. Conventions as in types.ts (row-major matrices acting on columns,
  * radians). Functions take an optional `out` last, which they write and return.
  */
-import { GIMBAL_LOCK_RAD } from './tolerances';
+import { GIMBAL_LOCK_RAD, LOST_AXIS_REL } from './tolerances';
 import type { MutMat, MutVec3, Quat, Vec3 } from './types';
 
 /** 0 = x (i), 1 = y (j), 2 = z (k). */
@@ -169,8 +169,8 @@ function setColumn(m: MutMat, c: number, v: Vec3): void {
 
 /**
  * det J of `eulerRateMatrix`, in closed form: ε(order)·cos(α_middle) for Tait–Bryan orders
- * (cos φ for the lecture's 'xyz'), and +sin(α_middle) (extrinsic) or −sin(α_middle) (intrinsic) for
- * proper Euler orders. Zero exactly at the gimbal lock. Lecture 2.1 h), notes.md W4.
+ * (cos φ for this lab's 'xyz'), and +sin(α_middle) (extrinsic) or −sin(α_middle) (intrinsic) for
+ * proper Euler orders. Zero exactly at the gimbal lock. Lecture 2.1 h), docs/lecture-notes.md W4.
  */
 export function eulerRateDeterminant(anglesRad: Vec3, order: string = 'xyz'): number {
   const seq = parseEulerOrder(order);
@@ -222,13 +222,30 @@ export function eulerRateRank(
   return isGimbalLock(anglesRad, order, tolRad) ? 2 : 3;
 }
 
-const _j = [0, 0, 0, 0, 0, 0, 0, 0, 0];
+const _m: MutVec3 = [0, 0, 0];
+const _n: MutVec3 = [0, 0, 0];
+const _l: MutVec3 = [0, 0, 0];
 
 /**
- * The angle rates α̇ = J⁻¹ ω needed for the angular velocity ω (space frame, rad per unit time),
- * by Cramer's rule with the closed-form determinant. They grow like 1/|det J| as the middle angle
- * nears the lock; at the lock (isGimbalLock) ω is in general out of reach and the result is
- * [NaN, NaN, NaN]. Lecture 2.1 h), notes.md W4.
+ * The angle rates α̇ (in the angle list's order) with J α̇ = ω, for the angular velocity ω (space
+ * frame, rad per unit time). Solved in the orthonormal frame of J's outer column e_o, its middle
+ * column m = R_outer e_middle and the lost axis ℓ = e_o × m (`lostAxis`). The inner column
+ * n = R_outer R_middle e_inner has no part along m (e_inner ⊥ e_middle), so n = n_o e_o + n_ℓ ℓ with
+ * |n_ℓ| = |det J|, and
+ *
+ *   α̇_inner = (ω·ℓ) / n_ℓ,   α̇_middle = ω·m,   α̇_outer = ω·e_o − n_o α̇_inner.
+ *
+ * Only ω's component along the lost axis is divided by det J: the rates for a rotation about the
+ * outer axis or about the middle ring's axis are finite at every middle angle, the lock included (in
+ * this lab's xyz, ω = e_z needs ψ̇ = 1, θ̇ = φ̇ = 0 always), and the middle rate ω·m is always finite.
+ * Near the lock the outer and inner rates of the lost component grow like 1/|det J|.
+ *
+ * At the lock (isGimbalLock) n_ℓ is 0: an ω with no component along ℓ (within LOST_AXIS_REL·|ω|) is
+ * reached with α̇_inner = 0, the whole turn about e_o going to the outer ring (the limit of the
+ * same formula as the middle angle approaches the lock); for any other ω the outer and inner rates
+ * are NaN (unbounded, with a sign that depends on the side the lock is approached from) and the
+ * middle rate is ω·m. Lecture 2.1 h), docs/lecture-notes.md W4.
+ * @throws RangeError for a bad order or non-finite angles.
  */
 export function eulerRatesFor(
   omega: Vec3,
@@ -236,25 +253,26 @@ export function eulerRatesFor(
   order: string = 'xyz',
   out: MutVec3 = [0, 0, 0],
 ): MutVec3 {
-  if (isGimbalLock(anglesRad, order)) {
-    out[0] = NaN;
-    out[1] = NaN;
-    out[2] = NaN;
-    return out;
-  }
-  const m = eulerRateMatrix(anglesRad, order, _j);
-  const det = eulerRateDeterminant(anglesRad, order);
+  const seq = parseEulerOrder(order);
+  checkAngles('eulerRatesFor', anglesRad);
+  const ao = anglesRad[seq.outer.angleIndex];
+  // m = R_outer e_middle, n = R_outer R_middle e_inner, ℓ = e_o × m.
+  rotateAboutAxis(seq.outer.axis, ao, unit(seq.middle.axis, _a), _m);
+  rotateAboutAxis(seq.middle.axis, anglesRad[1], unit(seq.inner.axis, _a), _b);
+  rotateAboutAxis(seq.outer.axis, ao, _b, _n);
+  lostAxis(anglesRad, order, _l);
   const [wx, wy, wz] = omega;
-  // Cramer: replace column c by ω.
-  const d0 =
-    wx * (m[4] * m[8] - m[5] * m[7]) - m[1] * (wy * m[8] - m[5] * wz) + m[2] * (wy * m[7] - m[4] * wz);
-  const d1 =
-    m[0] * (wy * m[8] - m[5] * wz) - wx * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * wz - wy * m[6]);
-  const d2 =
-    m[0] * (m[4] * wz - wy * m[7]) - m[1] * (m[3] * wz - wy * m[6]) + wx * (m[3] * m[7] - m[4] * m[6]);
-  out[0] = d0 / det;
-  out[1] = d1 / det;
-  out[2] = d2 / det;
+  const wo = omega[seq.outer.axis];
+  const wm = wx * _m[0] + wy * _m[1] + wz * _m[2];
+  const wl = wx * _l[0] + wy * _l[1] + wz * _l[2];
+  const no = _n[seq.outer.axis];
+  const nl = _n[0] * _l[0] + _n[1] * _l[1] + _n[2] * _l[2];
+  let inner: number;
+  if (!isGimbalLock(anglesRad, order)) inner = wl / nl;
+  else inner = Math.abs(wl) <= LOST_AXIS_REL * Math.hypot(wx, wy, wz) ? 0 : NaN;
+  out[seq.inner.angleIndex] = inner;
+  out[1] = wm;
+  out[seq.outer.angleIndex] = wo - no * inner;
   return out;
 }
 
@@ -262,7 +280,7 @@ export function eulerRatesFor(
  * The lost axis: the unit world direction e_outer × R_outer e_middle, perpendicular to J's outer and
  * middle columns (which are always orthogonal unit vectors). At the lock the inner column is ±e_outer,
  * so this is the direction about which no rate of the three angles can turn the body; away from it,
- * the direction whose rates blow up first. Lecture 2.1 h), notes.md W4.
+ * the only direction whose rates grow like 1/|det J| (`eulerRatesFor`). Lecture 2.1 h), docs/lecture-notes.md W4.
  */
 export function lostAxis(anglesRad: Vec3, order: string = 'xyz', out: MutVec3 = [0, 0, 0]): MutVec3 {
   const seq = parseEulerOrder(order);
@@ -281,10 +299,10 @@ export function lostAxis(anglesRad: Vec3, order: string = 'xyz', out: MutVec3 = 
 /**
  * At the lock only one combination of the outer and inner angles matters:
  * M = R_outer(α_outer + s·α_inner) R_middle(α_middle), with s = e_outer · R_middle e_inner = ±1.
- * For the lecture's 'xyz' at φ = +π/2, s = −1 (only ψ − θ matters); at φ = −π/2, s = +1 (ψ + θ).
+ * For this lab's 'xyz' at φ = +π/2, s = −1 (only ψ − θ matters); at φ = −π/2, s = +1 (ψ + θ).
  * Away from the lock `sign` is still the sign of e_outer · R_middle e_inner (1 when it is 0) and
  * `combinationRad` is α_outer + sign·α_inner, but the orientation then depends on both angles.
- * Lecture 2.1 h), notes.md W4.
+ * Lecture 2.1 h), docs/lecture-notes.md W4.
  */
 export function lockCombination(
   anglesRad: Vec3,

@@ -18,6 +18,13 @@ export const EPS_ANGLE = 1e-9;
 export const GIMBAL_LOCK_RAD = 1e-7;
 
 /**
+ * At the gimbal lock, `eulerRatesFor` calls an angular velocity reachable when its component along
+ * the lost axis is at most this share of its length (the rest is rounding: ω built from unit vectors
+ * has components of ~1e-16 where exact arithmetic has 0). Lecture 2.1 h), docs/lecture-notes.md W4.
+ */
+export const LOST_AXIS_REL = 1e-12;
+
+/**
  * Zero threshold of `classifyIsometry`, `screwOf` and `reflectionsOf`: an angle (radians) or a
  * length (relative to max(1, |v|), v the isometry's translation part) below it counts as zero. Small
  * enough that a rotation by 1e-7 rad is still a rotation, large enough that two coincident planes

@@ -248,8 +248,135 @@ describe('eulerRatesFor', () => {
     for (const d of [1e-1, 1e-2, 1e-3, 1e-4]) expect(ratio(Math.PI / 2 - d) * Math.sin(d)).toBeCloseTo(1, 6);
     // A rotation about z never needs more than a unit rate (ψ alone does it).
     expect(maxDiff(eulerRatesFor([0, 0, 1], [0, 1.5, 0], 'xyz'), [0, 0, 1])).toBeLessThan(1e-12);
-    // At the lock: out of reach.
-    expect(eulerRatesFor([1, 0, 0], [0, Math.PI / 2, 0], 'xyz').every(Number.isNaN)).toBe(true);
+    // At the lock, ω = e_x is the lost axis (θ = ψ = 0): the outer and inner rates are out of reach;
+    // the middle rate stays finite (φ̇ = ω·R_z(ψ)e_y = 0, its value at every φ).
+    const atLock = eulerRatesFor([1, 0, 0], [0, Math.PI / 2, 0], 'xyz');
+    expect(Number.isNaN(atLock[0]) && Number.isNaN(atLock[2])).toBe(true);
+    expect(atLock[1]).toBe(0);
+  });
+});
+
+describe('eulerRatesFor at and near the lock: only the lost direction is out of reach', () => {
+  /** The lock's middle angle for an order: ±π/2 (Tait–Bryan) or 0, π (proper Euler). */
+  const lockOf = (order: string, which: number): number =>
+    parseEulerOrder(order).proper
+      ? [0, Math.PI, -Math.PI][which % 3]
+      : [Math.PI / 2, -Math.PI / 2][which % 2];
+  const J = (t: V3, order: string, r: ArrayLike<number>): V3 => {
+    const j = eulerRateMatrix(t, order);
+    return [0, 1, 2].map((row) => j[row * 3] * r[0] + j[row * 3 + 1] * r[1] + j[row * 3 + 2] * r[2]) as V3;
+  };
+  const outerAxis = (order: string): V3 => {
+    const e: V3 = [0, 0, 0];
+    e[parseEulerOrder(order).outer.axis] = 1;
+    return e;
+  };
+  const middleColumn = (t: V3, order: string): V3 => {
+    const j = eulerRateMatrix(t, order);
+    return [j[1], j[4], j[7]];
+  };
+
+  it('in xyz a rotation rate about z needs ψ̇ = 1, θ̇ = φ̇ = 0 at every φ, the lock included', () => {
+    fc.assert(
+      fc.property(angle, angle, fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }), (th, ps, phi) => {
+        for (const p of [phi, Math.PI / 2, -Math.PI / 2]) {
+          const r = eulerRatesFor([0, 0, 1], [th, p, ps], 'xyz');
+          expect(Math.abs(r[0])).toBe(0);
+          expect(Math.abs(r[1])).toBe(0);
+          expect(r[2]).toBe(1);
+        }
+      }),
+      { numRuns: 200 },
+    );
+  });
+
+  it('at the lock the rates for a rotation about the outer axis are finite, in every order; the lost direction’s are not', () => {
+    fc.assert(
+      fc.property(angle, angle, orderArb, fc.nat(5), (ao, ai, order, which) => {
+        const seq = parseEulerOrder(order);
+        const t: V3 = [0, 0, 0];
+        t[seq.outer.angleIndex] = ao;
+        t[seq.inner.angleIndex] = ai;
+        t[1] = lockOf(order, which);
+        expect(isGimbalLock(t, order)).toBe(true);
+        // About the outer axis: the outer ring alone, at unit rate.
+        const r = eulerRatesFor(outerAxis(order), t, order);
+        expect(r.every(Number.isFinite)).toBe(true);
+        expect(r[seq.outer.angleIndex]).toBe(1);
+        expect(Math.abs(r[seq.inner.angleIndex])).toBe(0);
+        expect(Math.abs(r[1])).toBeLessThan(1e-15);
+        // About the middle ring's axis: the middle ring alone.
+        const rm = eulerRatesFor(middleColumn(t, order), t, order);
+        expect(
+          maxDiff(
+            rm,
+            t.map((_, k) => (k === 1 ? 1 : 0)),
+          ),
+        ).toBeLessThan(1e-15);
+        // About the lost axis: the outer and inner rates are out of reach, the middle one is finite (0).
+        const rl = eulerRatesFor(lostAxis(t, order), t, order);
+        expect(Number.isFinite(rl[seq.outer.angleIndex])).toBe(false);
+        expect(Number.isFinite(rl[seq.inner.angleIndex])).toBe(false);
+        expect(Math.abs(rl[1])).toBeLessThan(1e-15);
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it('at the lock every ω in the plane of the outer and middle axes is reached exactly (J α̇ = ω)', () => {
+    fc.assert(
+      fc.property(triple, orderArb, fc.nat(5), angle, angle, (t0, order, which, a, b) => {
+        const t: V3 = [t0[0], lockOf(order, which), t0[2]];
+        const e = outerAxis(order);
+        const m = middleColumn(t, order);
+        const w: V3 = [a * e[0] + b * m[0], a * e[1] + b * m[1], a * e[2] + b * m[2]];
+        const r = eulerRatesFor(w, t, order);
+        expect(r.every(Number.isFinite)).toBe(true);
+        expect(maxDiff(J(t, order, r), w)).toBeLessThan(1e-12);
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it('near the lock: reachable ω keep bounded rates that tend to the lock’s, the lost component grows like 1/|det J|', () => {
+    fc.assert(
+      fc.property(
+        triple,
+        orderArb,
+        fc.nat(5),
+        fc.double({ min: 1e-6, max: 1e-2, noNaN: true }),
+        angle,
+        angle,
+        (t0, order, which, d, a, b) => {
+          const lock = lockOf(order, which);
+          const t: V3 = [t0[0], lock + d, t0[2]];
+          const atLock: V3 = [t0[0], lock, t0[2]];
+          const e = outerAxis(order);
+          // The middle column does not depend on the middle angle: the same plane at and near the lock.
+          const m = middleColumn(t, order);
+          const w: V3 = [a * e[0] + b * m[0], a * e[1] + b * m[1], a * e[2] + b * m[2]];
+          const near = eulerRatesFor(w, t, order);
+          expect(maxDiff(near, eulerRatesFor(w, atLock, order))).toBeLessThan(1e-12);
+          expect(maxDiff(J(t, order, near), w)).toBeLessThan(1e-12);
+          const lost = eulerRatesFor(lostAxis(t, order), t, order);
+          const det = Math.abs(eulerRateDeterminant(t, order));
+          expect(Math.abs(lost[parseEulerOrder(order).inner.angleIndex]) * det).toBeCloseTo(1, 9);
+          expect(Math.abs(lost[1])).toBeLessThan(1e-12);
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
+
+  it('returns out, accepts out aliasing ω, and throws a RangeError for non-finite angles', () => {
+    const w: V3 = [0.2, -0.3, 0.9];
+    const expected = eulerRatesFor(w, [0.1, 0.4, -0.2], 'zxz');
+    const out = eulerRatesFor(w, [0.1, 0.4, -0.2], 'zxz', w);
+    expect(out).toBe(w);
+    expect(maxDiff(out, expected)).toBe(0);
+    expect(() => eulerRatesFor([1, 0, 0], [0, NaN, 0], 'xyz')).toThrow(
+      /eulerRatesFor: the angles must be finite/,
+    );
   });
 });
 
