@@ -339,10 +339,19 @@ function reallyVisible(o: THREE.Object3D | null): boolean {
   return true;
 }
 
-export function createLabelLayer(viewport: Viewport): LabelLayer {
+/** Where a layer draws: by default the viewport's host and camera (a split view passes its region's). */
+export interface LabelLayerOptions {
+  /** The element the labels are laid over (its size is the layer's); default `viewport.host`. */
+  readonly host?: HTMLElement;
+  /** The camera that projects the anchors; default `viewport.camera`. */
+  readonly camera?: THREE.Camera;
+}
+
+export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions = {}): LabelLayer {
+  const host = options.host ?? viewport.host;
   const layer = document.createElement('div');
   layer.className = 'qlab-labels';
-  viewport.host.appendChild(layer);
+  host.appendChild(layer);
   const recs: Rec[] = [];
   const byObj = new Map<CSS2DObject, Rec>();
   let order = 0;
@@ -372,9 +381,9 @@ export function createLabelLayer(viewport: Viewport): LabelLayer {
   }
 
   const frame = (): void => {
-    const width = viewport.host.clientWidth;
-    const height = viewport.host.clientHeight;
-    const camera = viewport.camera;
+    const width = host.clientWidth;
+    const height = host.clientHeight;
+    const camera = options.camera ?? viewport.camera;
     // The bodies to keep clear of: their world boxes, projected.
     if (obstacles.length < avoidList.length * 4) obstacles = new Float64Array(avoidList.length * 8);
     let nObs = 0;
