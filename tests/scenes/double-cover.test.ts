@@ -7,6 +7,7 @@ import definition from '../../src/scenes/double-cover/index';
 import { antipodeAngleDeg, type DoubleCoverSnapshot } from '../../src/scenes/double-cover/model';
 import type { Params } from '../../src/scenes/double-cover/params';
 import * as scene from '../../src/scenes/double-cover/scene';
+import { PANEL_TEXT, SAY, VIEW_TEXT } from '../../src/scenes/double-cover/strings';
 import { sceneState, snapshotOf, maxDiff } from './helpers';
 
 const { model } = scene;
@@ -230,5 +231,118 @@ describe('double-cover derivation and description', () => {
     expect(describeScene(snap({ angle: 360 }))).toMatch(/q = −1/);
     expect(describeScene(snap({ angle: 120 }, { lang: 'es' }))).toMatch(/Giro de 120°/);
     expect(describeScene(snap({ angle: 720, untwist: 1 }))).toMatch(/100% done/);
+  });
+});
+
+/** Every string a student reads for a state: derivation titles, notes, errata, the description. */
+function studentText(s: DoubleCoverSnapshot): string[] {
+  const out: string[] = [scene.describe(s)];
+  for (const l of scene.derivation(s)) {
+    for (const t of [l.title, l.note, l.erratum]) if (t) out.push(t[s.lang]);
+  }
+  return out;
+}
+
+const ALL_STEPS = [1, 2, 3, 4, 5, 6];
+const ANGLES = [0, 120, 360, 500, 720];
+/** English words that must not stand inside \text{} in Spanish TeX. */
+const ENGLISH = /\b(onto|pure|lock|tie|kept|raw|formula|and|the|of|at|not|flipped|infinity|near)\b/i;
+/** File, module and function names, and citations of notes, that students have no use for. */
+const IMPLEMENTATION =
+  /src\/|\.ts\b|notes\.md|\bnotes? \d|toEuler|polarQuatDeg|unitAxis|beltFrame|beltCurve|stereographicParts|readModel/;
+/** Remarks on how the page computes: only in the panel's collapsed "How this is computed" aside. */
+const REMARK = /computed exactly|is the form used/;
+
+describe('double-cover: what a student reads (issue 13)', () => {
+  it('renders every step’s derivation in both languages, Spanish TeX without English words and with “sen”', () => {
+    for (const step of ALL_STEPS)
+      for (const angle of ANGLES)
+        for (const lang of ['en', 'es'] as const) {
+          const s = snap({ angle, untwist: angle === 720 ? 0.5 : 0 }, { step, lang });
+          for (const l of scene.derivation(s)) {
+            expect(() =>
+              katex.renderToString(l.tex, { throwOnError: true, trust: false, strict: 'ignore' }),
+            ).not.toThrow();
+            if (lang === 'es') {
+              for (const m of l.tex.matchAll(/\\text\{([^}]*)\}/g)) expect(m[1]).not.toMatch(ENGLISH);
+              expect(l.tex).not.toMatch(/\\sin\b/);
+            }
+          }
+        }
+  }, 60_000);
+
+  it('names no file, module or function and cites no notes, in any step or language', () => {
+    for (const step of ALL_STEPS)
+      for (const angle of ANGLES)
+        for (const lang of ['en', 'es'] as const)
+          for (const t of studentText(snap({ angle }, { step, lang }))) {
+            expect(t).not.toMatch(IMPLEMENTATION);
+            expect(t).not.toMatch(REMARK);
+          }
+    for (const [key, t] of Object.entries(PANEL_TEXT)) {
+      expect(t.en, key).not.toMatch(IMPLEMENTATION);
+      expect(t.es, key).not.toMatch(IMPLEMENTATION);
+    }
+  });
+
+  it('writes Spanish with giro, usted and «…»: no “…”, no tú, rotación only in the theorem’s fixed name', () => {
+    const spanish = [
+      ...ALL_STEPS.flatMap((step) => studentText(snap({ angle: 500 }, { step, lang: 'es' }))),
+      ...Object.values(PANEL_TEXT).map((t) => t.es),
+      ...Object.values(SAY).map((t) => t.es),
+      ...Object.values(VIEW_TEXT.es),
+    ];
+    for (const t of spanish) {
+      expect(t).not.toMatch(/[“”]/);
+      expect(t).not.toMatch(/\btú\b/i);
+      expect(t.replace('teorema de rotación de Euler', '')).not.toMatch(/rotaci[oó]n/i);
+    }
+  });
+
+  it('says p(−q) points the opposite way, “Sobreyectividad”, and the quotient map in Spanish', () => {
+    const line = (lang: 'en' | 'es', title: RegExp) =>
+      scene.derivation(snap({}, { lang })).find((l) => title.test(l.title?.en ?? ''))!;
+    expect(line('en', /^p\(q\) and p\(−q\)/).note?.en).toMatch(/the direction opposite to x/);
+    expect(line('en', /^p\(q\) and p\(−q\)/).note?.en).not.toMatch(/same direction/);
+    expect(line('es', /^p\(q\) and p\(−q\)/).note?.es).toMatch(/el sentido opuesto al de x/);
+    const quotient = line('es', /^SO\(3\)/);
+    expect(quotient.note?.es).toMatch(/^Sobreyectividad:/);
+    expect(quotient.tex).toContain('\\text{sobreyectiva}');
+    expect(quotient.tex).not.toContain('onto');
+    expect(line('en', /^SO\(3\)/).tex).toContain('\\text{onto}');
+  });
+
+  it('states Theorem 2.1 counter-clockwise seen from the tip of u, points to its proof, notes the print', () => {
+    for (const lang of ['en', 'es'] as const) {
+      const thm = scene.derivation(snap({}, { lang })).find((l) => l.title?.en.startsWith('Theorem 2.1'))!;
+      expect(thm.note?.en).toMatch(/counter-clockwise seen from the tip of u/);
+      expect(thm.note?.en).toMatch(/reflections scene, step 6/);
+      expect(thm.note?.es).toMatch(/antihorario visto desde la punta de u/);
+      expect(thm.note?.es).toMatch(/escena de reflexiones, paso 6/);
+      expect(thm.erratum?.en).toMatch(/printed statement of Theorem 2\.1 says “clockwise”/);
+      expect(thm.erratum?.es).toMatch(/dice «en sentido horario»/);
+    }
+    expect(PANEL_TEXT.proofLink.en).toMatch(/reflections scene, step 6/);
+  });
+});
+
+describe('double-cover steps are presets (issue 12)', () => {
+  /** The state a URL with only `step=N` gets: the defaults with the step's preset. */
+  const atStep = (step: number) => snap({ ...definition.steps[step - 1].preset }, { step });
+
+  it('step 3 shows 360° (q = −1), step 4 720° (q = 1, twisted), step 5 720° untwisted', () => {
+    const d3 = derive(atStep(3));
+    expect(d3.angleDeg).toBe(360);
+    expect(d3.quaternion).toEqual([-1, 0, 0, 0]);
+    expect(d3.atInfinity).toBe('q');
+    const d4 = derive(atStep(4));
+    expect(d4.angleDeg).toBe(720);
+    expect(d4.quaternion).toEqual([1, 0, 0, 0]);
+    expect(d4.untwist).toBe(0);
+    const d5 = derive(atStep(5));
+    expect(d5.angleDeg).toBe(720);
+    expect(d5.untwist).toBe(1);
+    expect(d5.beltUntwistable).toBe(true);
+    for (const step of [1, 2, 6]) expect(derive(atStep(step)).angleDeg).toBe(120);
   });
 });
