@@ -1,5 +1,5 @@
 /**
- * Scene `algebra` in a real Chromium. Step 1 is issue 2's first page: the lit chiral body with the
+ * Scene `algebra` in a real Chromium. Step 1 is issue 2's first page: p, q and pq drawn with the
  * i, j, k axes and the Hamilton product in KaTeX. The numbers the page reports are compared with
  * src/math computed here, in Node.
  */
@@ -17,7 +17,7 @@ import {
 
 test.use({ viewport: { width: 900, height: 600 } });
 
-test('the first page: lit chiral body, i, j, k axes, the Hamilton product, KaTeX fonts from the build', async ({
+test('the first page: p, q and pq in the view, i, j, k axes, the Hamilton product, KaTeX fonts from the build', async ({
   page,
 }) => {
   const consoleWatch = watchConsole(page);
@@ -26,7 +26,7 @@ test('the first page: lit chiral body, i, j, k axes, the Hamilton product, KaTeX
   await expectFormulas(page);
   // The Hamilton product, as TeX (KaTeX keeps the source in its MathML annotation).
   const tex = await page.locator('.deriv-math annotation').allTextContents();
-  expect(tex.some((t) => /a_0 b_0 - .*\\cdot.*\\times/.test(t))).toBe(true);
+  expect(tex.some((t) => /p_0 q_0 - .*\\cdot.*\\times/.test(t))).toBe(true);
   // Axis labels i, j, k in the view.
   await expect(page.locator('.qlab-label', { hasText: /^i$/ })).toHaveCount(1);
   await expect(page.locator('.qlab-label', { hasText: /^k$/ })).toHaveCount(1);
@@ -53,7 +53,7 @@ test('the products, matrices and polar form reported match src/math; the table p
   const consoleWatch = watchConsole(page);
   const p = [1, 2, 0, -1] as const;
   const q = [0.5, -1, 2, 0.25] as const;
-  await openScene(page, `scene=algebra&p=${p.join(',')}&q=${q.join(',')}&step=7&lang=en`, 'algebra');
+  await openScene(page, `scene=algebra&p=${p.join(',')}&q=${q.join(',')}&step=8&lang=en`, 'algebra');
   const s = await getState(page);
   expect(s.derived.pq).toEqual([...mul(p, q)]);
   expect(s.derived.qp).toEqual([...mul(q, p)]);
@@ -62,8 +62,8 @@ test('the products, matrices and polar form reported match src/math; the table p
   expect(maxAbsDiff(s.derived.quaternion as number[], [...normalize(q)])).toBeLessThan(1e-15);
   // The live matrices are on the page: L_q's entries appear in the formula.
   await expect(page.locator('.deriv-line.is-current .katex').first()).toBeVisible();
-  // Step 6: the table's buttons set u1, u2 and the URL.
-  await setState(page, { step: 6 });
+  // Step 7: the table's buttons set u1, u2 and the URL.
+  await setState(page, { step: 7 });
   const cell = page.locator('.algebra-table button[data-u1="k"][data-u2="j"]');
   await expect(cell).toHaveText('−i');
   await cell.click();
@@ -80,12 +80,12 @@ test('a zero q from the URL falls back to the default with a notice; the erratum
   page,
 }) => {
   const consoleWatch = watchConsole(page);
-  await openScene(page, 'scene=algebra&q=0,0,0,0&step=8&lang=en', 'algebra');
+  await openScene(page, 'scene=algebra&q=0,0,0,0&step=9&lang=en', 'algebra');
   await expect(page.locator('.notice')).toContainText('“q”');
   expect((await getState(page)).params.q).toEqual([1, 0, 1, 1]);
   await expect(page.locator('.deriv-erratum').first()).toContainText('R̂_q');
   await expect(page.locator('.deriv-erratum', { hasText: 'shear' })).toHaveCount(1);
-  await setState(page, { step: 5 });
+  await setState(page, { step: 6 });
   await expect(page.locator('.deriv-erratum:visible')).toContainText('a₀');
   consoleWatch.expectNone();
 });

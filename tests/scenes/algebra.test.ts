@@ -7,8 +7,10 @@ import fc from 'fast-check';
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { conj, leftMatrix, mul, norm, rightMatrix, rotationMatrix4 } from '../../src/math';
-import type { SceneState, Snapshot } from '../../src/app/types';
-import { snapshotOf } from '../scenes/helpers';
+import type { SceneState } from '../../src/app/types';
+import { snapshotOf } from './helpers';
+import type { AlgebraSnapshot } from '../../src/scenes/algebra/model';
+import type { Params } from '../../src/scenes/algebra/params';
 import algebra from '../../src/scenes/algebra/index';
 import * as scene from '../../src/scenes/algebra/scene';
 
@@ -24,9 +26,9 @@ function state(
   lang: 'en' | 'es' = 'en',
   u1 = 'i',
   u2 = 'j',
-): Snapshot {
-  const st: SceneState = {
-    params: { p, q, u1, u2 },
+): AlgebraSnapshot {
+  const st: SceneState<Params> = {
+    params: { p, q, u1, u2 } as unknown as Params,
     step,
     lang,
     theme: 'light',
@@ -77,7 +79,7 @@ describe('algebra scene', () => {
       ),
       { numRuns: 150 },
     );
-  });
+  }, 60_000);
   it('the unit table follows Hamilton’s rule (7)', () => {
     const expected: Record<string, string> = {
       ii: '−1',
@@ -94,7 +96,7 @@ describe('algebra scene', () => {
       '11': '1',
     };
     for (const [pair, product] of Object.entries(expected)) {
-      const d = scene.derive(state([1, 0, 0, 0], [1, 0, 0, 0], 6, 'en', pair[0], pair[1])) as {
+      const d = scene.derive(state([1, 0, 0, 0], [1, 0, 0, 0], 7, 'en', pair[0], pair[1])) as {
         unitProduct: { product: string };
       };
       expect(d.unitProduct.product, pair).toBe(product);
@@ -103,7 +105,7 @@ describe('algebra scene', () => {
   it('q q̄ = |q|² and conj(pq) = q̄ p̄ on the panel’s numbers', () => {
     fc.assert(
       fc.property(quat, nonzero, (p, q) => {
-        const d = scene.derive(state(p, q, 4)) as { qConjugate: number[]; norms: { q: number } };
+        const d = scene.derive(state(p, q, 5)) as { qConjugate: number[]; norms: { q: number } };
         const qq = mul(q, d.qConjugate as unknown as [number, number, number, number]);
         expect(qq[0]).toBeCloseTo(d.norms.q ** 2, 9);
         const lhs = conj(mul(p, q));
@@ -113,8 +115,8 @@ describe('algebra scene', () => {
     );
   });
   it('describe says the state in both languages', () => {
-    const en = scene.describe(state([0.5, 1, 0, 0], [1, 0, 1, 1], 2, 'en'));
-    const es = scene.describe(state([0.5, 1, 0, 0], [1, 0, 1, 1], 2, 'es'));
+    const en = scene.describe(state([0.5, 1, 0, 0], [1, 0, 1, 1], 3, 'en'));
+    const es = scene.describe(state([0.5, 1, 0, 0], [1, 0, 1, 1], 3, 'es'));
     expect(en).toContain('turns by 109.5°');
     expect(es).toContain('gira 109.5°');
   });

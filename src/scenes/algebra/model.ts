@@ -1,6 +1,7 @@
 /**
- * The algebra scene's numbers: everything the view, the derivation and `derive` show, computed by
- * src/math from the state (one source of truth; nothing here is mathematics of its own). Pure.
+ * The algebra scene's numbers: everything the view, the panel, the derivation and `derive` show,
+ * computed by src/math from the state (one source of truth; nothing here is mathematics of its own).
+ * Pure. Naming, the same in every step: p = (p₀, x), q = (q₀, y).
  */
 import {
   add,
@@ -19,10 +20,11 @@ import {
   vec3Cross,
   vec3Dot,
 } from '../../math';
-import type { Quat, Vec3 } from '../../math/types';
-import type { SceneState } from '../../app/types';
+import type { AxisAngle, MutQuat, MutVec3, Quat, Vec3 } from '../../math/types';
+import type { SceneState, Snapshot } from '../../app/types';
+import type { Params, UNITS } from './params';
 
-export type Unit = '1' | 'i' | 'j' | 'k';
+export type Unit = (typeof UNITS)[number];
 
 export const UNIT_QUAT: Readonly<Record<Unit, Quat>> = {
   '1': [1, 0, 0, 0],
@@ -31,7 +33,62 @@ export const UNIT_QUAT: Readonly<Record<Unit, Quat>> = {
   k: [0, 0, 0, 1],
 };
 
-export interface AlgebraModel {
+/**
+ * What the view draws for one pair p, q: filled in place by `fillFrame` (no allocation), so that an
+ * animation from one pair to another can draw every frame from its own numbers.
+ */
+export interface Frame {
+  readonly p: MutQuat;
+  readonly q: MutQuat;
+  /** The vector parts x of p and y of q, x×y, and the vector parts of pq, qp and p + q. */
+  readonly x: MutVec3;
+  readonly y: MutVec3;
+  readonly cross: MutVec3;
+  readonly pq: MutQuat;
+  readonly qp: MutQuat;
+  readonly sum: MutQuat;
+  /** q/|q| as a rotation: axis n, angle θ in [0, 2π] (the polar form), and R_q(x) = q x q⁻¹. */
+  readonly turn: AxisAngle;
+  readonly rx: MutVec3;
+}
+
+export function newFrame(): Frame {
+  return {
+    p: [1, 0, 0, 0],
+    q: [1, 0, 0, 0],
+    x: [0, 0, 0],
+    y: [0, 0, 0],
+    cross: [0, 0, 0],
+    pq: [1, 0, 0, 0],
+    qp: [1, 0, 0, 0],
+    sum: [2, 0, 0, 0],
+    turn: { axis: [1, 0, 0], angleRad: 0 },
+    rx: [0, 0, 0],
+  };
+}
+
+/** Fills `out` for the pair p, q (q ≠ 0), allocating nothing. */
+export function fillFrame(p: Quat, q: Quat, out: Frame): Frame {
+  for (let c = 0; c < 4; c++) {
+    out.p[c] = p[c];
+    out.q[c] = q[c];
+  }
+  for (let c = 0; c < 3; c++) {
+    out.x[c] = p[c + 1];
+    out.y[c] = q[c + 1];
+  }
+  vec3Cross(out.x, out.y, out.cross);
+  mul(p, q, out.pq);
+  mul(q, p, out.qp);
+  add(p, q, out.sum);
+  toAxisAngle(q, out.turn);
+  rotate(q, out.x, out.rx);
+  return out;
+}
+
+export interface Model {
+  /** The view's numbers (x, y, x×y, pq, qp, p + q, the polar form, R_q(x)). */
+  frame: Frame;
   p: Quat;
   q: Quat;
   /** Vector parts: x of p, y of q. */
@@ -39,6 +96,9 @@ export interface AlgebraModel {
   y: Vec3;
   pq: Quat;
   qp: Quat;
+  /** p + q and 2p (ℍ as the real vector space ℝ⁴). */
+  sum: Quat;
+  twoP: Quat;
   /** pq − qp = (0, 2 x×y). */
   diff: Quat;
   cross: Vec3;
@@ -48,10 +108,8 @@ export interface AlgebraModel {
   normPQ: number;
   qBar: Quat;
   qqBar: Quat;
-  qBarq: Quat;
   qInv: Quat;
-  /** conj(pq) and q̄ p̄ (equal). */
-  pqBar: Quat;
+  /** q̄ p̄ (= conj(pq)). */
   qBarpBar: Quat;
   qSq: Quat;
   /** q/|q| and its polar form (angle in [0, 2π]). */
@@ -74,58 +132,47 @@ export interface AlgebraModel {
   unitProduct: Quat;
 }
 
-function asQuat(v: unknown, fallback: Quat): Quat {
-  return Array.isArray(v) && v.length === 4 ? (v as unknown as Quat) : fallback;
-}
+export type AlgebraSnapshot = Snapshot<Params, Model>;
 
-export function computeModel(state: SceneState): AlgebraModel {
-  const p = asQuat(state.params.p, [0.5, 1, 0, 0]);
-  const q0 = asQuat(state.params.q, [1, 0, 1, 1]);
-  // The shell refuses a zero q (ParamSpec nonzero); guard anyway so that a view never throws.
-  const q: Quat = q0[0] === 0 && q0[1] === 0 && q0[2] === 0 && q0[3] === 0 ? [1, 0, 0, 0] : q0;
-  const x: Vec3 = [p[1], p[2], p[3]];
-  const y: Vec3 = [q[1], q[2], q[3]];
-  const pq = mul(p, q);
-  const qp = mul(q, p);
-  const cross = vec3Cross(x, y);
+export function model(state: SceneState<Params>): Model {
+  const { p, q, u1, u2 } = state.params;
+  const frame = fillFrame(p, q, newFrame());
+  const { x, y, pq, qp } = frame;
   const qBar = conj(q);
-  const pBar = conj(p);
-  const { axis, angleRad } = toAxisAngle(q);
   const Rq = rotationMatrix4(q);
   const Ahat = [Rq[5], Rq[6], Rq[7], Rq[9], Rq[10], Rq[11], Rq[13], Rq[14], Rq[15]];
-  const u1 = (UNIT_QUAT[state.params.u1 as Unit] ? state.params.u1 : 'i') as Unit;
-  const u2 = (UNIT_QUAT[state.params.u2 as Unit] ? state.params.u2 : 'j') as Unit;
   const px: Quat = [0, x[0], x[1], x[2]];
   const qy: Quat = [0, y[0], y[1], y[2]];
   return {
+    frame,
     p,
     q,
     x,
     y,
     pq,
     qp,
+    sum: frame.sum,
+    twoP: scale(p, 2),
     diff: add(pq, scale(qp, -1)),
-    cross,
+    cross: frame.cross,
     dotXY: vec3Dot(x, y),
     normP: norm(p),
     normQ: norm(q),
     normPQ: norm(pq),
     qBar,
     qqBar: mul(q, qBar),
-    qBarq: mul(qBar, q),
     qInv: inverse(q),
-    pqBar: conj(pq),
-    qBarpBar: mul(qBar, pBar),
+    qBarpBar: mul(qBar, conj(p)),
     qSq: mul(q, q),
     qUnit: normalize(q),
-    axis: [axis[0], axis[1], axis[2]],
-    angleRad,
+    axis: frame.turn.axis,
+    angleRad: frame.turn.angleRad,
     Lq: leftMatrix(q),
     Dq: rightMatrix(q),
     Rq,
     Ahat,
     detA: mat3Det(Ahat),
-    Rx: rotate(q, x),
+    Rx: frame.rx,
     xy: mul(px, qy),
     yx: mul(qy, px),
     u1,
@@ -134,7 +181,7 @@ export function computeModel(state: SceneState): AlgebraModel {
   };
 }
 
-/** A unit quaternion ±1, ±i, ±j, ±k as text (for the table and the aria summary). */
+/** A unit quaternion ±1, ±i, ±j, ±k as text (for the table, the view and the readout). */
 export function unitName(u: Quat): string {
   const names = ['1', 'i', 'j', 'k'];
   for (let c = 0; c < 4; c++) {
@@ -142,4 +189,28 @@ export function unitName(u: Quat): string {
     if (u[c] === -1) return `−${names[c]}`;
   }
   return '?';
+}
+
+/** The values `qlab:state` reports as `derived`. */
+export function derive(snap: AlgebraSnapshot): Record<string, unknown> {
+  const m = snap.model;
+  return {
+    quaternion: [...m.qUnit],
+    p: [...m.p],
+    q: [...m.q],
+    pq: [...m.pq],
+    qp: [...m.qp],
+    pqMinusQp: [...m.diff],
+    norms: { p: m.normP, q: m.normQ, pq: m.normPQ },
+    qConjugate: [...m.qBar],
+    qInverse: [...m.qInv],
+    Lq: [...m.Lq],
+    Dq: [...m.Dq],
+    Rq: [...m.Rq],
+    axis: [...m.axis],
+    angleDeg: (m.angleRad * 180) / Math.PI,
+    cross: [...m.cross],
+    minusDot: -m.dotXY,
+    unitProduct: { u1: m.u1, u2: m.u2, product: unitName(m.unitProduct) },
+  };
 }

@@ -1,165 +1,185 @@
 /**
- * Scene `algebra` (lecture 1.1–1.2), its own chunk: `derive`, `derivation`, `describe` (pure
- * functions of the state) and `mount` (the view and the interactive i, j, k table in the panel).
+ * Scene `algebra` (lecture introduction, 1.1–1.2), its own chunk: wires the model, the view, the
+ * panel and the derivation, and owns animation time. Two animations: on a step change p and q glide
+ * to the step's preset (the frame's values go to `ctx.live`, the end is committed with `setParams`),
+ * and at the rotation steps the body turns from 1 to q/|q|. Each step is framed when it opens (a
+ * glide, a jump under reduced motion); the reader's orbit is kept within a step.
  */
 import './algebra.css';
-import type { SceneModule, SceneState } from '../../app/types';
-import { algebraDerivation } from './derivation';
-import { computeModel, UNIT_QUAT, unitName, type Unit } from './model';
-import { createAlgebraView } from './view';
-import { UNITS } from './index';
-import { mul } from '../../math';
-import type { Quat } from '../../math/types';
+import { LIVE_THROTTLE_MS, type SceneContext, type SceneHandle, type SceneHost } from '../../app/types';
+import type { MutQuat, Quat } from '../../math/types';
+import { boxOfPoints } from '../../render/framing';
+import { fillFrame, newFrame, UNIT_QUAT, type AlgebraSnapshot, type Model, type Unit } from './model';
+import { STEPS, type Params } from './params';
+import { createPanel } from './panel';
+import { createView, shows, stepPoints } from './view';
 
-function fmt(x: number): string {
-  const s = x.toFixed(3).replace(/\.?0+$/, '');
-  return s === '-0' ? '0' : s.replace('-', '−');
+export { model, derive } from './model';
+export { derivation } from './derivation';
+export { describe } from './describe';
+
+/** How long p and q take to glide to a step's preset, and the body to turn from 1 to q/|q|. */
+const GLIDE_DURATION_MS = 700;
+const TURN_DURATION_MS = 1200;
+/** Share of the view's shorter side the step's objects fill. */
+const STEP_FILL = 0.8;
+
+const copy4 = (a: ArrayLike<number>): Quat => [a[0], a[1], a[2], a[3]];
+const sameQuat = (a: Quat, b: Quat): boolean =>
+  a[0] === b[0] && a[1] === b[1] && a[2] === b[2] && a[3] === b[3];
+
+function sameParams(a: Params, b: Params): boolean {
+  return sameQuat(a.p, b.p) && sameQuat(a.q, b.q) && a.u1 === b.u1 && a.u2 === b.u2;
 }
 
-function quatWords(q: ArrayLike<number>): string {
-  return `(${fmt(q[0])}, (${fmt(q[1])}, ${fmt(q[2])}, ${fmt(q[3])}))`;
-}
+export function mount(
+  host: SceneHost,
+  snap: AlgebraSnapshot,
+  ctx: SceneContext<Params>,
+): SceneHandle<Params, Model> {
+  const viewport = host.viewport;
+  let current = snap;
+  const view = createView(viewport, snap);
+  const panel = createPanel(host.panel, snap, (u1, u2) => ctx.setParams({ u1, u2 }));
 
-function deriveState(state: SceneState): Record<string, unknown> {
-  const m = computeModel(state);
+  // The glide: p and q from where they are to the step's preset, linearly in ℝ⁴.
+  const frame = newFrame();
+  const target = newFrame();
+  const from: [MutQuat, MutQuat] = [
+    [0, 0, 0, 0],
+    [0, 0, 0, 0],
+  ];
+  const to: [MutQuat, MutQuat] = [
+    [0, 0, 0, 0],
+    [0, 0, 0, 0],
+  ];
+  const at: [MutQuat, MutQuat] = [
+    [0, 0, 0, 0],
+    [0, 0, 0, 0],
+  ];
+  let glideMs = 0;
+  let sinceLiveMs = 0;
+  let stopGlide: (() => void) | null = null;
+  let stopTurn: (() => void) | null = null;
+
+  function endGlide(): void {
+    stopGlide?.();
+    stopGlide = null;
+  }
+
+  function glideFrame(dtMs: number): boolean {
+    glideMs += dtMs;
+    sinceLiveMs += dtMs;
+    const u = Math.min(1, glideMs / GLIDE_DURATION_MS);
+    const s = u * u * (3 - 2 * u);
+    for (let k = 0; k < 2; k++)
+      for (let c = 0; c < 4; c++) at[k][c] = from[k][c] + (to[k][c] - from[k][c]) * s;
+    // q passes near 0 only if it glides through it: keep the last frame there.
+    const qBig = Math.max(Math.abs(at[1][0]), Math.abs(at[1][1]), Math.abs(at[1][2]), Math.abs(at[1][3]));
+    if (u >= 1) {
+      stopGlide = null;
+      ctx.live(null);
+      ctx.setParams({ p: copy4(to[0]), q: copy4(to[1]) });
+      return false;
+    }
+    if (qBig > 1e-6) {
+      fillFrame(at[0], at[1], frame);
+      const text = sinceLiveMs >= LIVE_THROTTLE_MS;
+      view.showFrame(frame, text);
+      if (text) {
+        sinceLiveMs = 0;
+        ctx.live({ p: copy4(at[0]), q: copy4(at[1]) });
+      }
+    }
+    return true;
+  }
+
+  /** Glides p and q to the step's preset (a jump under reduced motion); returns the target pair. */
+  function towardsPreset(next: AlgebraSnapshot): [Quat, Quat] {
+    const preset = STEPS[next.step - 1]?.preset ?? {};
+    const p = preset.p ?? next.params.p;
+    const q = preset.q ?? next.params.q;
+    const units = preset.u1 !== undefined || preset.u2 !== undefined;
+    if (units && (preset.u1 !== next.params.u1 || preset.u2 !== next.params.u2))
+      ctx.setParams({ u1: preset.u1 ?? next.params.u1, u2: preset.u2 ?? next.params.u2 });
+    if (sameQuat(p, next.params.p) && sameQuat(q, next.params.q)) return [p, q];
+    if (next.reducedMotion) {
+      ctx.setParams({ p, q });
+      return [p, q];
+    }
+    for (let c = 0; c < 4; c++) {
+      from[0][c] = next.params.p[c];
+      from[1][c] = next.params.q[c];
+      to[0][c] = p[c];
+      to[1][c] = q[c];
+    }
+    glideMs = 0;
+    sinceLiveMs = LIVE_THROTTLE_MS;
+    stopGlide = viewport.animate(glideFrame);
+    return [p, q];
+  }
+
+  /** Frames what the step is about, for the pair p, q it ends with. */
+  function frameStep(step: number, p: Quat, q: Quat, u1: Unit, u2: Unit, animate: boolean): void {
+    fillFrame(p, q, target);
+    const pts = stepPoints(step, target, [UNIT_QUAT[u1], UNIT_QUAT[u2], current.model.unitProduct]);
+    viewport.frameBox(boxOfPoints(pts), { fill: STEP_FILL, animate });
+  }
+
+  /** At a rotation step the body turns from 1 to q/|q| (at once under reduced motion). */
+  function startTurn(next: AlgebraSnapshot): void {
+    stopTurn?.();
+    stopTurn = null;
+    if (!shows(next.step).rotation || next.reducedMotion) {
+      view.setTurn(1);
+      return;
+    }
+    let t = 0;
+    view.setTurn(0);
+    stopTurn = viewport.animate((dtMs) => {
+      t = Math.min(1, t + dtMs / TURN_DURATION_MS);
+      view.setTurn(t);
+      if (t < 1) return true;
+      stopTurn = null;
+      return false;
+    });
+  }
+
+  frameStep(snap.step, snap.params.p, snap.params.q, snap.params.u1, snap.params.u2, false);
+  startTurn(snap);
+
   return {
-    quaternion: [...m.qUnit],
-    p: [...m.p],
-    q: [...m.q],
-    pq: [...m.pq],
-    qp: [...m.qp],
-    pqMinusQp: [...m.diff],
-    norms: { p: m.normP, q: m.normQ, pq: m.normPQ },
-    qConjugate: [...m.qBar],
-    qInverse: [...m.qInv],
-    Lq: [...m.Lq],
-    Dq: [...m.Dq],
-    Rq: [...m.Rq],
-    axis: [...m.axis],
-    angleDeg: (m.angleRad * 180) / Math.PI,
-    cross: [...m.cross],
-    minusDot: -m.dotXY,
-    unitProduct: { u1: m.u1, u2: m.u2, product: unitName(m.unitProduct) },
+    update(next) {
+      const stepChanged = next.step !== current.step;
+      const paramsChanged = !sameParams(next.params, current.params);
+      current = next;
+      // A change from elsewhere (a control, a message) wins over a glide in progress.
+      if (paramsChanged && stopGlide && !stepChanged) {
+        endGlide();
+        ctx.live(null);
+      }
+      view.update(next);
+      panel.update(next);
+      if (!stepChanged) return;
+      endGlide();
+      // A message that sets the step and parameters together is shown as written.
+      const [p, q] = paramsChanged ? [next.params.p, next.params.q] : towardsPreset(next);
+      const preset = STEPS[next.step - 1]?.preset ?? {};
+      frameStep(
+        next.step,
+        p,
+        q,
+        preset.u1 ?? next.params.u1,
+        preset.u2 ?? next.params.u2,
+        !next.reducedMotion,
+      );
+      startTurn(next);
+    },
+    dispose() {
+      endGlide();
+      stopTurn?.();
+      view.dispose();
+      panel.dispose();
+    },
   };
 }
-
-function describeState(state: SceneState): string {
-  const m = computeModel(state);
-  const es = state.lang === 'es';
-  // Numbers only: the same sentence in both languages.
-  const base = `p = ${quatWords(m.p)}, q = ${quatWords(m.q)}. pq = ${quatWords(m.pq)}, qp = ${quatWords(m.qp)}; |pq| = ${fmt(m.normPQ)} = |p|·|q|.`;
-  const deg = ((m.angleRad * 180) / Math.PI).toFixed(1);
-  switch (state.step) {
-    case 2:
-    case 8:
-      return es
-        ? `${base} q/|q| gira ${deg}° en torno a n = (${m.axis.map(fmt).join(', ')}).`
-        : `${base} q/|q| turns by ${deg}° about n = (${m.axis.map(fmt).join(', ')}).`;
-    case 6:
-      return es
-        ? `${m.u1} por ${m.u2} es ${unitName(m.unitProduct)}.`
-        : `${m.u1} times ${m.u2} is ${unitName(m.unitProduct)}.`;
-    default:
-      return base;
-  }
-}
-
-/** Mounts so far (unique ids for the table's caption). */
-let tableIds = 0;
-
-const TABLE_TEXT = {
-  caption: {
-    en: 'Multiplication table: pick a row (first factor) and a column (second factor).',
-    es: 'Tabla de multiplicar: elija una fila (primer factor) y una columna (segundo factor).',
-  },
-} as const;
-
-const scene: SceneModule = {
-  derive: deriveState,
-  describe: describeState,
-  derivation(state) {
-    return algebraDerivation(state, computeModel(state));
-  },
-  mount(host, state, ctx) {
-    let current = state;
-    const view = createAlgebraView(host.viewport, state, computeModel(state));
-
-    // The interactive i, j, k table: a grid of buttons, row × column.
-    const box = document.createElement('section');
-    box.className = 'algebra-table';
-    const caption = document.createElement('p');
-    caption.className = 'algebra-table-caption';
-    caption.id = `algebra-table-caption-${++tableIds}`;
-    const table = document.createElement('table');
-    table.setAttribute('aria-labelledby', caption.id);
-    box.appendChild(caption);
-    const head = table.createTHead().insertRow();
-    head.appendChild(document.createElement('td'));
-    for (const c of UNITS) {
-      const th = document.createElement('th');
-      th.scope = 'col';
-      th.textContent = c;
-      th.dataset.unit = c;
-      head.appendChild(th);
-    }
-    const tbody = table.createTBody();
-    const buttons: HTMLButtonElement[] = [];
-    for (const r of UNITS) {
-      const row = tbody.insertRow();
-      const th = document.createElement('th');
-      th.scope = 'row';
-      th.textContent = r;
-      th.dataset.unit = r;
-      row.appendChild(th);
-      for (const c of UNITS) {
-        const cell = row.insertCell();
-        const b = document.createElement('button');
-        b.type = 'button';
-        b.dataset.u1 = r;
-        b.dataset.u2 = c;
-        const product = unitName(mulUnits(r, c));
-        b.textContent = product;
-        b.dataset.product = product.replace('−', '');
-        b.setAttribute('aria-label', `${r} · ${c} = ${product}`);
-        b.addEventListener('click', () => {
-          ctx.setParams({ u1: r, u2: c });
-          if (current.step !== 6) ctx.setStep(6);
-        });
-        cell.appendChild(b);
-        buttons.push(b);
-      }
-    }
-    box.appendChild(table);
-    host.panel.appendChild(box);
-
-    function paint(): void {
-      caption.textContent = TABLE_TEXT.caption[current.lang];
-      box.hidden = current.step !== 6;
-      for (const b of buttons) {
-        const on = b.dataset.u1 === current.params.u1 && b.dataset.u2 === current.params.u2;
-        b.setAttribute('aria-pressed', on ? 'true' : 'false');
-      }
-    }
-    paint();
-
-    return {
-      update(next) {
-        current = next;
-        view.update(next, computeModel(next));
-        paint();
-      },
-      dispose() {
-        view.dispose();
-        box.remove();
-      },
-    };
-  },
-};
-
-/** The product of two units (src/math's Hamilton product). */
-function mulUnits(a: Unit, b: Unit): Quat {
-  return mul(UNIT_QUAT[a], UNIT_QUAT[b]);
-}
-
-export const { mount, derivation } = scene;
-export { deriveState as derive, describeState as describe };

@@ -1,188 +1,173 @@
 /**
- * The algebra scene's three.js view. It draws what `computeModel` (src/math) returned: the chiral
- * body (turned by q/|q| in the polar-form and R_q steps), the i, j, k axes, the vector parts x and y
- * of p and q with x×y, the vector parts of pq and qp, the axis n and angle θ of q, and the pair of
- * units picked in the table. Arrows are meshes (thick on a projector); arcs are LineSegments2 with
- * pixel widths. Renders on demand; the one animation (the body turning from 1 to q/|q|) stops when
- * it ends and jumps to its end under reduced motion. Nothing is allocated per frame.
+ * The algebra scene's three.js view. It draws what the model (src/math) returned: the i, j, k axes,
+ * the vector parts of p, q and pq (step 1), x, y and x + y (step 2), x×y, pq and qp, the axis n and
+ * angle θ of q with the body turned by q/|q|, R_q(x), and the pair of units picked in the table.
+ * Arrows, arcs and the parallelogram's edges are meshes (thick on a projector; three.js core only, so
+ * that the first scene's chunk carries no line shader).
+ * Renders on demand; the scene owns animation time and hands the view a frame's numbers
+ * (`showFrame`) and the body's turn (`setTurn`). Nothing is allocated per frame.
  */
 import * as THREE from 'three';
-import { fromAxisAngle, rotate, vec3Cross, vec3Length } from '../../math';
-import type { MutQuat, MutVec3, Vec3 } from '../../math/types';
+import { fromAxisAngle, rotate, vec3Length } from '../../math';
+import type { MutQuat, MutVec3, Quat } from '../../math/types';
+import { fill, fmt } from '../../app/format';
+import { tr } from '../../app/types';
 import { toThreeQuaternion } from '../../render/adapters';
 import { createAxes } from '../../render/axes';
 import { createChiralBody } from '../../render/chiral-body';
 import { COLORS, THEME_VIEW } from '../../render/colors';
 import { createLabelLayer } from '../../render/labels';
-import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { disposeObject, type Viewport } from '../../render/viewport';
-import type { SceneState } from '../../app/types';
-import { UNIT_QUAT, unitName, type AlgebraModel } from './model';
+import { ROTATION_STEPS, UNIT_STEP } from './describe';
+import { UNIT_QUAT, unitName, type AlgebraSnapshot, type Frame } from './model';
+import { LABELS } from './strings';
+import { Arc, MeshArrow, perpendicular, Rod } from './shapes';
 
-/** How long the body takes to turn from 1 to q/|q| when a rotation step opens. */
-const TURN_DURATION_MS = 1200;
-const AXIS_LENGTH = 2.2;
+/** The axes reach this far past the step's longest arrow (and never shorter than MIN_AXIS). */
+const AXIS_MARGIN = 1.2;
+const MIN_AXIS = 1.6;
+const AXIS_BUILT = 2.2;
+/** The axis n is drawn this long; the angle arc has this radius and sits this far along n. */
+const N_LENGTH = 1.9;
+const ARC_RADIUS = 0.7;
+const ARC_LIFT = 1.2;
+/** The half-size of the body (the F is 1.4 tall), for framing. */
+const BODY_RADIUS = 0.8;
 
-const _up = new THREE.Vector3(0, 1, 0);
-const _dir = new THREE.Vector3();
 const _tq = new THREE.Quaternion();
-const _ex = new THREE.Vector3();
-const _ey = new THREE.Vector3();
-const _ez = new THREE.Vector3();
-const _m4 = new THREE.Matrix4();
 const _q: MutQuat = [1, 0, 0, 0];
 const _v: MutVec3 = [0, 0, 0];
 const _w: MutVec3 = [0, 0, 0];
+const _s: MutVec3 = [0, 0, 0];
 
-/** An arrow made of meshes (a cylinder and a cone), so that it can be thick. */
-class MeshArrow {
-  readonly group = new THREE.Group();
-  private readonly shaft: THREE.Mesh;
-  private readonly head: THREE.Mesh;
-  readonly label: CSS2DObject;
+/** Which objects a step shows. */
+export interface StepShows {
+  pqArrows: boolean;
+  x: boolean;
+  y: boolean;
+  cross: boolean;
+  sum: boolean;
+  products: boolean;
+  rotation: boolean;
+  rx: boolean;
+  units: boolean;
+}
 
-  constructor(
-    shaftGeo: THREE.BufferGeometry,
-    headGeo: THREE.BufferGeometry,
-    color: string,
-    label: (parent: THREE.Object3D) => CSS2DObject,
-  ) {
-    const mat = new THREE.MeshStandardMaterial({ color, roughness: 0.5 });
-    this.shaft = new THREE.Mesh(shaftGeo, mat);
-    this.head = new THREE.Mesh(headGeo, mat);
-    this.group.add(this.shaft, this.head);
-    this.label = label(this.group);
-  }
-
-  /** Points the arrow from the origin along v; hides it when v is (nearly) zero. */
-  set(v: Vec3, radius: number): void {
-    const len = vec3Length(v);
-    if (!(len > 1e-6)) {
-      this.group.visible = false;
-      return;
-    }
-    this.group.visible = true;
-    _dir.set(v[0] / len, v[1] / len, v[2] / len);
-    this.group.quaternion.setFromUnitVectors(_up, _dir);
-    const headLen = Math.min(0.28, len * 0.45);
-    const shaftLen = Math.max(len - headLen, 1e-4);
-    this.shaft.scale.set(radius, shaftLen, radius);
-    this.shaft.position.set(0, shaftLen / 2, 0);
-    this.head.scale.set(radius * 2.6, headLen, radius * 2.6);
-    this.head.position.set(0, len - headLen / 2, 0);
-    this.label.position.set(0, len + 0.2, 0);
-  }
+export function shows(step: number): StepShows {
+  const rotation = ROTATION_STEPS.includes(step);
+  return {
+    pqArrows: step === 1,
+    x: step === 2 || step === 4 || step === 5 || step === 6 || step === 8 || step === 9,
+    y: step === 2 || step === 4 || step === 5 || step === 6 || step === 8,
+    cross: step === 4 || step === 6,
+    sum: step === 2,
+    products: step === 4 || step === 8,
+    rotation,
+    rx: step === 9,
+    units: step === UNIT_STEP,
+  };
 }
 
 /**
- * An arc with an arrowhead: a partial torus (three.js core, no line shader in the scene's chunk),
- * turned so that it starts along `start` and winds by the right-hand rule about `axis`. The tube is
- * rebuilt only when the angle or the thickness changes (a slider move, never a frame).
+ * The points a step is about (arrow tips, the body's extent, the arc), for framing: the origin, and
+ * the axes' tips as they are drawn for that step.
  */
-class Arc {
-  readonly group = new THREE.Group();
-  private readonly material: THREE.MeshStandardMaterial;
-  private readonly tube: THREE.Mesh;
-  private readonly head: THREE.Mesh;
-  private key = '';
-
-  constructor(color: string, headGeo: THREE.BufferGeometry) {
-    this.material = new THREE.MeshStandardMaterial({ color, roughness: 0.5 });
-    this.tube = new THREE.Mesh(new THREE.BufferGeometry(), this.material);
-    this.head = new THREE.Mesh(headGeo, this.material);
-    this.group.add(this.tube, this.head);
+export function stepPoints(step: number, f: Frame, units: readonly Quat[] = []): number[][] {
+  const s = shows(step);
+  const pts: number[][] = [[0, 0, 0]];
+  const vec = (q: ArrayLike<number>): number[] => [q[1], q[2], q[3]];
+  if (s.pqArrows) pts.push(vec(f.p), vec(f.q), vec(f.pq));
+  if (s.x) pts.push([...f.x]);
+  if (s.y) pts.push([...f.y]);
+  if (s.cross) pts.push([...f.cross]);
+  if (s.sum) pts.push(vec(f.sum));
+  if (s.products) pts.push(vec(f.pq), vec(f.qp));
+  if (s.rx) pts.push([...f.rx]);
+  if (s.rotation) {
+    const n = f.turn.axis;
+    pts.push([n[0] * N_LENGTH, n[1] * N_LENGTH, n[2] * N_LENGTH]);
+    for (const sign of [-1, 1]) pts.push([sign * BODY_RADIUS, sign * BODY_RADIUS, sign * BODY_RADIUS]);
   }
-
-  /** The arc of `radius` from `start` (unit) by angleRad about the unit `axis`, lifted along it. */
-  set(axis: Vec3, start: Vec3, radius: number, angleRad: number, lift: number, thickness: number): void {
-    const key = `${angleRad.toFixed(4)}|${radius}|${thickness}`;
-    if (key !== this.key) {
-      this.key = key;
-      this.tube.geometry.dispose();
-      this.tube.geometry = new THREE.TorusGeometry(radius, thickness, 8, 64, Math.max(angleRad, 1e-3));
-    }
-    // Frame: x along start, z along the axis, y = z × x; the torus winds from x towards y.
-    _ex.set(start[0], start[1], start[2]);
-    _ez.set(axis[0], axis[1], axis[2]);
-    _ey.crossVectors(_ez, _ex);
-    _m4.makeBasis(_ex, _ey, _ez);
-    this.group.quaternion.setFromRotationMatrix(_m4);
-    this.group.position.set(axis[0] * lift, axis[1] * lift, axis[2] * lift);
-    // The arrowhead at the end, pointing along the direction of turning (the cone's axis is +y).
-    const c = Math.cos(angleRad);
-    const s = Math.sin(angleRad);
-    this.head.position.set(radius * c, radius * s, 0);
-    this.head.rotation.set(0, 0, angleRad);
-    this.head.scale.set(thickness * 3, thickness * 8, thickness * 3);
-  }
-
-  dispose(): void {
-    this.tube.geometry.dispose();
-    this.material.dispose();
-  }
+  if (s.units) for (const u of units) pts.push([u[1] * 1.65, u[2] * 1.65, u[3] * 1.65]);
+  const len = stepReach(step, f);
+  pts.push([len, 0, 0], [0, len, 0], [0, 0, len]);
+  return pts;
 }
 
-/** A unit vector perpendicular to the unit vector n (for the start of an arc about n). */
-function perpendicular(n: Vec3, out: MutVec3): MutVec3 {
-  // Cross with the coordinate axis least aligned with n, then normalise.
-  const ax = Math.abs(n[0]);
-  const ay = Math.abs(n[1]);
-  const az = Math.abs(n[2]);
-  const e: Vec3 = ax <= ay && ax <= az ? [1, 0, 0] : ay <= az ? [0, 1, 0] : [0, 0, 1];
-  vec3Cross(n, e, out);
-  const l = vec3Length(out);
-  out[0] /= l;
-  out[1] /= l;
-  out[2] /= l;
-  return out;
+/** The axes' length for a step: a little past its farthest object (allocation-free). */
+export function stepReach(step: number, f: Frame): number {
+  const s = shows(step);
+  const v4 = (q: ArrayLike<number>): number => Math.hypot(q[1], q[2], q[3]);
+  let r = 0;
+  if (s.pqArrows) r = Math.max(r, v4(f.p), v4(f.q), v4(f.pq));
+  if (s.x) r = Math.max(r, vec3Length(f.x));
+  if (s.y) r = Math.max(r, vec3Length(f.y));
+  if (s.cross) r = Math.max(r, vec3Length(f.cross));
+  if (s.sum) r = Math.max(r, v4(f.sum));
+  if (s.products) r = Math.max(r, v4(f.pq), v4(f.qp));
+  if (s.rx) r = Math.max(r, vec3Length(f.rx));
+  if (s.rotation) r = Math.max(r, N_LENGTH, BODY_RADIUS * Math.sqrt(3));
+  if (s.units) r = Math.max(r, 1.65);
+  return Math.max(MIN_AXIS, r * AXIS_MARGIN);
 }
 
 export interface AlgebraView {
-  update(state: SceneState, m: AlgebraModel): void;
+  /** A new state: what the step shows, with the state's own numbers. */
+  update(snap: AlgebraSnapshot): void;
+  /**
+   * The numbers of an animation frame (p and q on their way to a step's preset); `withText` also
+   * rewrites the labels' numbers (the scene asks for it about every LIVE_THROTTLE_MS).
+   */
+  showFrame(frame: Frame, withText: boolean): void;
+  /** The body's turn from 1 to q/|q| at the rotation steps, t in [0, 1]. */
+  setTurn(t: number): void;
   dispose(): void;
 }
 
-export function createAlgebraView(viewport: Viewport, state: SceneState, m: AlgebraModel): AlgebraView {
+export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraView {
   const root = new THREE.Group();
   root.name = 'algebra';
   viewport.scene.add(root);
   const labels = createLabelLayer(viewport);
 
-  const axes = createAxes(AXIS_LENGTH);
+  const axes = createAxes(AXIS_BUILT);
   root.add(axes);
-  for (const [name, color] of [
-    ['i', COLORS.i],
-    ['j', COLORS.j],
-    ['k', COLORS.k],
+  for (const [name, color, tip] of [
+    ['i', COLORS.i, [1, 0, 0]],
+    ['j', COLORS.j, [0, 1, 0]],
+    ['k', COLORS.k, [0, 0, 1]],
   ] as const) {
-    const tip = new THREE.Vector3(
-      ...(name === 'i' ? [1, 0, 0] : name === 'j' ? [0, 1, 0] : [0, 0, 1]),
-    ).multiplyScalar(AXIS_LENGTH + 0.18);
-    labels.add(axes, name, color, tip);
+    const d = AXIS_BUILT + 0.18;
+    labels.add(axes, name, color, new THREE.Vector3(tip[0] * d, tip[1] * d, tip[2] * d));
   }
 
   const body = createChiralBody();
   root.add(body);
 
+  let current = snap;
+  let frame = snap.model.frame;
+  let turnT = 1;
+
   const shaftGeo = new THREE.CylinderGeometry(1, 1, 1, 14);
   const headGeo = new THREE.ConeGeometry(1, 1, 18);
-  const textColor = (): string => THEME_VIEW[current.theme].text;
-  const labelled = (text: string, color: string) => (parent: THREE.Object3D) =>
-    labels.add(parent, text, color);
+  const text = (): string => THEME_VIEW[current.theme].text;
+  const labelled = (s: string, color: string) => (parent: THREE.Object3D) => labels.add(parent, s, color);
   const arrowX = new MeshArrow(shaftGeo, headGeo, COLORS.plane1, labelled('x', COLORS.plane1));
   const arrowY = new MeshArrow(shaftGeo, headGeo, COLORS.plane2, labelled('y', COLORS.plane2));
   const arrowCross = new MeshArrow(shaftGeo, headGeo, COLORS.plane3, labelled('x×y', COLORS.plane3));
-  const arrowPQ = new MeshArrow(shaftGeo, headGeo, '#6b6b6b', labelled('pq', '#6b6b6b'));
-  const arrowQP = new MeshArrow(shaftGeo, headGeo, '#9a9a9a', labelled('qp', '#9a9a9a'));
+  const arrowSum = new MeshArrow(shaftGeo, headGeo, text(), labelled('x + y', text()));
+  const arrowPQ = new MeshArrow(shaftGeo, headGeo, text(), labelled('pq', text()));
+  const arrowQP = new MeshArrow(shaftGeo, headGeo, text(), labelled('qp', text()), 0.45);
   const arrowAxis = new MeshArrow(shaftGeo, headGeo, COLORS.axis, labelled('n', COLORS.axis));
-  const arrowRx = new MeshArrow(shaftGeo, headGeo, COLORS.plane1, labelled('R_q(x)', COLORS.plane1));
+  const arrowRx = new MeshArrow(shaftGeo, headGeo, COLORS.plane1, labelled('q x q⁻¹', COLORS.plane1));
   const arrowU1 = new MeshArrow(shaftGeo, headGeo, COLORS.i, labelled('', COLORS.i));
   const arrowU2 = new MeshArrow(shaftGeo, headGeo, COLORS.j, labelled('', COLORS.j));
   const arrowUP = new MeshArrow(shaftGeo, headGeo, COLORS.k, labelled('', COLORS.k));
-  const arrows = [
+  for (const a of [
     arrowX,
     arrowY,
     arrowCross,
+    arrowSum,
     arrowPQ,
     arrowQP,
     arrowAxis,
@@ -190,141 +175,168 @@ export function createAlgebraView(viewport: Viewport, state: SceneState, m: Alge
     arrowU1,
     arrowU2,
     arrowUP,
-  ];
-  for (const a of arrows) root.add(a.group);
+  ])
+    root.add(a.group);
   const angleArc = new Arc(COLORS.axis, headGeo);
   const handArc = new Arc(COLORS.plane3, headGeo);
   root.add(angleArc.group, handArc.group);
   const angleLabel = labels.add(root, '', COLORS.axis);
+  const edgeX = new Rod(shaftGeo, text());
+  const edgeY = new Rod(shaftGeo, text());
+  root.add(edgeX.mesh, edgeY.mesh);
 
-  let current = state;
-  let model = m;
-  let stopTurn: (() => void) | null = null;
-  let turnedStep = -1;
-  let turnT = 1;
+  function colorOf(u: string): string {
+    return u === 'i' ? COLORS.i : u === 'j' ? COLORS.j : u === 'k' ? COLORS.k : text();
+  }
 
-  /**
-   * The body at time t of its turn: the rotation by tθ about n, i.e. (cos tθ/2, sin tθ/2 n), which is
-   * the lecture's slerp from 1 to q/|q| (the great-circle arc of S³ through both).
-   */
-  function setBody(t: number): void {
-    fromAxisAngle(model.axis, t * model.angleRad, _q);
+  /** The body turned by tθ about n: the great-circle arc of S³ from 1 to q/|q|. */
+  function placeBody(): void {
+    fromAxisAngle(frame.turn.axis, turnT * frame.turn.angleRad, _q);
     body.quaternion.copy(toThreeQuaternion(_q, _tq));
   }
 
-  function colorOf(u: string): string {
-    return u === 'i' ? COLORS.i : u === 'j' ? COLORS.j : u === 'k' ? COLORS.k : textColor();
+  /** The angle θ of q/|q|: the arc, drawn as far as the body has turned, and its label. */
+  function placeArc(tube: number, withText: boolean): void {
+    const on = shows(current.step).rotation && frame.turn.angleRad > 1e-9;
+    angleArc.group.visible = on;
+    angleLabel.visible = on;
+    if (!on) return;
+    const n = frame.turn.axis;
+    perpendicular(n, _v);
+    angleArc.set(n, _v, ARC_RADIUS, frame.turn.angleRad, ARC_LIFT, tube);
+    angleArc.reveal(turnT);
+    // The label beside the middle of the arc: its start turned by θ/2 about n, a little outside.
+    fromAxisAngle(n, frame.turn.angleRad / 2, _q);
+    rotate(_q, _v, _w);
+    const out = ARC_RADIUS + 0.35;
+    angleLabel.position.set(
+      _w[0] * out + n[0] * ARC_LIFT,
+      _w[1] * out + n[1] * ARC_LIFT,
+      _w[2] * out + n[2] * ARC_LIFT,
+    );
+    if (withText) labels.setText(angleLabel, `θ = ${fmt((frame.turn.angleRad * 180) / Math.PI, 1)}°`);
   }
 
-  function paintArrow(a: MeshArrow, color: string): void {
-    const mat = (a.group.children[0] as THREE.Mesh).material as THREE.MeshStandardMaterial;
-    mat.color.set(color);
-    a.label.element.style.color = color;
-  }
-
-  function apply(): void {
-    const s = current.step;
+  /** Draws the current frame; `withText` rewrites the labels' numbers (not every animation frame). */
+  function draw(withText: boolean): void {
+    const s = shows(current.step);
+    const lang = current.lang;
     const projector = current.theme === 'projector';
     const r = projector ? 0.045 : 0.026;
     const tube = projector ? 0.03 : 0.016;
-    paintArrow(arrowPQ, textColor());
-    paintArrow(arrowQP, projector ? '#bbbbbb' : '#9a9a9a');
+    const f = frame;
 
-    const rotStep = s === 2 || s === 8;
-    body.visible = s === 1 || rotStep;
-    arrowX.set(model.x, r);
-    arrowY.set(model.y, r);
-    arrowCross.set(model.cross, r);
-    arrowPQ.set([model.pq[1], model.pq[2], model.pq[3]], r * 0.8);
-    arrowQP.set([model.qp[1], model.qp[2], model.qp[3]], r * 0.8);
-    arrowX.group.visible &&= s >= 3 && s <= 8 && s !== 6;
-    arrowY.group.visible &&= s >= 3 && s <= 7 && s !== 6;
-    arrowCross.group.visible &&= s === 3 || s === 5;
-    arrowPQ.group.visible &&= s === 3 || s === 7;
-    arrowQP.group.visible &&= s === 3 || s === 7;
-    arrowRx.set(model.Rx, r);
-    arrowRx.group.visible &&= s === 8;
+    // The axes reach just past the step's objects, so that the arrows fill the view.
+    axes.scale.setScalar(stepReach(current.step, f) / AXIS_BUILT);
 
-    // The axis n and the angle θ of q/|q|.
-    const angleOn = rotStep && model.angleRad > 1e-9;
-    arrowAxis.set([model.axis[0] * 1.9, model.axis[1] * 1.9, model.axis[2] * 1.9], r);
-    arrowAxis.group.visible &&= rotStep;
-    angleArc.group.visible = angleOn;
-    angleLabel.visible = angleOn;
-    if (angleOn) {
-      perpendicular(model.axis, _v);
-      angleArc.set(model.axis, _v, 0.7, model.angleRad, 1.2, tube);
-      // The label sits at the middle of the arc: start turned by θ/2 about n (src/math).
-      fromAxisAngle(model.axis, model.angleRad / 2, _q);
-      rotate(_q, _v, _w);
-      angleLabel.position.set(
-        _w[0] * 1.05 + model.axis[0] * 1.2,
-        _w[1] * 1.05 + model.axis[1] * 1.2,
-        _w[2] * 1.05 + model.axis[2] * 1.2,
-      );
-      labels.setText(angleLabel, `θ = ${((model.angleRad * 180) / Math.PI).toFixed(1)}°`);
+    body.visible = s.rotation;
+    // Step 1 draws p, q and pq themselves (vector parts, the scalar part in the label).
+    arrowX.set(f.x, r, s.x || s.pqArrows);
+    arrowY.set(f.y, r, s.y || s.pqArrows);
+    if (withText) {
+      labels.setText(arrowX.label, s.pqArrows ? fill(tr(LABELS.p, lang), { s: fmt(f.p[0]) }) : 'x');
+      labels.setText(arrowY.label, s.pqArrows ? fill(tr(LABELS.q, lang), { s: fmt(f.q[0]) }) : 'y');
+    }
+    arrowCross.set(f.cross, r, s.cross);
+    _v[0] = f.sum[1];
+    _v[1] = f.sum[2];
+    _v[2] = f.sum[3];
+    arrowSum.set(_v, r * 0.8, s.sum);
+    _v[0] = f.pq[1];
+    _v[1] = f.pq[2];
+    _v[2] = f.pq[3];
+    arrowPQ.set(_v, r * 0.8, s.products || s.pqArrows);
+    _v[0] = f.qp[1];
+    _v[1] = f.qp[2];
+    _v[2] = f.qp[3];
+    arrowQP.set(_v, r * 0.8, s.products);
+    arrowPQ.paint(text());
+    arrowQP.paint(text());
+    arrowSum.paint(text());
+    arrowRx.set(f.rx, r, s.rx);
+
+    // The parallelogram of the sum: x → x + y ← y.
+    edgeX.mesh.visible = s.sum;
+    edgeY.mesh.visible = s.sum;
+    if (s.sum) {
+      _s[0] = f.sum[1];
+      _s[1] = f.sum[2];
+      _s[2] = f.sum[3];
+      edgeX.set(f.x, _s, r * 0.35);
+      edgeY.set(f.y, _s, r * 0.35);
+      edgeX.paint(text());
+      edgeY.paint(text());
     }
 
-    // Step 6: the two units picked and their product, with the right-hand-rule arc.
-    const unitOn = s === 6;
-    const u1 = UNIT_QUAT[model.u1];
-    const u2 = UNIT_QUAT[model.u2];
-    const up = model.unitProduct;
-    arrowU1.set([u1[1] * 1.2, u1[2] * 1.2, u1[3] * 1.2], r * 1.4);
-    arrowU2.set([u2[1] * 1.2, u2[2] * 1.2, u2[3] * 1.2], r * 1.4);
-    arrowUP.set([up[1] * 1.65, up[2] * 1.65, up[3] * 1.65], r * 1.4);
-    arrowU1.group.visible &&= unitOn;
-    arrowU2.group.visible &&= unitOn;
-    arrowUP.group.visible &&= unitOn;
-    paintArrow(arrowU1, colorOf(model.u1));
-    paintArrow(arrowU2, colorOf(model.u2));
-    const prodName = unitName(up);
-    paintArrow(arrowUP, colorOf(prodName.replace('−', '')));
-    labels.setText(arrowU1.label, model.u1);
-    labels.setText(arrowU2.label, model.u2);
-    labels.setText(arrowUP.label, `${model.u1}${model.u2} = ${prodName}`);
-    const handOn = unitOn && arrowU1.group.visible && arrowU2.group.visible && model.u1 !== model.u2;
-    handArc.group.visible = handOn;
-    if (handOn) handArc.set([up[1], up[2], up[3]], [u1[1], u1[2], u1[3]], 0.9, Math.PI / 2, 0, tube);
+    // The axis n of q/|q|, its angle θ, and the body turned by it.
+    const n = f.turn.axis;
+    _v[0] = n[0] * N_LENGTH;
+    _v[1] = n[1] * N_LENGTH;
+    _v[2] = n[2] * N_LENGTH;
+    arrowAxis.set(_v, r, s.rotation);
+    placeArc(tube, withText);
+    if (s.rotation) placeBody();
+    else body.quaternion.identity();
 
-    // The body turns from 1 to q/|q| when a rotation step opens (a jump under reduced motion).
-    if (rotStep && turnedStep !== s) {
-      turnedStep = s;
-      stopTurn?.();
-      stopTurn = null;
-      if (current.reducedMotion) {
-        turnT = 1;
-        setBody(1);
-      } else {
-        turnT = 0;
-        setBody(0);
-        stopTurn = viewport.animate((dtMs) => {
-          turnT = Math.min(1, turnT + dtMs / TURN_DURATION_MS);
-          setBody(turnT);
-          if (turnT >= 1) stopTurn = null;
-          return turnT < 1;
-        });
-      }
-    } else if (rotStep) setBody(turnT);
-    else {
-      turnedStep = -1;
-      stopTurn?.();
-      stopTurn = null;
-      body.quaternion.identity();
+    // The two units picked and their product, with the right-hand-rule arc.
+    const u1 = UNIT_QUAT[current.model.u1];
+    const u2 = UNIT_QUAT[current.model.u2];
+    const up = current.model.unitProduct;
+    _v[0] = u1[1] * 1.2;
+    _v[1] = u1[2] * 1.2;
+    _v[2] = u1[3] * 1.2;
+    arrowU1.set(_v, r * 1.4, s.units);
+    _v[0] = u2[1] * 1.2;
+    _v[1] = u2[2] * 1.2;
+    _v[2] = u2[3] * 1.2;
+    arrowU2.set(_v, r * 1.4, s.units);
+    _v[0] = up[1] * 1.65;
+    _v[1] = up[2] * 1.65;
+    _v[2] = up[3] * 1.65;
+    arrowUP.set(_v, r * 1.4, s.units);
+    const prodName = unitName(up);
+    arrowU1.paint(colorOf(current.model.u1));
+    arrowU2.paint(colorOf(current.model.u2));
+    arrowUP.paint(colorOf(prodName.replace('−', '')));
+    // Hidden labels keep no text (a hidden "i" is not the axis' i).
+    labels.setText(arrowU1.label, s.units ? current.model.u1 : '');
+    labels.setText(arrowU2.label, s.units ? current.model.u2 : '');
+    labels.setText(arrowUP.label, s.units ? `${current.model.u1}${current.model.u2} = ${prodName}` : '');
+    const handOn =
+      s.units && arrowU1.group.visible && arrowU2.group.visible && current.model.u1 !== current.model.u2;
+    handArc.group.visible = handOn;
+    if (handOn) {
+      _v[0] = up[1];
+      _v[1] = up[2];
+      _v[2] = up[3];
+      _w[0] = u1[1];
+      _w[1] = u1[2];
+      _w[2] = u1[3];
+      handArc.set(_v, _w, 0.9, Math.PI / 2, 0, tube);
     }
     viewport.requestRender();
   }
 
-  apply();
+  draw(true);
 
   return {
-    update(next, nextModel) {
+    update(next) {
       current = next;
-      model = nextModel;
-      apply();
+      frame = next.model.frame;
+      draw(true);
+    },
+    showFrame(f, withText) {
+      frame = f;
+      draw(withText);
+    },
+    setTurn(t) {
+      turnT = t;
+      if (!shows(current.step).rotation) return;
+      placeBody();
+      angleArc.reveal(t);
+      viewport.requestRender();
     },
     dispose() {
-      stopTurn?.();
       angleArc.dispose();
       handArc.dispose();
       labels.dispose();
