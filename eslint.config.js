@@ -2,8 +2,29 @@ import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
 
+// The layers (README, "Code layout"): src/math imports nothing of the app, three.js or the DOM;
+// src/render imports no scene and no app code (type-only imports of the app's contract allowed);
+// no scene imports another scene; a scene's view.ts touches no DOM panel, its panel.ts no three.js.
+const THREE = ['three', 'three/*', 'three/**'];
+/** Any other scene's folder, from inside a scene: `../other/x` (one level up, not `../../`) or `…/scenes/…`. */
+const OTHER_SCENE = {
+  regex: '^\\.\\./(?!\\.\\./)|(^|/)scenes/',
+  message: 'No scene imports another scene: move what two scenes share to src/render or src/app.',
+};
+const SCENE_RULES = [OTHER_SCENE];
+const restrict = (patterns) => ['error', { patterns }];
+
 export default tseslint.config(
-  { ignores: ['dist/**', 'node_modules/**', 'test-results/**', 'playwright-report/**', 'screenshots/**'] },
+  {
+    ignores: [
+      'dist/**',
+      'dist-*/**',
+      'node_modules/**',
+      'test-results/**',
+      'playwright-report/**',
+      'screenshots/**',
+    ],
+  },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {
@@ -13,14 +34,79 @@ export default tseslint.config(
     },
   },
   {
-    // The math core is pure: no three.js, no DOM.
+    // The math core is pure: no three.js, no DOM, nothing of the app, the views or the scenes.
     files: ['src/math/**/*.ts'],
     rules: {
-      'no-restricted-imports': [
+      '@typescript-eslint/no-restricted-imports': restrict([
+        {
+          group: [
+            ...THREE,
+            'katex',
+            'katex/*',
+            '**/app',
+            '**/app/*',
+            '**/render',
+            '**/render/*',
+            '**/scenes/**',
+          ],
+          message: 'src/math is pure TypeScript: no three.js, KaTeX, app, render or scene code.',
+        },
+      ]),
+      'no-restricted-globals': [
         'error',
-        { patterns: ['three', 'three/*', 'katex', '../app/*', '../render/*'] },
+        'window',
+        'document',
+        'navigator',
+        'location',
+        'history',
+        'requestAnimationFrame',
+        'HTMLElement',
       ],
-      'no-restricted-globals': ['error', 'window', 'document', 'navigator', 'location'],
+    },
+  },
+  {
+    // The three.js layer shared by the scenes: no scene code, and of the app only its types.
+    files: ['src/render/**/*.ts'],
+    rules: {
+      '@typescript-eslint/no-restricted-imports': restrict([
+        { group: ['**/scenes/**'], message: 'src/render imports no scene code.' },
+        {
+          group: ['**/app', '**/app/*'],
+          allowTypeImports: true,
+          message: 'src/render imports no app code (type-only imports of the contract are allowed).',
+        },
+      ]),
+    },
+  },
+  {
+    files: ['src/scenes/**/*.ts'],
+    rules: { '@typescript-eslint/no-restricted-imports': restrict(SCENE_RULES) },
+  },
+  {
+    // A scene's 3D view: three.js only, no DOM panel (a label's content may be built with app/dom's h).
+    files: ['src/scenes/*/view.ts'],
+    rules: {
+      '@typescript-eslint/no-restricted-imports': restrict([
+        ...SCENE_RULES,
+        {
+          group: ['./panel', './panel.ts', 'katex', '**/app/controls', '**/app/derivation'],
+          message: 'view.ts is three.js only: the DOM panel is panel.ts.',
+        },
+      ]),
+      'no-restricted-globals': ['error', 'document'],
+    },
+  },
+  {
+    // A scene's DOM panel: no three.js (and nothing of the view).
+    files: ['src/scenes/*/panel.ts'],
+    rules: {
+      '@typescript-eslint/no-restricted-imports': restrict([
+        ...SCENE_RULES,
+        {
+          group: [...THREE, './view', './view.ts', '**/render/*', '!**/render/colors'],
+          message: 'panel.ts is DOM only: no three.js (colours come from render/colors).',
+        },
+      ]),
     },
   },
 );

@@ -3,7 +3,7 @@
  * the notice carries a parameter's name, shortened, never its value. Its own chunk: loaded only when
  * there is something to say.
  */
-import type { Notice } from './params';
+import { fill } from './format';
 import type { Lang, Text } from './types';
 
 /** The notices' strings in both languages; `{name}` and the reason's slots are filled as text. */
@@ -51,10 +51,10 @@ export const NOTICE_TEXT = {
 
 export type NoticeKey = keyof typeof NOTICE_TEXT;
 
-function fill(key: NoticeKey, lang: Lang, vars: Readonly<Record<string, string | number>>): string {
-  let s: string = NOTICE_TEXT[key][lang];
-  for (const [k, v] of Object.entries(vars)) s = s.split(`{${k}}`).join(String(v));
-  return s;
+/** A notice about an ignored input, language-independent until the page renders it. */
+export interface Notice {
+  readonly key: NoticeKey;
+  readonly vars: Readonly<Record<string, string | number>>;
 }
 
 /** A notice as a sentence in a language. Pure: the unit tests call it. */
@@ -66,8 +66,8 @@ export function noticeText(n: Notice, lang: Lang): string {
     else vars[k] = v;
   }
   if (typeof vars.why === 'string' && vars.why in NOTICE_TEXT)
-    vars.why = fill(vars.why as NoticeKey, lang, whyVars);
-  return fill(n.key, lang, vars);
+    vars.why = fill(NOTICE_TEXT[vars.why as NoticeKey][lang], whyVars);
+  return fill(NOTICE_TEXT[n.key][lang], vars);
 }
 
 /** At most this many notices are listed at once (the rest are summarised by the first ones). */

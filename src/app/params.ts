@@ -10,19 +10,30 @@
  */
 import { normalize } from '../math';
 import type { ThemeName } from '../render/colors';
-import type { NoticeKey } from './notices';
+import type { Notice, NoticeKey } from './notices';
 import type { Lang, ParamSpec, ParamValue, SceneDefinition, Vec3ListParam } from './types';
 
-/** A notice about an ignored input, language-independent until the page renders it. */
-export interface Notice {
-  readonly key: NoticeKey;
-  readonly vars: Readonly<Record<string, string | number>>;
-}
+export type { Notice };
 
 export const LANGS: readonly Lang[] = ['en', 'es'];
 export const THEMES: readonly ThemeName[] = ['light', 'dark', 'projector'];
 /** The parameters every scene has; the shell owns them. */
 export const COMMON_PARAMS = ['scene', 'step', 'lang', 'embed', 'theme'] as const;
+
+/**
+ * Page options: how the page is laid out, not what it shows (`layout=stage`, `embedHeight=auto`).
+ * They are no part of the state: no notice, and the URL keeps them as the page set them.
+ */
+export const PAGE_PARAMS: Readonly<Record<string, readonly string[]>> = {
+  layout: ['stage'],
+  embedHeight: ['auto'],
+};
+const pageParams = new Map<string, string>();
+/** Sets (or with null clears) a page option; the query strings written from now on carry it. */
+export function setPageParam(name: string, value: string | null): void {
+  if (value !== null && PAGE_PARAMS[name]?.includes(value)) pageParams.set(name, value);
+  else pageParams.delete(name);
+}
 
 /** A query string longer than this is ignored as a whole (no legitimate state comes close). */
 export const MAX_QUERY_CHARS = 4000;
@@ -283,6 +294,7 @@ export function applyRaw(
   params = { ...params };
   for (const [name, value] of raw) {
     if ((COMMON_PARAMS as readonly string[]).includes(name)) continue;
+    if (Object.prototype.hasOwnProperty.call(PAGE_PARAMS, name)) continue;
     const spec = Object.prototype.hasOwnProperty.call(def.params, name) ? def.params[name] : undefined;
     if (!spec) {
       notices.push({ key: 'noticeUnknownParam', vars: { name: safeName(name) } });
@@ -419,6 +431,7 @@ export function serializeQuery(
   if (opts.includeLang) sp.set('lang', common.lang);
   if (opts.includeTheme) sp.set('theme', common.theme);
   if (common.embed) sp.set('embed', '1');
+  for (const [name, value] of pageParams) sp.set(name, value);
   // Commas stay readable: q=1,0,0,0 rather than q=1%2C0%2C0%2C0 (and a list's ; too).
   return `?${sp.toString().replace(/%2C/gi, ',').replace(/%3B/gi, ';')}`;
 }

@@ -89,7 +89,6 @@ afterEach(() => vi.useRealTimers());
 describe('changes asked for during a refresh', () => {
   it('a setParams from inside update is applied after it, and render sees only the final state', () => {
     // A scene whose update commits its own parameter (slerp at the end of its path, say).
-    let store!: ReturnType<typeof createStore>;
     const derivations: number[] = [];
     const made = setup('scene=demo&t=0.2', {
       update(state) {
@@ -104,7 +103,7 @@ describe('changes asked for during a refresh', () => {
         derivations.push(state.params.t as number);
       },
     });
-    store = made.store;
+    const store = made.store;
     store.setParams({ t: 0.3 });
     // The view saw 0.3, then the queued 1; the derivation was rendered once, from the final state.
     expect(made.log.updates.map((s) => s.params.t)).toEqual([0.3, 1]);
@@ -114,7 +113,6 @@ describe('changes asked for during a refresh', () => {
   });
 
   it('queued changes of every kind are applied in order, each seeing the state before it', () => {
-    let store!: ReturnType<typeof createStore>;
     let once = true;
     const made = setup('scene=demo', {
       update() {
@@ -125,7 +123,7 @@ describe('changes asked for during a refresh', () => {
         store.setParams({ t: 0.8, play: true });
       },
     });
-    store = made.store;
+    const store = made.store;
     store.setLang('es');
     expect(made.log.renders).toHaveLength(1);
     const { state, change } = made.log.renders[0];
@@ -135,20 +133,18 @@ describe('changes asked for during a refresh', () => {
   });
 
   it('a change asked for during render gets its own update and render', () => {
-    let store!: ReturnType<typeof createStore>;
     const made = setup('scene=demo', {
       render(state) {
         if (state.common.step === 1) store.setStep(2);
       },
     });
-    store = made.store;
+    const store = made.store;
     store.setParams({ t: 0.1 });
     expect(made.log.renders.map((r) => r.state.common.step)).toEqual([1, 2]);
     expect(made.log.updates.map((s) => s.common.step)).toEqual([1, 2]);
   });
 
   it('a scene that keeps asking is cut off instead of looping for ever', () => {
-    let store!: ReturnType<typeof createStore>;
     const err = vi.spyOn(console, 'error').mockImplementation(() => undefined);
     let n = 0;
     const made = setup('scene=demo', {
@@ -156,7 +152,7 @@ describe('changes asked for during a refresh', () => {
         store.setParams({ t: (n++ % 2) * 0.5 });
       },
     });
-    store = made.store;
+    const store = made.store;
     store.setParams({ t: 0.3 });
     expect(made.log.updates.length).toBeLessThanOrEqual(25);
     expect(made.log.renders).toHaveLength(1);
