@@ -5,6 +5,7 @@
  * here, or from the lecture's geometry worked out by hand.
  */
 import fc from 'fast-check';
+import katex from 'katex';
 import { describe as group, expect, it } from 'vitest';
 import {
   classifyIsometry,
@@ -32,7 +33,9 @@ import {
 } from '../../src/scenes/reflections/model';
 import { derivation as derivationSnap, derivationOf } from '../../src/scenes/reflections/derivation';
 import { PARAMS, PLANE_PARAM_NAMES, STEPS, type Params } from '../../src/scenes/reflections/params';
-import { describe as describeSnap } from '../../src/scenes/reflections/describe';
+import { describe as describeSnap, notesOf } from '../../src/scenes/reflections/describe';
+import { STR, THEOREM_STATEMENT_STEP } from '../../src/scenes/reflections/strings';
+import { STATEMENT_HREF } from '../../src/scenes/reflections/panel';
 import { defaultsOf, sceneState, maxDiff } from './helpers';
 
 const DEFAULT_PARAMS = defaultsOf(PARAMS) as unknown as Params;
@@ -360,5 +363,131 @@ group('derivation and describe', () => {
   it('describe names the type and its parameters', () => {
     expect(describe(state(presetOf(2)))).toMatch(/2 planes compose to a rotation\. 90\.0° about/);
     expect(describe(state({}, { lang: 'es' }))).toMatch(/Un plano da una reflexión/);
+  });
+});
+
+group('what a student reads (issue 13)', () => {
+  const LANGS = ['en', 'es'] as const;
+  const katexOk = (tex: string): void => {
+    expect(() =>
+      katex.renderToString(tex, { throwOnError: true, trust: false, strict: 'ignore' }),
+    ).not.toThrow();
+  };
+  /** Every state a step shows by its preset, plus the harder cases (φ > 90°, nearly parallel). */
+  const cases: [string, Record<string, unknown>, number][] = [
+    ...STEPS.map((s, i): [string, Record<string, unknown>, number] => [
+      `step ${i + 1}`,
+      { ...s.preset },
+      i + 1,
+    ]),
+    ['φ = 120°', { count: 2, n2: [-0.5, Math.sqrt(3) / 2, 0], d2: 0 }, 2],
+    ['nearly parallel', { count: 2, n2: [1, 1e-6, 0], d2: 1 }, 3],
+    ['three planes', { count: 3 }, 1],
+    ['proof without a rotation', presetOf(3), 6],
+  ];
+  const studentText = (snap: Snap): string[] => {
+    const out: string[] = [];
+    for (const l of derivation(snap)) {
+      for (const t of [l.title, l.note, l.erratum]) if (t) out.push(t[snap.lang]);
+    }
+    out.push(describe(snap));
+    return out;
+  };
+  const panelText = (lang: 'en' | 'es'): string[] => Object.values(STR).map((t) => t[lang]);
+
+  for (const [name, params, step] of cases) {
+    it(`${name}: every formula renders, in both languages`, () => {
+      for (const lang of LANGS) for (const l of derivation(state(params, { step, lang }))) katexOk(l.tex);
+    });
+  }
+
+  it('Spanish mode: no English inside \\text{}, sen for the sine, «…» quotes, giro for rotation', () => {
+    for (const [, params, step] of cases) {
+      const snap = state(params, { step, lang: 'es' });
+      for (const l of derivation(snap)) {
+        for (const m of l.tex.matchAll(/\\text\{([^}]*)\}/g)) expect(m[1].trim()).toMatch(/^(rad)?$/);
+        expect(l.tex).not.toMatch(/\\sin\b/);
+      }
+      for (const t of [...studentText(snap), ...panelText('es')]) {
+        expect(t).not.toMatch(/[“”]/);
+        expect(t).not.toMatch(/\bsin ?[θφ(]/);
+        expect(t).not.toMatch(/rotaci[óo]n/i);
+      }
+    }
+    for (const t of panelText('en')) expect(t).not.toMatch(/[«»]/);
+  });
+
+  it('no file, module or function name reaches a student, and no raw TeX in prose', () => {
+    const banned =
+      /src\/|\.ts\b|notes?\b|notas\b|reflectionsOf|screwMatrix|screwOf|composeReflections|classifyIsometry|reflectPure|toEuler|_\{/;
+    for (const [, params, step] of cases)
+      for (const lang of LANGS)
+        for (const t of studentText(state(params, { step, lang }))) expect(t).not.toMatch(banned);
+    for (const lang of LANGS) for (const t of panelText(lang)) expect(t).not.toMatch(banned);
+  });
+
+  it('W3: counter-clockwise seen from the tip of u looking back at the origin, and what the print says', () => {
+    const lines = derivation(state(presetOf(5), { step: 6 }));
+    const en = lines.map((l) => `${l.note?.en ?? ''} ${l.erratum?.en ?? ''}`).join(' ');
+    expect(en).toMatch(/counter-clockwise as seen from the tip of u looking back at the origin/);
+    expect(en).toMatch(/clockwise only to a viewer looking along \+u/);
+    expect(en).toMatch(/as printed says “clockwise”/);
+    const es = derivation(state(presetOf(5), { step: 6, lang: 'es' }))
+      .map((l) => `${l.note?.es ?? ''} ${l.erratum?.es ?? ''}`)
+      .join(' ');
+    expect(es).toMatch(/antihorario visto desde la punta de u mirando hacia el origen/);
+    expect(es).toMatch(/solo parece horario a quien mira a lo largo de \+u/);
+    expect(es).toMatch(/impreso dice «en sentido horario»/);
+  });
+
+  it('conditioning: the absolute shift |p|·ε/θ and the relative ε/θ are told apart, with numbers', () => {
+    const snap = state({ count: 2, n2: [1, 1e-6, 0], d2: 1 }, { step: 3 });
+    const c = snap.model;
+    const cond = derivation(snap).find((l) => l.title === STR.condTitle)!;
+    expect(cond.note!.en).toMatch(/moves it by about \|p\|·ε\/θ: a relative shift of ε\/θ/);
+    expect(cond.note!.es).toMatch(/desplazamiento relativo de ε\/θ/);
+    const theta = c.info.angleRad!;
+    expect(cond.tex).toContain(`|\\mathbf p|\\,\\tfrac{\\varepsilon}{\\theta} = `);
+    // |p| ε/θ for ε = 1e-7: the axis point's distance times the relative shift.
+    expect((c.axisDistance! * 1e-7) / theta).toBeGreaterThan(1e-2);
+    const notes = notesOf(c, 'en').join(' ');
+    expect(notes).toMatch(
+      /moves the axis by about \|p\|·ε\/θ \(\|p\| = \d+\), a relative shift of about ε\/θ/,
+    );
+  });
+
+  it('φ > 90°: the text says the view plays 360° − 2φ about −u, the angle the readout gives', () => {
+    const snap = state({ count: 2, n2: [-0.5, Math.sqrt(3) / 2, 0], d2: 0 }, { step: 2 });
+    expect(snap.model.phiRad!).toBeCloseTo((2 * Math.PI) / 3, 12);
+    const line = derivation(snap).find((l) => l.title === STR.intersectTitle)!;
+    expect(line.note!.en).toMatch(
+      /2φ = 240° is more than a half-turn: the same rotation is 360° − 2φ = 120° about −u/,
+    );
+    expect(line.note!.en).toMatch(/The view plays that shorter turn/);
+    expect(line.note!.es).toMatch(/360° − 2φ = 120° alrededor de −u/);
+    expect(describe(snap)).toMatch(/^2 planes compose to a rotation\. 120\.0° about/);
+    expect(snap.model.screw!.angleRad).toBeCloseTo((2 * Math.PI) / 3, 9);
+  });
+
+  it('Theorem 2.1: the proof names its statement and links to the double-cover step that shows it', () => {
+    for (const lang of LANGS) {
+      const lines = derivation(state(presetOf(5), { step: 6, lang }));
+      const st = lines.find((l) => l.title === STR.statementTitle)!;
+      expect(st.note![lang]).toContain(String(THEOREM_STATEMENT_STEP));
+      katexOk(st.tex);
+    }
+    expect(STATEMENT_HREF).toBe(`?scene=double-cover&step=${THEOREM_STATEMENT_STEP}`);
+  });
+
+  it('2.1 d) and e) are derived: the 4x4 from S(x), det −1 from the eigenvalues, n x n in two lines', () => {
+    const tex = derivation(state({}, { step: 1 }))
+      .map((l) => l.tex)
+      .join(' ');
+    expect(tex).toMatch(
+      /\\begin\{pmatrix\}1\\\\ S\(\\mathbf x\)\\end\{pmatrix\} = \\begin\{pmatrix\}1 & 0\\\\ 2d/,
+    );
+    expect(tex).toContain('\\det\\hat A = (-1)\\cdot 1\\cdot 1 = -1');
+    expect(tex).toContain('n\\,x = (-\\mathbf n\\cdot\\mathbf x,\\ \\mathbf n\\times\\mathbf x)');
+    expect(tex).toContain('\\mathbf x - 2(\\mathbf x\\cdot\\mathbf n)\\,\\mathbf n');
   });
 });

@@ -80,7 +80,8 @@ function oneReflection(c: Composite, step: number): DerivationLine[] {
     {
       title: STR.matrixDerivTitle,
       tex: gathered(
-        `S(\\mathbf x) = 2d\\,${N} + \\mathbf x - 2\\,${N}\\,(${N}^{\\mathsf T}\\mathbf x) = 2d\\,${N} + (I - 2\\,${N}${N}^{\\mathsf T})\\,\\mathbf x`,
+        `S(\\mathbf x) = 2d\\,${N} + \\mathbf x - 2\\,${N}\\,(${N}^{\\mathsf T}\\mathbf x)`,
+        `= 2d\\,${N} + (I - 2\\,${N}${N}^{\\mathsf T})\\,\\mathbf x`,
         `\\begin{pmatrix}1\\\\ S(\\mathbf x)\\end{pmatrix} = \\begin{pmatrix}1 & 0\\\\ 2d\\,${N} & I - 2\\,${N}${N}^{\\mathsf T}\\end{pmatrix}\\begin{pmatrix}1\\\\ \\mathbf x\\end{pmatrix}`,
       ),
       note: STR.matrixDerivNote,
@@ -92,7 +93,8 @@ function oneReflection(c: Composite, step: number): DerivationLine[] {
     {
       title: STR.detTitle,
       tex: gathered(
-        `\\hat A\\,${N} = ${N} - 2\\,${N}\\,(${N}\\cdot${N}) = -${N},\\qquad \\hat A\\,\\mathbf w = \\mathbf w\\ \\ (\\mathbf w\\perp${N})`,
+        `\\hat A\\,${N} = ${N} - 2\\,${N}\\,(${N}\\cdot${N}) = -${N}`,
+        `\\hat A\\,\\mathbf w = \\mathbf w\\quad (\\mathbf w\\perp${N})`,
         `\\det\\hat A = (-1)\\cdot 1\\cdot 1 = ${num(c.determinant, 0)}`,
       ),
       note: STR.detNote,
@@ -101,7 +103,8 @@ function oneReflection(c: Composite, step: number): DerivationLine[] {
       title: STR.quatTitle,
       tex: gathered(
         `n\\,x = (-\\mathbf n\\cdot\\mathbf x,\\ \\mathbf n\\times\\mathbf x)`,
-        `n\\,x\\,n = \\big(-(\\mathbf n\\times\\mathbf x)\\cdot\\mathbf n,\\ -(\\mathbf n\\cdot\\mathbf x)\\,\\mathbf n + (\\mathbf n\\times\\mathbf x)\\times\\mathbf n\\big) = \\big(0,\\ \\mathbf x - 2(\\mathbf x\\cdot\\mathbf n)\\,\\mathbf n\\big)`,
+        `n\\,x\\,n = \\big(-(\\mathbf n\\times\\mathbf x)\\cdot\\mathbf n,\\ -(\\mathbf n\\cdot\\mathbf x)\\,\\mathbf n + (\\mathbf n\\times\\mathbf x)\\times\\mathbf n\\big)`,
+        `= \\big(0,\\ \\mathbf x - 2(\\mathbf x\\cdot\\mathbf n)\\,\\mathbf n\\big)`,
       ),
       note: STR.quatNote,
     },

@@ -95,11 +95,14 @@ export const STEPS: readonly StepSpec<Params>[] = [
       en: 'Two planes through the origin make a rotation',
       es: 'Dos planos por el origen dan un giro',
     },
-    preset: { count: 2, n1: [1, 0, 0], d1: 0, n2: [c30, 0.5, 0], d2: 0 },
+    // The planes meet in the line along u = (0, −0.6, 0.8) (tilted, so that it is not the k axis) at
+    // φ = 30°: n2 = cos φ n1 + sin φ u×n1 with u×n1 = (0, 0.8, 0.6).
+    preset: { count: 2, n1: [1, 0, 0], d1: 0, n2: [c30, 0.4, 0.3], d2: 0 },
   },
   {
     title: { en: 'The angle doubles', es: 'El ángulo se duplica' },
-    preset: { count: 2, n1: [1, 0, 0], d1: 0, n2: [S, S, 0], d2: 0 },
+    // The same line, φ = 45°: a quarter turn.
+    preset: { count: 2, n1: [1, 0, 0], d1: 0, n2: [S, 0.8 * S, 0.6 * S], d2: 0 },
   },
   {
     title: { en: 'Parallel planes make a translation', es: 'Planos paralelos dan una traslación' },
