@@ -42,6 +42,8 @@ export interface EmbedOptions {
 export interface LabState {
   scene: string;
   params: Record<string, unknown>;
+  /** How many presenter steps the scene has. */
+  steps: number;
   derived: Record<string, unknown>;
 }
 
@@ -143,7 +145,7 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
     if (typeof opts.height === 'number') iframe.style.height = `${opts.height}px`;
     else if (opts.height === 'auto') iframe.style.height = '320px';
     else if (opts.height) iframe.style.height = opts.height;
-    else iframe.style.aspectRatio = String(opts.aspectRatio ?? 1.6);
+    else iframe.style.height = '100%';
     el.replaceChildren(iframe);
     el.dataset.qlabEmbedded = 'true';
   }
@@ -159,10 +161,18 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
       }
       for (const fn of readyFns) fn();
     } else if (d.type === 'qlab:resize' && opts.height === 'auto' && typeof d.height === 'number') {
-      if (d.height > 0 && d.height < 10_000) iframe.style.height = `${Math.ceil(d.height)}px`;
+      if (d.height > 0 && d.height < 10_000) {
+        iframe.style.height = `${Math.ceil(d.height)}px`;
+        el.style.minHeight = '';
+      }
     } else if (d.type === 'qlab:state') {
       const s = d as unknown as LabState & { id?: unknown };
-      const state: LabState = { scene: s.scene, params: s.params ?? {}, derived: s.derived ?? {} };
+      const state: LabState = {
+        scene: s.scene,
+        params: s.params ?? {},
+        steps: typeof s.steps === 'number' ? s.steps : 1,
+        derived: s.derived ?? {},
+      };
       if (typeof d.id === 'string' && pending.has(d.id)) {
         const p = pending.get(d.id)!;
         pending.delete(d.id);
@@ -193,6 +203,11 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
       });
     });
   }
+
+  // Reserve the frame's box at once, so the page does not jump when a lazy frame appears.
+  if (typeof opts.height === 'number') el.style.minHeight = `${opts.height}px`;
+  else if (opts.height === 'auto') el.style.minHeight = '320px';
+  else if (!opts.height) el.style.aspectRatio = String(opts.aspectRatio ?? 1.6);
 
   if (opts.lazy && 'IntersectionObserver' in window) {
     observer = new IntersectionObserver(
@@ -235,6 +250,8 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
       pending.clear();
       iframe?.remove();
       iframe = null;
+      el.style.minHeight = '';
+      el.style.aspectRatio = '';
       delete el.dataset.qlabEmbedded;
       labs.delete(el);
     },

@@ -10,7 +10,7 @@
  * reveal.js does with fragments. In the overview and in the PDF export (`?print-pdf`) each scene is
  * shown as a still image of its view (asked from the frame with `qlab:get-image`).
  */
-import { QuaternionLab, type Lab } from './kit';
+import { QuaternionLab, type Lab, type LabState } from './kit';
 
 interface RevealEvent {
   readonly currentSlide?: HTMLElement;
@@ -37,11 +37,11 @@ interface SlideLab {
 
 const FRAGMENT_CLASS = 'qlab-step';
 
-function stepsOf(host: HTMLElement, state: { params: Record<string, unknown>; steps?: unknown }): number {
+/** The scene's step count: `data-qlab-steps` if the author limits it, else what the frame says. */
+function stepsOf(host: HTMLElement, state: LabState): number {
   const declared = Number(host.dataset.qlabSteps);
-  if (Number.isInteger(declared) && declared >= 1) return declared;
-  const fromFrame = Number(state.steps);
-  return Number.isInteger(fromFrame) && fromFrame >= 1 ? fromFrame : 1;
+  if (Number.isInteger(declared) && declared >= 1) return Math.min(declared, state.steps);
+  return Math.max(1, state.steps);
 }
 
 function addFragments(deck: RevealDeck, entry: SlideLab): void {
@@ -136,10 +136,7 @@ export const RevealQlab = {
     // Learn each scene's step count and starting step, then give its slide the fragments.
     const setUp = entries.map(async (entry) => {
       try {
-        const state = (await entry.lab.get()) as unknown as {
-          params: Record<string, unknown>;
-          steps?: unknown;
-        };
+        const state = await entry.lab.get();
         entry.steps = stepsOf(entry.host, state);
         entry.shown = Number(state.params.step) || 1;
         addFragments(deck, entry);
