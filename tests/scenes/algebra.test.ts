@@ -8,7 +8,8 @@ import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { conj, leftMatrix, mul, norm, rightMatrix, rotationMatrix4 } from '../../src/math';
 import type { SceneState } from '../../src/app/types';
-import { snapshotOf } from './helpers';
+import { maxDiff, snapshotOf } from './helpers';
+import { D_SYMBOLIC, evalMatrix, L_SYMBOLIC, R_SYMBOLIC } from '../../src/scenes/algebra/symbolic';
 import type { AlgebraSnapshot } from '../../src/scenes/algebra/model';
 import type { Params } from '../../src/scenes/algebra/params';
 import algebra from '../../src/scenes/algebra/index';
@@ -119,5 +120,152 @@ describe('algebra scene', () => {
     const es = scene.describe(state([0.5, 1, 0, 0], [1, 0, 1, 1], 3, 'es'));
     expect(en).toContain('turns by 109.5°');
     expect(es).toContain('gira 109.5°');
+  });
+});
+
+/** Complex numbers as [re, im] (ℂ = span{1, i} inside ℍ). */
+type C = readonly [number, number];
+const cmul = (a: C, b: C): C => [a[0] * b[0] - a[1] * b[1], a[0] * b[1] + a[1] * b[0]];
+const cadd = (a: C, b: C): C => [a[0] + b[0], a[1] + b[1]];
+const cbar = (a: C): C => [a[0], -a[1]];
+const cneg = (a: C): C => [-a[0], -a[1]];
+/** q = z + w j with z = a0 + a1 i, w = a2 + a3 i. */
+const zw = (q: readonly number[]): [C, C] => [
+  [q[0], q[1]],
+  [q[2], q[3]],
+];
+
+describe('algebra scene: what the lecture prints and the page shows (issue 13)', () => {
+  it('the symbolic matrices (8)–(10) in a0…a3 are the lecture’s: evaluated, they are L_q, D_q and R_q', () => {
+    fc.assert(
+      fc.property(nonzero, (q) => {
+        expect(maxDiff(evalMatrix(L_SYMBOLIC, q), leftMatrix(q))).toBeLessThan(1e-12);
+        expect(maxDiff(evalMatrix(D_SYMBOLIC, q), rightMatrix(q))).toBeLessThan(1e-12);
+        const n2 = q[0] ** 2 + q[1] ** 2 + q[2] ** 2 + q[3] ** 2;
+        expect(maxDiff(evalMatrix(R_SYMBOLIC, q, n2), rotationMatrix4(q))).toBeLessThan(1e-9);
+      }),
+    );
+  });
+  it('the symbolic matrices stand beside the live ones at the steps of (8)–(10), typeset as printed', () => {
+    const s8 = scene.derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 8)).map((l) => l.tex);
+    expect(s8[0]).toContain('L_q = \\begin{pmatrix}a_0 & -a_1 & -a_2 & -a_3 \\\\ a_1 & a_0 & -a_3 & a_2');
+    expect(s8[1]).toContain('D_q = \\begin{pmatrix}a_0 & -a_1 & -a_2 & -a_3 \\\\ a_1 & a_0 & a_3 & -a_2');
+    // Beside each: the live matrix (q = (1, (0, 1, 1)): the first row of L_q is 1, 0, −1, −1).
+    expect(s8[0]).toContain('\\begin{pmatrix}1 & 0 & -1 & -1');
+    const s9 = scene.derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 9)).map((l) => l.tex);
+    expect(s9[0]).toContain('\\frac{1}{|q|^2}');
+    expect(s9[0]).toContain('a_0^2 +a_1^2 -a_2^2 -a_3^2 & 2a_1a_2 -2a_0a_3 & 2a_1a_3 +2a_0a_2');
+    expect(s9[0]).toContain('2a_1a_3 -2a_0a_2 & 2a_0a_1 +2a_2a_3 & a_0^2 -a_1^2 -a_2^2 +a_3^2');
+  });
+  it('ℍ as ℂ²: (z1 + w1 j)(z2 + w2 j) = (z1 z2 − w1 w̄2) + (z1 w2 + w1 z̄2) j is the Hamilton product', () => {
+    fc.assert(
+      fc.property(quat, quat, (p, q) => {
+        const [z1, w1] = zw(p);
+        const [z2, w2] = zw(q);
+        const Z = cadd(cmul(z1, z2), cneg(cmul(w1, cbar(w2))));
+        const W = cadd(cmul(z1, w2), cmul(w1, cbar(z2)));
+        expect(maxDiff([Z[0], Z[1], W[0], W[1]], mul(p, q))).toBeLessThan(1e-9);
+      }),
+    );
+  });
+  it('the matrix [[z, w], [−w̄, z̄]] turns the product into the matrix product, det = |q|² (the group, SU(2))', () => {
+    const M = (q: readonly number[]): C[] => {
+      const [z, w] = zw(q);
+      return [z, w, cneg(cbar(w)), cbar(z)];
+    };
+    const mm = (a: C[], b: C[]): C[] => [
+      cadd(cmul(a[0], b[0]), cmul(a[1], b[2])),
+      cadd(cmul(a[0], b[1]), cmul(a[1], b[3])),
+      cadd(cmul(a[2], b[0]), cmul(a[3], b[2])),
+      cadd(cmul(a[2], b[1]), cmul(a[3], b[3])),
+    ];
+    fc.assert(
+      fc.property(quat, quat, (p, q) => {
+        expect(maxDiff(mm(M(p), M(q)).flat(), M(mul(p, q)).flat())).toBeLessThan(1e-9);
+        const m = M(q);
+        const det = cadd(cmul(m[0], m[3]), cneg(cmul(m[1], m[2])));
+        expect(det[0]).toBeCloseTo(norm(q) ** 2, 9);
+        expect(det[1]).toBeCloseTo(0, 9);
+      }),
+    );
+  });
+  it('the page shows p + q, 2p and p, q, pq as pairs of complex numbers with the model’s numbers', () => {
+    const snap = state([0.5, 1, 0, 0], [1, 0, 1, 1], 2);
+    expect(snap.model.sum).toEqual([1.5, 1, 1, 1]);
+    expect(snap.model.twoP).toEqual([1, 2, 0, 0]);
+    const tex = scene.derivation(snap).map((l) => l.tex);
+    expect(tex[0]).toContain('\\left(1.5,\\,(1,\\,1,\\,1)\\right)');
+    // pq = (0.5, (1, −0.5, 1.5)) = (0.5 + 1 i) + (−0.5 + 1.5 i) j.
+    expect(tex[2]).toMatch(/pq &= \(0\.5 \+ 1\\,.*\) \+ \(-0\.5 \+ 1\.5\\,/);
+  });
+  it('one naming throughout: p = (p0, x), q = (q0, y); q̄ = (q0, −y), q² = (q0² − |y|², 2 q0 y)', () => {
+    for (let step = 1; step <= algebra.steps.length; step++)
+      for (const lang of ['en', 'es'] as const) {
+        const lines = scene.derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], step, lang));
+        for (const l of lines) {
+          // The lecture's (a0, x)(b0, y) is gone, and a0 never names p's or q's scalar part with x or y.
+          expect(l.tex).not.toMatch(/b_0/);
+          expect(l.tex).not.toMatch(/\(a_0,\s*\\textcolor\{[^}]*\}\{\\mathbf\{[xy]\}\}/);
+          expect(l.tex).not.toMatch(/2a_0\s*\\textcolor/);
+        }
+      }
+    const s1 = scene
+      .derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 1))
+      .map((l) => l.tex)
+      .join(' ');
+    expect(s1).toMatch(/pq = \(p_0, .*\)\\,\(q_0, .*\) = \\bigl\(p_0 q_0 - /);
+    const s3 = scene
+      .derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 3))
+      .map((l) => l.tex)
+      .join(' ');
+    expect(s3).toMatch(/\\bar q = \(q_0, -\\textcolor\{[^}]*\}\{\\mathbf\{y\}\}\)/);
+    const s6 = scene
+      .derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 6))
+      .map((l) => l.tex)
+      .join(' ');
+    expect(s6).toMatch(/q\^2 = \(q_0\^2 - \|\\textcolor\{[^}]*\}\{\\mathbf\{y\}\}\|\^2,\\ 2q_0/);
+  });
+  it('the corrected sentences, in both languages', () => {
+    const notes = (step: number, lang: 'en' | 'es'): string =>
+      scene
+        .derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], step, lang))
+        .map((l) => `${l.title?.[lang]} ${l.note?.[lang] ?? ''} ${l.erratum?.[lang] ?? ''}`)
+        .join(' ');
+    expect(notes(1, 'en')).toContain(
+      'the view draws i, j, k as the axes; 1, the scalar direction, is not drawn',
+    );
+    expect(notes(1, 'es')).toContain(
+      'la vista dibuja i, j, k como ejes; 1, la dirección escalar, no se dibuja',
+    );
+    expect(notes(8, 'en')).toContain(
+      'differ only in the off-diagonal entries of their lower-right 3×3 blocks',
+    );
+    expect(notes(8, 'es')).toContain(
+      'solo en las entradas fuera de la diagonal de su bloque 3×3 inferior derecho',
+    );
+    expect(notes(5, 'es')).toContain('Un inverso bilateral');
+    expect(notes(5, 'es')).not.toContain('por ambos lados');
+    expect(notes(9, 'en')).toContain('Same shape, different objects');
+    expect(notes(9, 'es')).toContain('La misma forma, objetos distintos');
+    for (let step = 1; step <= algebra.steps.length; step++) {
+      expect(notes(step, 'es')).not.toMatch(/rotación|\btú\b/i);
+      const tex = scene
+        .derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], step, 'es'))
+        .map((l) => l.tex)
+        .join(' ');
+      expect(tex).not.toContain('\\text{ pure}');
+      expect(tex).not.toMatch(/\\sin\b/);
+    }
+    const es6 = scene.derivation(state([0, 1, 0, 0], [0, 0.5, 1, 1], 6, 'es'))[0].tex;
+    expect(es6).toContain('\\text{ puro}');
+    expect(scene.derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 3, 'es'))[1].tex).toContain(
+      '\\operatorname{sen}',
+    );
+  });
+  it('every step has a preset, and the pure step’s makes p and q pure', () => {
+    for (const s of algebra.steps) expect(s.preset).toBeDefined();
+    const pure = algebra.steps[5].preset as { p: number[]; q: number[] };
+    expect(pure.p[0]).toBe(0);
+    expect(pure.q[0]).toBe(0);
   });
 });
