@@ -5,7 +5,7 @@
  */
 import { expect, test } from '@playwright/test';
 import { fromAxisAngle, normalize, sameRotation, slerp, type Quat } from '../../src/math';
-import { SLERP_PARAMS } from '../../src/scenes/slerp/params';
+import { PARAMS as SLERP_PARAMS } from '../../src/scenes/slerp/params';
 import {
   expectDrawn,
   expectFormulas,
@@ -212,7 +212,8 @@ test('q_f by axis and angle: the panel form commits fromAxisAngle; a zero axis i
   await expect(form.locator('input[data-field="z"]')).toHaveValue('0');
   // Spanish labels.
   await setState(page, { lang: 'es' });
-  await expect(details.locator('summary')).toHaveText('Fijar q_s / q_f por eje y ángulo');
+  await expect(details.locator('summary')).toHaveText('Fijar qs / qf por eje y ángulo');
+  await expect(details.locator('summary sub')).toHaveCount(2);
   await expect(form.getByRole('button', { name: /Aplicar/ })).toBeVisible();
   con.expectNone();
 });

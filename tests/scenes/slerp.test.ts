@@ -2,14 +2,18 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { mul, nlerp, normalize, slerp, toEuler, fromEuler, angleBetween, type Quat } from '../../src/math';
 import type { ParamValue, SceneState } from '../../src/app/types';
+import { validateParam } from '../../src/app/params';
 import slerpScene from '../../src/scenes/slerp/index';
-import { SLERP_PARAMS } from '../../src/scenes/slerp/params';
+import { PARAMS, type Params } from '../../src/scenes/slerp/params';
+import * as scene from '../../src/scenes/slerp/scene';
 import { derive, derivation, describe as describeScene } from '../../src/scenes/slerp/scene';
-import { createSample, pathModel, readInputs, sampleAt, SAMPLES } from '../../src/scenes/slerp/model';
-import { sceneState, defaultsOf } from './helpers';
+import { createSample, pathModel, sampleAt, SAMPLES, type SlerpSnapshot } from '../../src/scenes/slerp/model';
+import { sceneState, defaultsOf, snapshotOf } from './helpers';
 
-const state = (params: Record<string, ParamValue> = {}, extra: Partial<SceneState> = {}): SceneState =>
-  sceneState(defaultsOf(SLERP_PARAMS), params, extra);
+/** The snapshot the shell would hand the scene: the state over the defaults, with its model. */
+const state = (params: Record<string, ParamValue> = {}, extra: Partial<SceneState> = {}): SlerpSnapshot =>
+  snapshotOf(scene, sceneState(defaultsOf(PARAMS), params, extra) as SceneState<Params>);
+const SLERP_PARAMS = PARAMS;
 
 /** Every number anywhere in x is finite (no NaN, no ±Infinity). */
 function finiteDeep(x: unknown, path = '$'): string[] {
@@ -143,6 +147,7 @@ describe('slerp scene: derive', () => {
           (d.quaternion as number[]).forEach((x, i) => expect(x).toBeCloseTo(q[i], 12));
           for (const step of [1, 2, 3, 4, 5]) {
             const lines = derivation({ ...s, step });
+            expect(lines.length).toBeGreaterThan(0);
             for (const l of lines) {
               expect(l.tex).not.toMatch(/NaN|Infinity|undefined|infty/);
               for (const tx of [l.note, l.erratum, l.title])
@@ -215,30 +220,34 @@ describe('slerp scene: derivation and describe', () => {
 });
 
 describe('slerp scene: inputs and frame sampling', () => {
-  it('falls back to defaults for malformed parameters', () => {
-    const inp = readInputs({
-      params: {
-        qs: [0, 0, 0, 0],
-        qf: 'x',
-        t: NaN,
-        speed: 99,
-        compare: 'bogus',
-        precision: 16,
-        shortest: 'no',
-      } as never,
-    });
-    expect(inp.qs).toEqual(SLERP_PARAMS.qs.default);
-    expect(inp.qf).toEqual(SLERP_PARAMS.qf.default);
-    expect(inp.t).toBe(0.4);
-    expect(inp.speed).toBe(4);
-    expect(inp.compare).toBe('all');
-    expect(inp.precision).toBe('64');
-    expect(inp.shortest).toBe(true);
+  it('malformed parameters never reach the model: the shell refuses them (the scene gets the defaults)', () => {
+    // Validation happens once, in the shell (src/app/params.ts); the model reads typed values.
+    const bad: [keyof typeof PARAMS, unknown][] = [
+      ['qs', [0, 0, 0, 0]],
+      ['qf', 'x'],
+      ['t', NaN],
+      ['speed', 99],
+      ['compare', 'bogus'],
+      ['precision', 16],
+      ['shortest', 'no'],
+    ];
+    for (const [name, raw] of bad) {
+      const r = validateParam(name, PARAMS[name], raw);
+      expect(r.ok, name).toBe(false);
+      expect(r.notice, name).toBeDefined();
+    }
+    const d = defaultsOf(PARAMS);
+    expect(d.qs).toEqual(SLERP_PARAMS.qs.default);
+    expect(d.qf).toEqual(SLERP_PARAMS.qf.default);
+    expect(d.t).toBe(0.4);
+    expect(d.compare).toBe('all');
+    expect(d.precision).toBe('64');
+    expect(d.shortest).toBe(true);
   });
 
   it('sampleAt writes the same buffers every call and matches slerp / nlerp', () => {
-    const inp = readInputs(state());
-    const m = pathModel(inp);
+    const inp = state().params;
+    const m = pathModel(inp.qs, inp.qf, inp.shortest);
     const s = createSample();
     const refs = [s.slerp, s.body, s.nlerp, s.euler];
     for (const t of [0, 0.25, 0.5, 1]) {
@@ -248,6 +257,7 @@ describe('slerp scene: inputs and frame sampling', () => {
       s.slerp.forEach((x, i) => expect(x).toBeCloseTo(q[i], 15));
     }
     expect(m.speedSamples.slerp).toHaveLength(SAMPLES);
-    expect(pathModel(inp)).toBe(m); // cached
+    expect(pathModel(inp.qs, inp.qf, inp.shortest)).toBe(m); // memoised
+    expect(state().model.path).toBe(m);
   });
 });

@@ -1,29 +1,23 @@
 /**
- * The URL parameters and presenter steps of the `slerp` scene (in the main chunk: keep it small).
- * Quaternions are scalar first, `a0,a1,a2,a3`, normalised on entry; the zero quaternion is refused.
+ * The `slerp` scene's parameter specs, its presenter steps and each step's preset (the parameters its
+ * figure needs, as it looks at the end of the step's motion). Plain data, in the main chunk: keep it
+ * small. Quaternions are scalar first, `a0,a1,a2,a3`, normalised on entry; zero is refused.
  */
-import type { ParamSpec, StepSpec } from '../../app/types';
+import type { ParamSpecs, ParamsOf, StepSpec } from '../../app/types';
 
-/** Seconds for one pass from q_s to q_f at `speed` = 1. */
+/** Seconds for one pass from the start to the end at `speed` = 1. */
 export const PASS_SECONDS = 4;
 
-/** Which comparisons are shown beside SLERP. */
-export const COMPARE_OPTIONS = ['all', 'nlerp', 'euler', 'none'] as const;
-export type Compare = (typeof COMPARE_OPTIONS)[number];
-
-export const PRECISION_OPTIONS = ['64', '32'] as const;
-export type Precision = (typeof PRECISION_OPTIONS)[number];
-
-export const SLERP_PARAMS: Readonly<Record<string, ParamSpec>> = {
+export const PARAMS = {
   qs: {
     kind: 'quat',
     default: [0.8, 0.6, 0, 0],
     nonzero: true,
     normalize: true,
-    label: { en: 'Start q_s', es: 'Inicio q_s' },
+    label: { en: 'Start orientation', es: 'Orientación inicial' },
     help: {
-      en: 'Start orientation, a0,a1,a2,a3 (scalar first)',
-      es: 'Orientación inicial, a0,a1,a2,a3 (escalar primero)',
+      en: 'The start of the path (t = 0): a0,a1,a2,a3, scalar first',
+      es: 'El inicio del camino (t = 0): a0,a1,a2,a3, escalar primero',
     },
   },
   qf: {
@@ -31,10 +25,10 @@ export const SLERP_PARAMS: Readonly<Record<string, ParamSpec>> = {
     default: [-0.6, 0, -0.8, 0],
     nonzero: true,
     normalize: true,
-    label: { en: 'Final q_f', es: 'Final q_f' },
+    label: { en: 'Final orientation', es: 'Orientación final' },
     help: {
-      en: 'Final orientation, a0,a1,a2,a3 (scalar first)',
-      es: 'Orientación final, a0,a1,a2,a3 (escalar primero)',
+      en: 'The end of the path (t = 1): a0,a1,a2,a3, scalar first',
+      es: 'El final del camino (t = 1): a0,a1,a2,a3, escalar primero',
     },
   },
   t: {
@@ -45,16 +39,11 @@ export const SLERP_PARAMS: Readonly<Record<string, ParamSpec>> = {
     step: 0.01,
     label: { en: 'Time t', es: 'Tiempo t' },
     help: {
-      en: 'Position along the path, from q_s (0) to q_f (1)',
-      es: 'Posición en el camino, de q_s (0) a q_f (1)',
+      en: 'Position along the path, from the start (0) to the end (1)',
+      es: 'Posición en el camino, del inicio (0) al final (1)',
     },
   },
-  play: {
-    kind: 'bool',
-    default: false,
-    control: false,
-    label: { en: 'Play', es: 'Reproducir' },
-  },
+  play: { kind: 'bool', default: false, control: false, label: { en: 'Play', es: 'Reproducir' } },
   speed: {
     kind: 'number',
     default: 1,
@@ -63,15 +52,11 @@ export const SLERP_PARAMS: Readonly<Record<string, ParamSpec>> = {
     step: 0.1,
     unit: '×',
     label: { en: 'Speed (× one pass per 4 s)', es: 'Velocidad (× una pasada cada 4 s)' },
-    help: {
-      en: 'Playback speed as a multiple of one pass from q_s to q_f in 4 seconds',
-      es: 'Velocidad de reproducción, múltiplo de una pasada de q_s a q_f en 4 segundos',
-    },
   },
   compare: {
     kind: 'enum',
     default: 'all',
-    options: COMPARE_OPTIONS,
+    options: ['all', 'nlerp', 'euler', 'none'],
     label: { en: 'Compare with', es: 'Comparar con' },
     optionLabels: {
       all: { en: 'NLERP and Euler', es: 'NLERP y Euler' },
@@ -83,29 +68,49 @@ export const SLERP_PARAMS: Readonly<Record<string, ParamSpec>> = {
   shortest: {
     kind: 'bool',
     default: true,
-    label: { en: 'Shortest arc (use −q_f when q_s·q_f < 0)', es: 'Arco corto (usar −q_f si q_s·q_f < 0)' },
+    label: {
+      en: 'Shortest arc (flip the end when the dot product is negative)',
+      es: 'Arco corto (cambiar el signo del final si el producto escalar es negativo)',
+    },
   },
   precision: {
     kind: 'enum',
     default: '64',
-    options: PRECISION_OPTIONS,
+    options: ['64', '32'],
     label: { en: 'Arithmetic', es: 'Aritmética' },
-    optionLabels: {
-      '64': { en: 'float64', es: 'float64' },
-      '32': { en: 'float32', es: 'float32' },
-    },
+    optionLabels: { '64': { en: 'float64', es: 'float64' }, '32': { en: 'float32', es: 'float32' } },
   },
-};
+} as const satisfies ParamSpecs;
 
-export const SLERP_STEPS: readonly StepSpec[] = [
-  { title: { en: 'Two orientations q_s and q_f', es: 'Dos orientaciones q_s y q_f' } },
-  { title: { en: 'The arc on S³: α(t) and μ(t)', es: 'El arco en S³: α(t) y μ(t)' } },
+export type Params = ParamsOf<typeof PARAMS>;
+export type Compare = Params['compare'];
+export type Precision = Params['precision'];
+
+/** Steps 2 and 4 are about the arc on S³: the view shows the projected S³ in a panel of its own. */
+export const S3_STEPS: readonly number[] = [2, 4];
+
+export const STEPS: readonly StepSpec<Params>[] = [
+  {
+    title: { en: 'Two orientations: the start and the end', es: 'Dos orientaciones: el inicio y el final' },
+    preset: { t: 0, play: false, compare: 'none', shortest: true, precision: '64' },
+  },
+  {
+    title: { en: 'The arc on S³: α(t) and μ(t)', es: 'El arco en S³: α(t) y μ(t)' },
+    preset: { t: 0.4, play: false, compare: 'none', shortest: true, precision: '64' },
+  },
   {
     title: {
-      en: 'Constant speed, against LERP and Euler angles',
-      es: 'Velocidad constante, frente a LERP y ángulos de Euler',
+      en: 'Constant speed, against NLERP and Euler angles',
+      es: 'Velocidad constante, frente a NLERP y ángulos de Euler',
     },
+    preset: { t: 0.5, play: false, compare: 'all', shortest: true, precision: '64' },
   },
-  { title: { en: 'The short arc and −q_f', es: 'El arco corto y −q_f' } },
-  { title: { en: 'Precision: float32 against float64', es: 'Precisión: float32 frente a float64' } },
+  {
+    title: { en: 'The short arc: the end or its opposite', es: 'El arco corto: el final o su opuesto' },
+    preset: { t: 0.6, play: false, compare: 'none', shortest: true, precision: '64' },
+  },
+  {
+    title: { en: 'Precision: float32 against float64', es: 'Precisión: float32 frente a float64' },
+    preset: { t: 0.4, play: false, compare: 'none', precision: '32' },
+  },
 ];

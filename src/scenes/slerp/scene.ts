@@ -1,82 +1,116 @@
 /**
- * The `slerp` scene (lecture 2.2), its SceneModule: `derive`, `derivation` and `describe` are pure
- * (model.ts, derivation.ts); `mount` builds the 3D view (view3d.ts) and the panel (panel.ts) and runs
- * the animation.
+ * The `slerp` scene (lecture 2.2), its SceneModule: `model`, `derive`, `derivation` and `describe`
+ * are pure (model.ts, derivation.ts, describe.ts); `mount` wires the 3D view (view.ts) and the panel
+ * (panel.ts) and owns the animation time.
  *
- * The animation's time lives here, not in the state: while playing, t goes back and forth between 0
- * and 1 (one pass per PASS_SECONDS / speed seconds) and only the view moves; `t` and `play = 0` are
- * committed with ctx.setParams when it pauses. The frame callback allocates nothing: it calls
- * `sampleAt` into one preallocated Sample, writes THREE objects in place and moves SVG markers
- * through cached transforms. With reduced motion, play jumps to t = 1 instead.
+ * - Play: t goes back and forth between 0 and 1 (one pass per PASS_SECONDS / speed seconds); the
+ *   time lives here, not in the state. Each frame samples the three paths into one preallocated
+ *   Sample and moves the view and the panel's markers; about every LIVE_THROTTLE_MS the frame's t
+ *   goes to `ctx.live` (the derivation, the readout and `qlab:state` follow it). Pausing commits
+ *   `t` and `play = 0` with ctx.setParams. With reduced motion, play jumps to t = 1.
+ * - A step reached by keys or messages moves to its preset (params.ts): the discrete parameters at
+ *   once, t gliding there (not under reduced motion), then committed.
+ * - At steps 3 and 5 the step's chart stands in the view's second panel; at steps 2 and 4 that panel
+ *   shows the projected S³.
  */
-import type { SceneContext, SceneHandle, SceneHost, SceneState } from '../../app/types';
-import { derivationLines, describeState } from './derivation';
-import {
-  createSample,
-  derive as deriveModel,
-  pathModel,
-  precisionModel,
-  readInputs,
-  sampleAt,
-  showsEuler,
-  showsNlerp,
-  type SlerpInputs,
-} from './model';
-import { createPanel } from './panel';
-import { PASS_SECONDS } from './params';
-import { createView3D } from './view3d';
+import { LIVE_THROTTLE_MS, type SceneContext, type SceneHandle, type SceneHost } from '../../app/types';
+import { chartOf, createSample, sampleAt, type Model, type SlerpSnapshot } from './model';
+import { createPanel, type FigureName } from './panel';
+import { PASS_SECONDS, STEPS, type Params } from './params';
+import { createView } from './view';
+import './slerp.css';
 
-export function derive(state: SceneState): Record<string, unknown> {
-  return deriveModel(state);
-}
-
-export function derivation(state: SceneState) {
-  return derivationLines(state);
-}
-
-export function describe(state: SceneState): string {
-  return describeState(state);
-}
+export { model, derive } from './model';
+export { derivation } from './derivation';
+export { describe } from './describe';
 
 /** t is committed to the URL with this many decimals. */
 const T_DECIMALS = 4;
+/** How long a step's glide of t to its preset takes. */
+const GLIDE_MS = 900;
 
-export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): SceneHandle {
+export function mount(
+  host: SceneHost,
+  initial: SlerpSnapshot,
+  ctx: SceneContext<Params>,
+): SceneHandle<Params, Model> {
   const viewport = host.viewport;
-  let state = initial;
-  let inputs: SlerpInputs = readInputs(state);
-  let model = pathModel(inputs);
+  let snap = initial;
   const sample = createSample();
-  const view = createView3D(viewport, state.theme, state.lang);
+  const view = createView(viewport);
+  const panel = createPanel(host.panel, ctx, { onPlay, onRewind });
 
   // Animation state: phase in [0, 2): t = phase on the way out, 2 − phase on the way back.
-  let phase = inputs.t;
-  let tLive = inputs.t;
+  let phase = initial.params.t;
+  let tLive = initial.params.t;
   let playing = false;
   let stopLoop: (() => void) | null = null;
-
-  const panel = createPanel(host.panel, ctx, onPlayClick, onRewind);
+  // A step's glide of t towards its preset.
+  let glideFrom = 0;
+  let glideTo = 0;
+  let glideMs = -1;
+  let sinceLive = 0;
+  const livePatch: { t: number } = { t: 0 };
+  let lastStep = initial.step;
+  let shownChart: FigureName | null = null;
 
   function apply(t: number): void {
-    sampleAt(model, t, inputs.precision, sample);
-    view.setOrientations(sample);
-    panel.setT(t, sample);
+    sampleAt(snap.model.path, t, snap.params.precision, sample);
+    view.setFrame(sample);
+    panel.setFrame(t, sample);
+  }
+
+  function rounded(t: number): number {
+    const f = 10 ** T_DECIMALS;
+    return Math.round(t * f) / f;
   }
 
   function frame(dtMs: number): boolean {
-    if (!playing) return false;
-    phase += (dtMs / 1000) * (inputs.speed / PASS_SECONDS);
-    if (phase >= 2) phase -= 2;
-    tLive = phase <= 1 ? phase : 2 - phase;
+    if (playing) {
+      phase += (dtMs / 1000) * (snap.params.speed / PASS_SECONDS);
+      if (phase >= 2) phase -= 2;
+      tLive = phase <= 1 ? phase : 2 - phase;
+    } else if (glideMs >= 0) {
+      glideMs += dtMs;
+      const u = Math.min(1, glideMs / GLIDE_MS);
+      tLive = glideFrom + (glideTo - glideFrom) * u * u * (3 - 2 * u);
+      if (u >= 1) {
+        glideMs = -1;
+        tLive = glideTo;
+        phase = glideTo;
+        apply(tLive);
+        ctx.live(null);
+        ctx.setParams({ t: glideTo });
+        return false;
+      }
+    } else return false;
     apply(tLive);
+    sinceLive += dtMs;
+    if (sinceLive >= LIVE_THROTTLE_MS) {
+      sinceLive = 0;
+      livePatch.t = rounded(tLive);
+      ctx.live(livePatch);
+    }
     return true;
+  }
+
+  /** One frame callback for play and glide; the viewport drops it when it returns false. */
+  function tick(dtMs: number): boolean {
+    const go = frame(dtMs);
+    if (!go) stopLoop = null;
+    return go;
+  }
+
+  function runLoop(): void {
+    if (!stopLoop) stopLoop = viewport.animate(tick);
   }
 
   function start(): void {
     if (playing) return;
+    glideMs = -1;
     playing = true;
-    stopLoop = viewport.animate(frame);
-    panel.setPlaying(true, state.lang);
+    sinceLive = LIVE_THROTTLE_MS;
+    runLoop();
   }
 
   function stop(): void {
@@ -84,95 +118,100 @@ export function mount(host: SceneHost, initial: SceneState, ctx: SceneContext): 
     playing = false;
     stopLoop?.();
     stopLoop = null;
-    panel.setPlaying(false, state.lang);
+    ctx.live(null);
   }
 
-  function committedT(): number {
-    const f = 10 ** T_DECIMALS;
-    return Math.round(tLive * f) / f;
-  }
-
-  function onPlayClick(): void {
-    if (state.reducedMotion && !playing) {
+  function onPlay(): void {
+    if (snap.reducedMotion && !playing) {
       // Reduced motion: no animation; "play" is a step to the end.
       tLive = 1;
       phase = 1;
-      apply(1);
       ctx.setParams({ t: 1, play: false });
       return;
     }
     if (playing) {
       stop();
-      ctx.setParams({ play: false, t: committedT() });
+      ctx.setParams({ play: false, t: rounded(tLive) });
     } else {
       start();
       ctx.setParams({ play: true });
     }
   }
-
   function onRewind(): void {
     tLive = 0;
     phase = 0;
-    apply(0);
+    glideMs = -1;
     ctx.setParams({ t: 0 });
   }
 
-  function rebuild(): void {
-    panel.build(model, precisionModel(inputs), inputs, state.lang, state.theme, state.step);
-    view.setEnds(inputs.qs, inputs.qf);
-    view.setPath(model);
-    // Steps 2 and 4 are about the arc on S³: the projected S³ stands where the Euler body stands.
-    const s3 = state.step === 2 || state.step === 4;
-    view.setShowS3(s3);
-    view.setCompare(showsNlerp(inputs.compare), showsEuler(inputs.compare) && !s3);
+  /** A new step (keys, messages): its preset, t gliding there. */
+  function toPreset(step: number): void {
+    const preset = STEPS[step - 1]?.preset;
+    if (!preset) return;
+    if (playing) stop();
+    const { t, ...rest } = preset;
+    if (t === undefined || snap.reducedMotion || Math.abs(t - tLive) < 1e-9) {
+      ctx.setParams(preset);
+      return;
+    }
+    ctx.setParams({ ...rest, t: snap.params.t });
+    glideFrom = tLive;
+    glideTo = t;
+    glideMs = 0;
+    sinceLive = LIVE_THROTTLE_MS;
+    runLoop();
   }
 
-  let lastBuildKey = '';
-  function update(next: SceneState): void {
-    const prevInputs = inputs;
-    state = next;
-    inputs = readInputs(next);
-    model = pathModel(inputs);
-    const buildKey = `${model.key}|${inputs.compare}|${inputs.precision}|${next.lang}|${next.theme}|${next.step}`;
-    if (buildKey !== lastBuildKey) {
-      lastBuildKey = buildKey;
-      rebuild();
-    }
-    view.setTheme(next.theme);
-    view.setLang(next.lang);
+  /** The step's chart in the view's second panel (steps 3 and 5); back in the panel otherwise. */
+  function placeChart(step: number): void {
+    const c = chartOf(step);
+    const chart = view.split.mode === 'chart' && c !== 'none' && c !== 'circle' ? c : null;
+    if (chart === shownChart) return;
+    if (shownChart) panel.restore(shownChart);
+    if (chart) view.split.content.replaceChildren(panel.figure(chart));
+    shownChart = chart;
+  }
+
+  function update(next: SlerpSnapshot): void {
+    const prev = snap;
+    snap = next;
+    const stepChanged = next.step !== lastStep;
+    lastStep = next.step;
+    view.update(next);
+    placeChart(next.step);
     // A new t from outside (slider, URL, message) moves the animation there; while paused the
     // state's t is the truth.
-    const tChanged = inputs.t !== prevInputs.t && Math.abs(inputs.t - tLive) > 0.5 / 10 ** T_DECIMALS;
-    if (!playing || tChanged) {
-      tLive = inputs.t;
-      phase = inputs.t;
+    const tChanged =
+      next.params.t !== prev.params.t && Math.abs(next.params.t - tLive) > 0.5 / 10 ** T_DECIMALS;
+    if ((!playing && glideMs < 0) || tChanged) {
+      tLive = next.params.t;
+      phase = next.params.t;
+      if (tChanged) glideMs = -1;
     }
-    if (inputs.play && !playing) {
+    if (next.params.play && !playing) {
       if (next.reducedMotion) {
         tLive = 1;
         phase = 1;
         ctx.setParams({ t: 1, play: false });
       } else start();
-    } else if (!inputs.play && playing) {
+    } else if (!next.params.play && playing) {
       stop();
-      const tc = committedT();
-      if (tc !== inputs.t) ctx.setParams({ t: tc });
+      const tc = rounded(tLive);
+      if (tc !== next.params.t) ctx.setParams({ t: tc });
     }
-    panel.setPlaying(playing, next.lang);
-    panel.setEnds(inputs.qs, inputs.qf, next.lang);
+    panel.update(next, playing);
     apply(tLive);
+    if (stepChanged) toPreset(next.step);
   }
 
   update(initial);
-  if (initial.params.play === true) {
-    // `update` started the loop already; make sure the first frame is drawn.
-    viewport.requestRender();
-  }
 
   return {
     update,
     dispose() {
       stop();
+      stopLoop?.();
+      if (shownChart) panel.restore(shownChart);
       panel.dispose();
       view.dispose();
     },

@@ -1,11 +1,15 @@
 /**
- * The three.js side of the `slerp` scene: three copies of the project's chiral body in a row (NLERP,
- * SLERP in the middle, Euler-angle LERP), each in its colour and labelled, playing in sync; outlines
+ * The three.js side of the `slerp` scene (no DOM panel): the project's chiral body turned three ways
+ * in a row (NLERP, SLERP in the middle, Euler-angle LERP), each in its colour and labelled; outlines
  * of q_s and q_f at each; a cloud of points on the SLERP body moved by x ↦ q_t x q̄_t (src/math
- * `rotatePoints` into the Points geometry's own Float32Array); the fixed i, j, k axes.
+ * `rotatePoints` into the Points geometry's own Float32Array); the i, j, k axes. At steps 2 and 4 the
+ * projected S³ (src/render/s3-frame) with the SLERP arc, the arc not taken, q_s, q_f, −q_f and the
+ * moving q_t, in the view's second panel (split.ts).
  *
- * `setOrientations` is the frame loop's hot path: it writes module-level scratch objects and
- * preallocated buffers only.
+ * `setFrame` is the frame loop's hot path: it writes module-level scratch objects and preallocated
+ * buffers only. The camera frames the step's objects with `viewport.frameBox` when the step or what
+ * is shown changes (gliding on a step change, unless motion is reduced), never otherwise: the
+ * reader's orbit is kept within a step.
  */
 import * as THREE from 'three';
 import { rotatePoints, type Quat } from '../../math';
@@ -13,27 +17,36 @@ import { toThreeQuaternion } from '../../render/adapters';
 import { createAxes } from '../../render/axes';
 import { createChiralBody } from '../../render/chiral-body';
 import { COLORS, THEME_VIEW, type ThemeName } from '../../render/colors';
-import { createLabelLayer, type LabelLayer } from '../../render/labels';
-import { disposeObject, type Viewport } from '../../render/viewport';
-import type { Lang } from '../../app/types';
+import { createLabelLayer, LABEL_PRIORITY } from '../../render/labels';
 import { createS3Frame, createS3Trace } from '../../render/s3-frame';
-import { SAMPLES, type PathModel, type Sample } from './model';
-import { TEXT } from './text';
+import { disposeObject, type Viewport } from '../../render/viewport';
+import { sampleBodySurface } from './cloud';
+import { SAMPLES, showsEuler, showsNlerp, type Sample, type SlerpSnapshot } from './model';
+import { S3_STEPS } from './params';
+import { createSplit, type Split, type SplitMode } from './split';
+import { TEXT } from './strings';
 
 /** Where the three bodies stand (world x); the camera looks from +y, so +x is on the screen's left. */
 const SPACING = 3.0;
 const POS = { nlerp: SPACING, slerp: 0, euler: -SPACING } as const;
+/** Half the size of the box around one body and its label (world units). */
+const BODY_HALF = 1.3;
+const BODY_BELOW = 1.95;
 /** Points in the cloud on the SLERP body. */
 export const CLOUD_POINTS = 260;
+/** The S³ frame's bounded region (radius), and the radius its panel frames (the labels included). */
+const S3_BOUND = 1.5;
+const S3_RADIUS = 2.0;
+/** The direction the camera looks at the bodies from: the front (+y), a little right and above. */
+const VIEW_DIR = [0.09, 0.97, 0.24] as const;
 
 const _q = new THREE.Quaternion();
 const _v = new THREE.Vector3();
 
 /** Outlines (edges) of the chiral body, for the q_s and q_f ghosts. */
-function createOutline(color: string, opacity: number): THREE.Group {
+function createOutline(material: THREE.LineBasicMaterial): THREE.Group {
   const src = createChiralBody();
   const group = new THREE.Group();
-  const material = new THREE.LineBasicMaterial({ color, transparent: true, opacity, depthWrite: false });
   src.traverse((obj) => {
     const mesh = obj as THREE.Mesh;
     if (!mesh.isMesh) return;
@@ -46,150 +59,78 @@ function createOutline(color: string, opacity: number): THREE.Group {
   return group;
 }
 
-/** Deterministic points on the body's surface, pushed out a little so that they sit on top of it. */
-function sampleBodySurface(count: number): Float64Array {
-  const src = createChiralBody();
-  src.updateMatrixWorld(true);
-  const tris: { a: THREE.Vector3; b: THREE.Vector3; c: THREE.Vector3; n: THREE.Vector3; area: number }[] = [];
-  src.traverse((obj) => {
-    const mesh = obj as THREE.Mesh;
-    if (!mesh.isMesh) return;
-    const geo = mesh.geometry.index ? mesh.geometry.toNonIndexed() : mesh.geometry;
-    const pos = geo.getAttribute('position');
-    for (let i = 0; i + 2 < pos.count; i += 3) {
-      const a = new THREE.Vector3().fromBufferAttribute(pos, i).applyMatrix4(mesh.matrixWorld);
-      const b = new THREE.Vector3().fromBufferAttribute(pos, i + 1).applyMatrix4(mesh.matrixWorld);
-      const c = new THREE.Vector3().fromBufferAttribute(pos, i + 2).applyMatrix4(mesh.matrixWorld);
-      const n = new THREE.Vector3().subVectors(b, a).cross(new THREE.Vector3().subVectors(c, a));
-      const area = n.length() / 2;
-      if (area > 1e-9) tris.push({ a, b, c, n: n.normalize(), area });
-    }
-    if (geo !== mesh.geometry) geo.dispose();
-  });
-  disposeObject(src);
-  const total = tris.reduce((s, t) => s + t.area, 0);
-  // A small linear congruential generator: the same cloud on every load (tests, screenshots).
-  let seed = 12345;
-  const rand = (): number => {
-    seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0;
-    return seed / 4294967296;
-  };
-  const out = new Float64Array(count * 3);
-  for (let k = 0; k < count; k++) {
-    let r = rand() * total;
-    let tri = tris[tris.length - 1];
-    for (const t of tris) {
-      r -= t.area;
-      if (r <= 0) {
-        tri = t;
-        break;
-      }
-    }
-    let u = rand();
-    let v = rand();
-    if (u + v > 1) {
-      u = 1 - u;
-      v = 1 - v;
-    }
-    const p = tri.a
-      .clone()
-      .addScaledVector(new THREE.Vector3().subVectors(tri.b, tri.a), u)
-      .addScaledVector(new THREE.Vector3().subVectors(tri.c, tri.a), v)
-      .addScaledVector(tri.n, 0.018);
-    out[3 * k] = p.x;
-    out[3 * k + 1] = p.y;
-    out[3 * k + 2] = p.z;
-  }
-  return out;
-}
-
-export interface View3D {
-  setOrientations(sample: Sample): void;
-  /** The SLERP path (and the arc not taken) on the projected S³, q_f and −q_f marked. */
-  setPath(model: PathModel): void;
-  /** Steps 2 and 4 (the arc on S³): the projected S³ takes the place of the comparisons. */
-  setShowS3(show: boolean): void;
-  setEnds(qs: Quat, qf: Quat): void;
-  setCompare(nlerp: boolean, euler: boolean): void;
-  setTheme(theme: ThemeName): void;
-  setLang(lang: Lang): void;
+export interface View {
+  update(snap: SlerpSnapshot): void;
+  /** The frame on screen. Allocation-free. */
+  setFrame(sample: Sample): void;
+  /** The view's second panel (scene.ts puts a chart there at steps 3 and 5). */
+  readonly split: Split;
   dispose(): void;
 }
 
-export function createView3D(viewport: Viewport, theme: ThemeName, lang: Lang): View3D {
+export function createView(viewport: Viewport): View {
   const root = new THREE.Group();
   root.name = 'slerp-scene';
   viewport.scene.add(root);
+  const savedView = viewport.getView();
+  const labels = createLabelLayer(viewport);
+  const split = createSplit(viewport, S3_RADIUS);
 
-  // Camera: from the front (+y) and a little above, the row of bodies across the screen.
-  const camera = viewport.camera;
-  const savedCamera = camera.position.clone();
-  camera.position.set(1.2, 12.5, 3.2);
-  camera.up.set(0, 0, 1);
-  viewport.controls.target.set(0, 0, 0);
-  viewport.controls.update();
-  let lastAspect = -1;
-  const fit = (): void => {
-    // Keep the whole row in view on narrow screens (a phone): move the camera back along its ray.
-    if (camera.aspect === lastAspect) return;
-    lastAspect = camera.aspect;
-    const halfWidth = SPACING + 1.15;
-    const vHalf = THREE.MathUtils.degToRad(camera.fov / 2);
-    const needH = halfWidth / (Math.tan(vHalf) * camera.aspect);
-    const needV = 1.9 / Math.tan(vHalf);
-    const dist = Math.max(needH, needV);
-    _v.copy(camera.position).sub(viewport.controls.target).setLength(dist);
-    camera.position.copy(viewport.controls.target).add(_v);
-    viewport.controls.update();
-    viewport.requestRender();
-  };
-  const stopFit = viewport.onAfterRender(fit);
-
-  const labels: LabelLayer = createLabelLayer(viewport);
-
-  const anchors = {
-    slerp: new THREE.Group(),
-    nlerp: new THREE.Group(),
-    euler: new THREE.Group(),
-  };
+  const anchors = { slerp: new THREE.Group(), nlerp: new THREE.Group(), euler: new THREE.Group() };
   const bodies = {
     slerp: createChiralBody({ color: COLORS.slerp, accent: COLORS.slerp }),
     nlerp: createChiralBody({ color: COLORS.nlerp, accent: COLORS.nlerp }),
     euler: createChiralBody({ color: COLORS.euler, accent: COLORS.euler }),
   };
+  const ghostStart = new THREE.LineBasicMaterial({
+    color: COLORS.body,
+    transparent: true,
+    opacity: 0.35,
+    depthWrite: false,
+  });
+  const ghostEnd = new THREE.LineBasicMaterial({
+    color: COLORS.body,
+    transparent: true,
+    opacity: 0.7,
+    depthWrite: false,
+  });
   const ghostsS: THREE.Group[] = [];
   const ghostsF: THREE.Group[] = [];
-  const methodLabels: Record<'slerp' | 'nlerp' | 'euler', ReturnType<LabelLayer['add']>> = {} as never;
+  const methodLabels = {} as Record<'slerp' | 'nlerp' | 'euler', ReturnType<typeof labels.add>>;
   for (const key of ['slerp', 'nlerp', 'euler'] as const) {
     const a = anchors[key];
     a.position.set(POS[key], 0, 0);
     a.add(bodies[key]);
-    const gs = createOutline('#7a7f88', 0.35);
-    const gf = createOutline('#7a7f88', 0.7);
+    const gs = createOutline(ghostStart);
+    const gf = createOutline(ghostEnd);
     ghostsS.push(gs);
     ghostsF.push(gf);
     a.add(gs, gf);
     root.add(a);
-    const l = labels.add(a, TEXT.method[key][lang], COLORS[key], new THREE.Vector3(0, 0, -1.55));
-    l.element.style.fontWeight = '700';
-    l.element.style.borderBottom = `4px ${key === 'slerp' ? 'solid' : key === 'nlerp' ? 'dashed' : 'dotted'} ${COLORS[key]}`;
+    const l = labels.add(a, TEXT.method[key].en, COLORS[key], new THREE.Vector3(0, 0, -1.6), {
+      priority: LABEL_PRIORITY.key,
+    });
+    l.element.classList.add('slerp-method-label');
     l.element.dataset.method = key;
     methodLabels[key] = l;
   }
-  // Labels of the two key orientations, on the tips of the SLERP row's outlines.
+  // The two key orientations, named at the tips of the SLERP body's outlines.
   const labelS = labels.add(ghostsS[0], 'q_s', undefined, new THREE.Vector3(0.75, 0, 0.75));
   const labelF = labels.add(ghostsF[0], 'q_f', undefined, new THREE.Vector3(0.75, 0, 0.75));
+  labelS.element.classList.add('slerp-end-label');
+  labelF.element.classList.add('slerp-end-label');
 
   const axes = createAxes(1.5);
   root.add(axes);
-  const axisLabels = (['i', 'j', 'k'] as const).map((name, i) =>
-    labels.add(
+  for (const [i, name] of (['i', 'j', 'k'] as const).entries()) {
+    const l = labels.add(
       axes,
       name,
       COLORS[name],
       new THREE.Vector3(i === 0 ? 1.68 : 0, i === 1 ? 1.68 : 0, i === 2 ? 1.68 : 0),
-    ),
-  );
+    );
+    l.element.classList.add('slerp-axis-label');
+  }
 
   // The point cloud of the "double family" x ↦ q_t x q̄_t on the SLERP body.
   const cloudBase = sampleBodySurface(CLOUD_POINTS);
@@ -199,122 +140,161 @@ export function createView3D(viewport: Viewport, theme: ThemeName, lang: Lang): 
   cloudAttr.setUsage(THREE.DynamicDrawUsage);
   cloudGeometry.setAttribute('position', cloudAttr);
   cloudGeometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), 1.6);
-  const cloudMaterial = new THREE.PointsMaterial({ size: 4, sizeAttenuation: false, color: 0x111111 });
+  const cloudMaterial = new THREE.PointsMaterial({ size: 4, sizeAttenuation: false });
   const cloud = new THREE.Points(cloudGeometry, cloudMaterial);
   cloud.name = 'slerp-cloud';
   anchors.slerp.add(cloud);
+  // Labels keep off the bodies.
+  labels.avoid([bodies.slerp, bodies.nlerp, bodies.euler]);
 
-  // The projected S³ (src/render/s3-frame, from −1): the SLERP arc, the arc not taken, ±q_f, q_t.
-  const S3_SCALE = 1;
-  const s3 = createS3Frame({
-    bound: 1.5,
-    labels,
-    lineWidthPx: THEME_VIEW[theme].lineWidthPx,
-    infinityText: TEXT.infinity[lang],
-  });
-  s3.group.scale.setScalar(S3_SCALE);
-  s3.group.position.set(POS.euler, 0, 0);
-  s3.group.visible = false;
-  root.add(s3.group);
-  const trace = createS3Trace(s3, {
-    color: COLORS.slerp,
-    maxPoints: SAMPLES,
-    widthPx: THEME_VIEW[theme].lineWidthPx + 2,
-  });
+  // The projected S³ in the second panel: the SLERP arc, the arc not taken, the ends and q_t.
+  const s3 = createS3Frame({ bound: S3_BOUND, labels: split.labels, infinityText: TEXT.infinity.en });
+  split.scene.add(s3.group);
+  const trace = createS3Trace(s3, { color: COLORS.slerp, maxPoints: SAMPLES, widthPx: 4 });
   const otherTrace = createS3Trace(s3, {
-    color: '#8a8f98',
+    color: COLORS.body,
     maxPoints: SAMPLES,
-    widthPx: THEME_VIEW[theme].lineWidthPx,
+    widthPx: 2,
     dashed: true,
     dashSize: 0.1,
   });
   s3.group.add(trace.object, otherTrace.object);
-  const dotGeometry = new THREE.SphereGeometry(0.11, 20, 14);
+  const dotGeometry = new THREE.SphereGeometry(0.1, 20, 14);
   const mkDot = (color: string, label: string | null): THREE.Mesh => {
     const m = new THREE.Mesh(dotGeometry, new THREE.MeshBasicMaterial({ color }));
     s3.group.add(m);
-    if (label) labels.add(m, label, color, new THREE.Vector3(0, 0, 0.32));
+    if (label) {
+      const l = split.labels.add(m, label, color, new THREE.Vector3(0.16, 0, 0.2), {
+        priority: LABEL_PRIORITY.key,
+      });
+      l.element.classList.add('slerp-s3-label');
+    }
     return m;
   };
   const dotQs = mkDot(COLORS.body, 'q_s');
   const dotQf = mkDot(COLORS.q, 'q_f');
   const dotMinusQf = mkDot(COLORS.minusQ, '−q_f');
-  const dotQt = mkDot(COLORS.slerp, null);
-  dotQt.scale.setScalar(1.4);
-  let s3Shown = false;
+  const dotQt = mkDot(COLORS.slerp, 'q_t');
+  dotQt.scale.setScalar(1.5);
   const place = (m: THREE.Mesh, q: Quat): void => {
     m.visible = s3.project(q, _v) !== 'infinity';
     m.position.copy(_v);
   };
 
-  function setTheme(th: ThemeName): void {
-    const dark = th !== 'light';
-    cloudMaterial.color.set(dark ? 0xffffff : 0x111111);
-    cloudMaterial.size = th === 'projector' ? 5 : 3.5;
-    for (const l of [labelS, labelF]) l.element.style.color = THEME_VIEW[th].text;
-    for (const l of axisLabels) l.element.style.fontWeight = '700';
-    viewport.requestRender();
+  let pathKey = '';
+  let shownKey = '';
+  let lastStep = -1;
+  let lastLang = '';
+  let lastTheme = '';
+  let lastW = -1;
+  let lastH = -1;
+
+  /** Frames the visible bodies (and their labels) in the bodies' part of the view. */
+  function frame(animate: boolean, canonical: boolean): void {
+    let x0 = Infinity;
+    let x1 = -Infinity;
+    for (const key of ['slerp', 'nlerp', 'euler'] as const)
+      if (anchors[key].visible) {
+        x0 = Math.min(x0, POS[key] - BODY_HALF);
+        x1 = Math.max(x1, POS[key] + BODY_HALF);
+      }
+    const b = split.bodies;
+    const w = Math.max(1, viewport.host.clientWidth);
+    const h = Math.max(1, viewport.host.clientHeight);
+    // frameBox fits to the whole view's shorter side; the bodies' part is smaller.
+    const fill = Math.min(0.95, (0.86 * Math.min(b.w, b.h)) / Math.min(w, h));
+    viewport.frameBox(
+      { min: [x0, -BODY_HALF, -BODY_BELOW], max: [x1, BODY_HALF, BODY_HALF] },
+      { fill, animate, durationMs: 700, direction: canonical ? VIEW_DIR : undefined },
+    );
+    lastW = w;
+    lastH = h;
   }
-  setTheme(theme);
+  // A resize (or the split) changes the space: frame again, from where the reader looks.
+  const stopResize = viewport.onAfterRender(() => {
+    const w = viewport.host.clientWidth;
+    const h = viewport.host.clientHeight;
+    if ((w !== lastW || h !== lastH) && lastW > 0) frame(false, false);
+  });
+
+  function setTheme(th: ThemeName): void {
+    cloudMaterial.color.set(THEME_VIEW[th].text);
+    cloudMaterial.size = th === 'projector' ? 5 : 3.5;
+    const px = THEME_VIEW[th].lineWidthPx;
+    s3.setLineWidth(px);
+    trace.setWidth(px + 2);
+    otherTrace.setWidth(px);
+    split.setTheme(th);
+  }
 
   return {
-    setOrientations(s) {
+    split,
+    update(snap) {
+      const { params, step, lang, theme, model: m } = snap;
+      if (theme !== lastTheme) {
+        lastTheme = theme;
+        setTheme(theme);
+      }
+      if (lang !== lastLang) {
+        lastLang = lang;
+        for (const key of ['slerp', 'nlerp', 'euler'] as const)
+          labels.setText(methodLabels[key], TEXT.method[key][lang]);
+        s3.setInfinityText(TEXT.infinity[lang]);
+      }
+      if (m.path.key !== pathKey) {
+        pathKey = m.path.key;
+        toThreeQuaternion(params.qs, _q);
+        for (const g of ghostsS) g.quaternion.copy(_q);
+        toThreeQuaternion(params.qf, _q);
+        for (const g of ghostsF) g.quaternion.copy(_q);
+        trace.setPath(m.path.slerpQuats, SAMPLES);
+        if (m.path.otherQuats) otherTrace.setPath(m.path.otherQuats, SAMPLES);
+        otherTrace.object.visible = m.path.otherQuats !== null;
+        place(dotQs, m.path.qs);
+        place(dotQf, m.path.qf);
+        place(dotMinusQf, m.path.minusQf);
+      }
+      const s3Step = S3_STEPS.includes(step);
+      const nlerp = showsNlerp(params.compare);
+      // At the S³ steps the Euler body gives way (its path leaves the great circle).
+      const euler = showsEuler(params.compare) && !s3Step;
+      anchors.nlerp.visible = nlerp;
+      anchors.euler.visible = euler;
+      methodLabels.nlerp.visible = nlerp;
+      methodLabels.euler.visible = euler;
+      const mode: SplitMode = s3Step ? 's3' : step === 3 || step === 5 ? 'chart' : 'off';
+      const key = `${nlerp}|${euler}|${mode}`;
+      if (step !== lastStep || key !== shownKey) {
+        split.setMode(mode);
+        frame(step !== lastStep && lastStep !== -1 && !snap.reducedMotion, step !== lastStep);
+        lastStep = step;
+        shownKey = key;
+      }
+      viewport.requestRender();
+    },
+    setFrame(s) {
       toThreeQuaternion(s.body, _q);
       bodies.slerp.quaternion.copy(_q);
       toThreeQuaternion(s.nlerp, _q);
       bodies.nlerp.quaternion.copy(_q);
       toThreeQuaternion(s.euler, _q);
       bodies.euler.quaternion.copy(_q);
-      if (s3Shown) place(dotQt, s.slerp);
+      if (split.mode === 's3') place(dotQt, s.slerp);
       rotatePoints(s.body, cloudBase, cloudPositions, CLOUD_POINTS);
       cloudAttr.needsUpdate = true;
       viewport.requestRender();
     },
-    setEnds(qs, qf) {
-      toThreeQuaternion(qs, _q);
-      for (const g of ghostsS) g.quaternion.copy(_q);
-      toThreeQuaternion(qf, _q);
-      for (const g of ghostsF) g.quaternion.copy(_q);
-      viewport.requestRender();
-    },
-    setPath(m) {
-      trace.setPath(m.slerpQuats, SAMPLES);
-      if (m.otherQuats) otherTrace.setPath(m.otherQuats, SAMPLES);
-      otherTrace.object.visible = m.otherQuats !== null;
-      place(dotQs, m.qs);
-      place(dotQf, m.qf);
-      place(dotMinusQf, m.minusQf);
-      viewport.requestRender();
-    },
-    setShowS3(show) {
-      s3Shown = show;
-      s3.group.visible = show;
-      viewport.requestRender();
-    },
-    setCompare(nlerp, euler) {
-      anchors.nlerp.visible = nlerp;
-      anchors.euler.visible = euler;
-      methodLabels.nlerp.visible = nlerp;
-      methodLabels.euler.visible = euler;
-      viewport.requestRender();
-    },
-    setTheme,
-    setLang(l) {
-      for (const key of ['slerp', 'nlerp', 'euler'] as const)
-        labels.setText(methodLabels[key], TEXT.method[key][l]);
-      s3.setInfinityText(TEXT.infinity[l]);
-      viewport.requestRender();
-    },
     dispose() {
-      stopFit();
+      stopResize();
       trace.dispose();
       otherTrace.dispose();
       s3.dispose();
+      split.dispose();
       labels.dispose();
+      dotGeometry.dispose();
       root.removeFromParent();
       disposeObject(root);
-      camera.position.copy(savedCamera);
-      viewport.controls.update();
+      viewport.setView(savedView);
     },
   };
 }
