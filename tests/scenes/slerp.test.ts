@@ -1,4 +1,4 @@
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import fc from 'fast-check';
 import { mul, nlerp, normalize, slerp, toEuler, fromEuler, angleBetween, type Quat } from '../../src/math';
 import type { ParamValue, SceneState } from '../../src/app/types';
@@ -9,11 +9,15 @@ import * as scene from '../../src/scenes/slerp/scene';
 import { derive, derivation, describe as describeScene } from '../../src/scenes/slerp/scene';
 import { createSample, pathModel, sampleAt, SAMPLES, type SlerpSnapshot } from '../../src/scenes/slerp/model';
 import { sceneState, defaultsOf, snapshotOf } from './helpers';
+import { richParts, TEXT } from '../../src/scenes/slerp/strings';
 
 /** The snapshot the shell would hand the scene: the state over the defaults, with its model. */
 const state = (params: Record<string, ParamValue> = {}, extra: Partial<SceneState> = {}): SlerpSnapshot =>
   snapshotOf(scene, sceneState(defaultsOf(PARAMS), params, extra) as SceneState<Params>);
 const SLERP_PARAMS = PARAMS;
+
+// Each new pair of ends runs the 100,000-frame precision experiment once (its model): allow time.
+vi.setConfig({ testTimeout: 120_000 });
 
 /** Every number anywhere in x is finite (no NaN, no ±Infinity). */
 function finiteDeep(x: unknown, path = '$'): string[] {
@@ -259,5 +263,132 @@ describe('slerp scene: inputs and frame sampling', () => {
     expect(m.speedSamples.slerp).toHaveLength(SAMPLES);
     expect(pathModel(inp.qs, inp.qf, inp.shortest)).toBe(m); // memoised
     expect(state().model.path).toBe(m);
+  });
+});
+
+describe('slerp scene: what a student reads (issue 13)', () => {
+  const cases: Record<string, ParamValue>[] = [
+    {},
+    { shortest: false },
+    { qf: [0, 1, 0, 0], qs: [1, 0, 0, 0] }, // the tie q_s·q_f = 0
+    { qf: [0.6, 0.8, 0, 0], qs: [0.6, 0.8, 0, 0] }, // equal ends
+    { qs: [1, 0, 0, 0], qf: [-1, 0, 0, 0], shortest: false }, // antipodal, the long way
+    { precision: '32' },
+    { qs: [1, 0, 0, 0], qf: [0.6, 0.8, 0, 0] }, // q_s·q_f > 0: kept
+  ];
+  const all = (lang: 'en' | 'es'): { tex: string[]; text: string[] } => {
+    const tex: string[] = [];
+    const text: string[] = [slerpScene.title[lang], slerpScene.summary[lang]];
+    for (const s of slerpScene.steps) text.push(s.title[lang]);
+    for (const spec of Object.values(PARAMS)) {
+      text.push(spec.label[lang]);
+      if ('help' in spec && spec.help) text.push(spec.help[lang]);
+    }
+    for (const params of cases)
+      for (let step = 1; step <= 5; step++) {
+        const snap = state(params, { step, lang });
+        for (const l of derivation(snap)) {
+          tex.push(l.tex);
+          for (const t of [l.title, l.note, l.erratum]) if (t) text.push(t[lang]);
+        }
+        text.push(describeScene(snap));
+      }
+    return { tex, text };
+  };
+
+  it('every line of every step typesets in KaTeX, in both languages', async () => {
+    const katex = (await import('katex')).default;
+    for (const lang of ['en', 'es'] as const)
+      for (const tex of all(lang).tex)
+        expect(
+          () => katex.renderToString(tex, { throwOnError: true, trust: false, strict: 'ignore' }),
+          tex,
+        ).not.toThrow();
+  });
+
+  it('Spanish: no English inside \\text{}, sen for the sine, usted, «»', () => {
+    const english = /\b(the|tie|not|flipped|kept|raw|formula|direct|from|printed)\b/i;
+    const { tex, text } = all('es');
+    for (const t of tex) {
+      for (const m of t.matchAll(/\\text\{([^}]*)\}/g)) expect(m[1], t).not.toMatch(english);
+      expect(t, t).not.toMatch(/\\sin\b/);
+    }
+    for (const t of text) {
+      expect(t).not.toMatch(/[“”]/);
+      expect(t).not.toMatch(/\bsin\b/);
+      expect(t).not.toMatch(/\b(escribe|da un valor|mira|pulsa)\b/i);
+      expect(t).not.toMatch(/rotación/);
+    }
+    for (const t of Object.values(TEXT).flatMap((v) =>
+      Array.isArray(v) ? v : 'es' in v ? [v] : Object.values(v),
+    ))
+      expect((t as { es: string }).es).not.toMatch(/[“”]|\b(escribe|da un valor)\b/i);
+  });
+
+  it('no file, module or function name, no raw TeX in plain text, in both languages', () => {
+    for (const lang of ['en', 'es'] as const)
+      for (const t of all(lang).text) {
+        expect(t).not.toMatch(
+          /notes?\b|notas?\s+\d|src\/|\.ts\b|toEuler|slerpF32|fromAxisAngle|Math\.|atan2/i,
+        );
+        expect(t, t).not.toMatch(/[a-z]_[a-z{]/i); // q_s, q_f: no underscores
+        expect(t).not.toMatch(/\\[a-z]+/); // no TeX commands
+      }
+  });
+
+  it('the corrected sentences: NLERP, antipodal halves of length π, at most π/2, one θ per note', () => {
+    expect(slerpScene.steps[2].title.en).toMatch(/NLERP/);
+    for (const lang of ['en', 'es'] as const) {
+      expect(`${slerpScene.summary[lang]} ${slerpScene.steps[2].title[lang]}`).not.toMatch(/(?<!N)LERP/);
+    }
+    const anti = derivation(state({ qs: [1, 0, 0, 0], qf: [-1, 0, 0, 0], shortest: false }, { step: 2 }));
+    const note = anti.find((l) => l.title?.en.startsWith('Antipodal'))!.note!;
+    expect(note.en).toMatch(/each of its two halves between them has length π/);
+    expect(note.en).not.toMatch(/has length π:/);
+    expect(note.en).toMatch(/This lab takes/);
+    expect(note.es).toMatch(/mide π/);
+    const short = derivation(state({}, { step: 4 })).find((l) => l.title?.en.startsWith('The short arc'))!;
+    expect(short.note!.en).toMatch(/at most π\/2/);
+    expect(short.note!.en).not.toMatch(/shorter than π\/2/);
+    expect(short.note!.es).toMatch(/a lo sumo π\/2/);
+    const speed = derivation(state({}, { step: 3 })).find((l) => l.title?.en.startsWith('Angular speed'))!;
+    expect(`${speed.note!.en}${speed.tex}`).not.toMatch(/R[xyz]\(θ\)|\\theta\)/);
+    const how = TEXT.how.map((t) => t.en).join(' ');
+    expect(how).toMatch(/accurate/);
+    expect(how).not.toMatch(/\bexact\b/);
+    // The tie and the kept end, in Spanish, in Spanish words.
+    const tie = derivation(state({ qs: [1, 0, 0, 0], qf: [0, 1, 0, 0] }, { step: 4, lang: 'es' }));
+    expect(tie.map((l) => l.tex).join(' ')).toContain('\\text{empate: no se cambia}');
+    const kept = derivation(state({ qs: [1, 0, 0, 0], qf: [0.6, 0.8, 0, 0] }, { step: 4, lang: 'es' }));
+    expect(kept.map((l) => l.tex).join(' ')).toContain('\\text{se conserva}');
+    const raw = derivation(state({ shortest: false }, { step: 4, lang: 'es' }));
+    expect(raw.map((l) => l.tex).join(' ')).toContain('\\text{la fórmula tal cual: }');
+  });
+
+  it('panel strings with subscripts are written with real subscripts (richParts)', () => {
+    expect(richParts('Set q_s / q_f by axis')).toEqual([
+      'Set q',
+      { sub: 's' },
+      ' / q',
+      { sub: 'f' },
+      ' by axis',
+    ]);
+    expect(richParts('−q_f')).toEqual(['−q', { sub: 'f' }]);
+    expect(richParts('no subscripts')).toEqual(['no subscripts']);
+  });
+});
+
+describe('slerp scene: steps are presets (issue 12)', () => {
+  it('every step declares its preset; derived says what the step shows', () => {
+    for (const [i, s] of slerpScene.steps.entries()) {
+      expect(s.preset, `step ${i + 1}`).toBeDefined();
+      const d = derive(state(s.preset as Record<string, ParamValue>, { step: i + 1 }));
+      expect(d.s3Panel).toBe(i + 1 === 2 || i + 1 === 4);
+      expect(d.chart).toBe(['none', 'circle', 'speed', 'circle', 'precision'][i]);
+    }
+    expect((slerpScene.steps[2].preset as { compare: string }).compare).toBe('all');
+    expect((slerpScene.steps[4].preset as { precision: string }).precision).toBe('32');
+    // Step 3 is not step 1's figure.
+    expect(slerpScene.steps[0].preset).not.toEqual(slerpScene.steps[2].preset);
   });
 });
