@@ -1,0 +1,169 @@
+/**
+ * The scene's state read into numbers: pure (no three.js, no DOM). Every number the view, the panel,
+ * the derivation and `derive` show comes from here, and everything here comes from src/math.
+ */
+import type { SceneState, Snapshot } from '../../app/types';
+import {
+  circleImageS2,
+  fibreCurve,
+  isEuclideanRotation,
+  mobiusFixedPoints,
+  mobiusOfQuat,
+  mobiusOfQuatFromPole,
+  poleFrame,
+  stereographicS1,
+  stereographicS2,
+  toAxisAngle,
+  type Mobius,
+  type MutComplex,
+  type MutQuat,
+  type MutVec3,
+  type PlaneCurve,
+  type SpaceCurve,
+} from '../../math';
+import type { Params } from './params';
+
+export type StereoSnapshot = Snapshot<Params, StereoModel>;
+
+/** A pole on the axis within this angle (radians) counts as "on the axis". */
+export const ON_AXIS_RAD = 1e-6;
+
+export interface StereoModel {
+  /** Step 1: the point x = (cos φ, sin φ) of S¹ and its image x₁/(1 − x₂) (null at N). */
+  readonly s1: { readonly angleRad: number; readonly x: [number, number]; readonly image: number | null };
+  /** Step 2: the circle n·x = d on S² and its image in ℂ. */
+  readonly circle: { readonly normal: MutVec3; readonly offset: number; readonly image: PlaneCurve };
+  /** q (unit, as the shell normalised it), its axis u and angle θ (θ = 0: u is arbitrary). */
+  readonly q: readonly [number, number, number, number];
+  readonly axis: MutVec3;
+  readonly angleRad: number;
+  /** M_q as [Re a, Im a, Re b, Im b, Re c, Im c, Re d, Im d]. */
+  readonly mobius: Mobius;
+  /** p(u) and p(−u) (null for ∞), or null for the identity. */
+  readonly fixedPoints: [MutComplex | null, MutComplex | null] | null;
+  readonly euclidean: boolean;
+  /** Step 4: the unit pole P, its frame r (R_r N = P), the map M^P_q and whether P is on the axis. */
+  readonly pole: MutVec3;
+  readonly poleFrame: MutQuat;
+  readonly poleMobius: Mobius;
+  readonly poleEuclidean: boolean;
+  readonly poleOnAxis: boolean;
+  /** Where the axis' ends go under p: p(u), p(−u) (null at ∞). */
+  readonly axisImages: [MutComplex | null, MutComplex | null];
+  /** Step 5: the base points (unit) and their projected fibres. */
+  readonly base: MutVec3[];
+  readonly fibres: SpaceCurve[];
+}
+
+/** The circle of step 2 as a plane n·x = d: a latitude, a tilted great circle, or a circle through N. */
+export function circlePlane(kind: Params['circle'], placeDeg: number): { normal: MutVec3; offset: number } {
+  const t = (placeDeg * Math.PI) / 180;
+  if (kind === 'latitude') return { normal: [0, 0, 1], offset: Math.sin(t) };
+  if (kind === 'great') return { normal: [Math.sin(t), 0, Math.cos(t)], offset: 0 };
+  // Through N and A = (cos t, 0, sin t), containing the direction j: n ∝ (1 − sin t, 0, cos t).
+  const nx = 1 - Math.sin(t);
+  const nz = Math.cos(t);
+  const l = Math.hypot(nx, nz);
+  return { normal: [nx / l, 0, nz / l], offset: nz / l };
+}
+
+function unit(v: readonly number[]): MutVec3 {
+  const l = Math.hypot(v[0], v[1], v[2]);
+  return l > 0 ? [v[0] / l, v[1] / l, v[2] / l] : [0, 0, 1];
+}
+
+/** Builds the model, once per state (the shell calls it). */
+export function model(state: SceneState<Params>): StereoModel {
+  const p = state.params;
+  const angleRad = (p.angle * Math.PI) / 180;
+  const x: [number, number] = [Math.cos(angleRad), Math.sin(angleRad)];
+  // At ±90° the cosine is 6e-17, not 0: N itself is the point at infinity.
+  const atN = Math.abs(p.angle - 90) < 1e-9;
+  const s1 = { angleRad, x, image: atN ? null : stereographicS1(x[0], x[1]) };
+
+  const plane = circlePlane(p.circle, p.place);
+  const circle = { ...plane, image: circleImageS2(plane.normal, plane.offset) };
+
+  const q = p.q;
+  const aa = toAxisAngle(q);
+  const axis = aa.axis;
+  const mobius = mobiusOfQuat(q);
+  const fixedPoints = mobiusFixedPoints(mobius);
+  const euclidean = isEuclideanRotation(mobius);
+
+  const pole = unit(p.pole);
+  const frame = poleFrame(pole);
+  const poleMobius = mobiusOfQuatFromPole(q, pole);
+  const cosPA = Math.abs(pole[0] * axis[0] + pole[1] * axis[1] + pole[2] * axis[2]);
+  const identity = aa.angleRad === 0 || aa.angleRad === 2 * Math.PI;
+  const poleOnAxis = !identity && Math.acos(Math.min(1, cosPA)) < ON_AXIS_RAD;
+  const axisImages: [MutComplex | null, MutComplex | null] = [
+    stereographicS2(axis),
+    stereographicS2([-axis[0], -axis[1], -axis[2]]),
+  ];
+
+  const base: MutVec3[] = [];
+  for (let i = 0; i + 2 < p.base.length; i += 3) base.push([p.base[i], p.base[i + 1], p.base[i + 2]]);
+  const fibres = base.map((b) => fibreCurve(b));
+
+  return {
+    s1,
+    circle,
+    q,
+    axis,
+    angleRad: aa.angleRad,
+    mobius,
+    fixedPoints,
+    euclidean,
+    pole,
+    poleFrame: frame,
+    poleMobius,
+    poleEuclidean: isEuclideanRotation(poleMobius, 1e-9),
+    poleOnAxis,
+    axisImages,
+    base,
+    fibres,
+  };
+}
+
+function c(m: ArrayLike<number>, i: number): [number, number] {
+  return [m[2 * i], m[2 * i + 1]];
+}
+
+function mobiusJson(m: ArrayLike<number>): Record<string, [number, number]> {
+  return { a: c(m, 0), b: c(m, 1), c: c(m, 2), d: c(m, 3) };
+}
+
+function curveJson(k: PlaneCurve | SpaceCurve): Record<string, unknown> {
+  return k.kind === 'circle'
+    ? {
+        kind: 'circle',
+        centre: [...k.centre],
+        ...('normal' in k ? { normal: [...k.normal] } : {}),
+        radius: k.radius,
+      }
+    : { kind: 'line', point: [...k.point], direction: [...k.direction] };
+}
+
+/** The plain-JSON values of `qlab:state`'s `derived`. */
+export function derive(snap: StereoSnapshot): Record<string, unknown> {
+  const m = snap.model;
+  const fp = (z: MutComplex | null): [number, number] | null => (z ? [z[0], z[1]] : null);
+  return {
+    quaternion: [...m.q],
+    axis: [...m.axis],
+    angleDeg: (m.angleRad * 180) / Math.PI,
+    s1: { point: [...m.s1.x], image: m.s1.image },
+    circle: { normal: [...m.circle.normal], offset: m.circle.offset, image: curveJson(m.circle.image) },
+    mobius: mobiusJson(m.mobius),
+    fixedPoints: m.fixedPoints ? [fp(m.fixedPoints[0]), fp(m.fixedPoints[1])] : [],
+    identity: m.fixedPoints === null,
+    euclidean: m.euclidean,
+    pole: [...m.pole],
+    poleMobius: mobiusJson(m.poleMobius),
+    poleEuclidean: m.poleEuclidean,
+    poleOnAxis: m.poleOnAxis,
+    base: m.base.map((b) => [...b]),
+    fibres: m.fibres.map(curveJson),
+  };
+}

@@ -1,0 +1,468 @@
+/**
+ * One "sphere over its plane" rig of steps 2–4: the unit sphere, the pole it projects from, the plane
+ * through its centre perpendicular to the pole, a picture on that plane (a square grid and the letter
+ * F) and the same picture lifted onto the sphere. `setRotation(q)` turns the sphere's picture by R_q
+ * and moves the plane's by the Möbius map of q seen from this pole (src/math): the plane picture is
+ * always the shadow of the sphere picture. Step 2's circle C, its image and a few projecting rays
+ * live here too. Everything is preallocated; updates write in place.
+ */
+import * as THREE from 'three';
+import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+import {
+  inverseStereographicS2,
+  mobiusApply,
+  mobiusOfQuatFromPole,
+  poleFrame,
+  rotate,
+  stereographicFromPole,
+  type MutComplex,
+  type MutQuat,
+  type MutVec3,
+  type Quat,
+  type Vec3,
+} from '../../math';
+import { COLORS } from '../../render/colors';
+import type { LabelLayer } from '../../render/labels';
+import { createPolyline, type Polyline } from '../../render/polyline';
+import { disposeObject } from '../../render/viewport';
+import { createBrokenCurve, type BrokenCurve } from './curves';
+
+/** Radius of the drawn part of the plane; the picture is clipped there. */
+export const PLANE_R = 2.4;
+/** The grid: lines Re ζ = k·GRID_STEP and Im ζ = k·GRID_STEP, |k| ≤ GRID_HALF, over |ζ| ≤ GRID_EXTENT. */
+const GRID_STEP = 0.5;
+const GRID_HALF = 3;
+const GRID_SAMPLES = 81;
+const F_SAMPLES = 41;
+/** The letter F: three strokes in the plane (a chiral picture: its mirror image is visibly another). */
+const F_STROKES: readonly (readonly [number, number, number, number])[] = [
+  [-0.3, -0.6, -0.3, 0.6],
+  [-0.3, 0.6, 0.35, 0.6],
+  [-0.3, 0.1, 0.2, 0.1],
+];
+const CIRCLE_SAMPLES = 181;
+const RAYS = 10;
+
+interface Source {
+  /** Points ζ of the plane's picture, flat re, im. */
+  zeta: Float64Array;
+  /** The same points lifted onto the sphere by this rig's projection (flat xyz). */
+  lifted: Float64Array;
+  count: number;
+  plane: BrokenCurve;
+  ghost: Polyline;
+  sphere: Polyline;
+}
+
+export interface RigColors {
+  grid: string;
+  ghost: string;
+  text: string;
+}
+
+export interface Rig {
+  readonly group: THREE.Group;
+  readonly sphere: THREE.Mesh;
+  setPole(pole: Vec3): void;
+  setRotation(q: Quat): void;
+  /** Step 2: the circle n·x = d (in this rig's own frame, pole N) and its image; null hides it. */
+  setCircle(normal: Vec3 | null, offset: number): void;
+  setColors(c: RigColors, widthPx: number): void;
+  setLabelsVisible(v: boolean): void;
+  /** The grid and the F (hidden at step 2, where the circle is the picture). */
+  setPictureVisible(v: boolean): void;
+  labels(): readonly CSS2DObject[];
+  dispose(): void;
+}
+
+const _z: MutComplex = [0, 0];
+const _w: MutComplex = [0, 0];
+const _x: MutVec3 = [0, 0, 0];
+const _y: MutVec3 = [0, 0, 0];
+const _m: number[] = [1, 0, 0, 0, 0, 0, 1, 0];
+const _r: MutQuat = [1, 0, 0, 0];
+const ID: Quat = [1, 0, 0, 0];
+
+export function createRig(
+  layer: LabelLayer,
+  text: { pole: string; plane: string; u: string; pu: string; pmu: string; c: string; pc: string },
+): Rig {
+  const group = new THREE.Group();
+  const e1: MutVec3 = [1, 0, 0];
+  const e2: MutVec3 = [0, 1, 0];
+  const en: MutVec3 = [0, 0, 1];
+  let pole: MutVec3 = [0, 0, 1];
+
+  const sphere = new THREE.Mesh(
+    new THREE.SphereGeometry(1, 48, 32),
+    new THREE.MeshPhongMaterial({
+      color: COLORS.body,
+      transparent: true,
+      opacity: 0.22,
+      depthWrite: false,
+      side: THREE.DoubleSide,
+    }),
+  );
+  sphere.renderOrder = -1;
+  group.add(sphere);
+  const disc = new THREE.Mesh(
+    new THREE.CircleGeometry(PLANE_R, 64),
+    new THREE.MeshBasicMaterial({
+      color: COLORS.body,
+      transparent: true,
+      opacity: 0.08,
+      depthWrite: false,
+      side: THREE.DoubleSide,
+    }),
+  );
+  disc.renderOrder = -2;
+  group.add(disc);
+  const rim = createPolyline({ color: COLORS.body, maxPoints: 97, widthPx: 1 });
+  const unitCircle = createPolyline({ color: COLORS.body, maxPoints: 97, widthPx: 1, dashed: true });
+  group.add(rim.object, unitCircle.object);
+
+  const dot = new THREE.SphereGeometry(0.055, 16, 12);
+  const poleMat = new THREE.MeshBasicMaterial({ color: COLORS.k });
+  const poleDot = new THREE.Mesh(dot, poleMat);
+  group.add(poleDot);
+  const axisMat = new THREE.MeshBasicMaterial({ color: COLORS.axis });
+  const fixA = new THREE.Mesh(dot, axisMat);
+  const fixB = new THREE.Mesh(dot, axisMat);
+  group.add(fixA, fixB);
+  const axisLine = createPolyline({
+    color: COLORS.axis,
+    maxPoints: 2,
+    widthPx: 2,
+    dashed: true,
+    dashSize: 0.08,
+  });
+  group.add(axisLine.object);
+
+  const poleLabel = layer.add(group, text.pole, COLORS.k);
+  const planeLabel = layer.add(group, text.plane);
+  const uLabel = layer.add(group, text.u, COLORS.axis);
+  const fixALabel = layer.add(group, text.pu, COLORS.axis);
+  const fixBLabel = layer.add(group, text.pmu, COLORS.axis);
+  const cLabel = layer.add(group, text.c, COLORS.plane2);
+  const pcLabel = layer.add(group, text.pc, COLORS.plane2);
+  const all = [poleLabel, planeLabel, uLabel, fixALabel, fixBLabel, cLabel, pcLabel];
+
+  // ---- The picture -------------------------------------------------------------------------
+  const sources: Source[] = [];
+  function addSource(count: number, fill: (i: number, out: MutComplex) => void, accent: boolean): void {
+    const zeta = new Float64Array(2 * count);
+    for (let i = 0; i < count; i++) {
+      fill(i, _z);
+      zeta[2 * i] = _z[0];
+      zeta[2 * i + 1] = _z[1];
+    }
+    const color = accent ? COLORS.bodyAccent : COLORS.body;
+    const s: Source = {
+      zeta,
+      lifted: new Float64Array(3 * count),
+      count,
+      plane: createBrokenCurve({ maxPoints: count, color, widthPx: accent ? 3 : 1.5 }),
+      ghost: createPolyline({ color, maxPoints: count, widthPx: 1, opacity: 0.35 }),
+      sphere: createPolyline({ color, maxPoints: count, widthPx: accent ? 2.5 : 1.2 }),
+    };
+    group.add(s.plane.group, s.ghost.object, s.sphere.object);
+    sources.push(s);
+  }
+  const ext = GRID_HALF * GRID_STEP;
+  for (let k = -GRID_HALF; k <= GRID_HALF; k++) {
+    const c = k * GRID_STEP;
+    addSource(
+      GRID_SAMPLES,
+      (i, o) => {
+        o[0] = c;
+        o[1] = -ext + (2 * ext * i) / (GRID_SAMPLES - 1);
+      },
+      false,
+    );
+    addSource(
+      GRID_SAMPLES,
+      (i, o) => {
+        o[0] = -ext + (2 * ext * i) / (GRID_SAMPLES - 1);
+        o[1] = c;
+      },
+      false,
+    );
+  }
+  for (const [x0, y0, x1, y1] of F_STROKES)
+    addSource(
+      F_SAMPLES,
+      (i, o) => {
+        const t = i / (F_SAMPLES - 1);
+        o[0] = x0 + (x1 - x0) * t;
+        o[1] = y0 + (y1 - y0) * t;
+      },
+      true,
+    );
+  const maxCount = Math.max(GRID_SAMPLES, F_SAMPLES, CIRCLE_SAMPLES);
+  const xyz = new Float64Array(3 * maxCount);
+  const ok = new Uint8Array(maxCount);
+  const flat = new Float32Array(3 * maxCount);
+
+  // ---- Step 2: the circle C, its image and rays from N ---------------------------------------
+  const circle = createPolyline({ color: COLORS.plane2, maxPoints: CIRCLE_SAMPLES, widthPx: 3 });
+  const image = createBrokenCurve({ maxPoints: CIRCLE_SAMPLES, color: COLORS.plane2, widthPx: 3 });
+  const rays: Polyline[] = [];
+  for (let i = 0; i < RAYS; i++) {
+    const r = createPolyline({ color: COLORS.plane2, maxPoints: 2, widthPx: 1, opacity: 0.6 });
+    rays.push(r);
+    group.add(r.object);
+  }
+  group.add(circle.object, image.group);
+  const circleXyz = new Float64Array(3 * CIRCLE_SAMPLES);
+  const rayXyz = new Float32Array(6);
+
+  function toPlane(w: MutComplex, out: MutVec3): MutVec3 {
+    out[0] = e1[0] * w[0] + e2[0] * w[1];
+    out[1] = e1[1] * w[0] + e2[1] * w[1];
+    out[2] = e1[2] * w[0] + e2[2] * w[1];
+    return out;
+  }
+
+  function ringPoints(r: number, target: Polyline): void {
+    for (let i = 0; i <= 96; i++) {
+      const t = (2 * Math.PI * i) / 96;
+      _w[0] = r * Math.cos(t);
+      _w[1] = r * Math.sin(t);
+      toPlane(_w, _x);
+      flat[3 * i] = _x[0];
+      flat[3 * i + 1] = _x[1];
+      flat[3 * i + 2] = _x[2];
+    }
+    target.setPoints(flat, 97);
+  }
+
+  function place(label: CSS2DObject, p: Vec3, dx = 0, dy = 0, dz = 0): void {
+    label.position.set(p[0] + dx, p[1] + dy, p[2] + dz);
+  }
+
+  let rotation: Quat = ID;
+
+  function setPole(p: Vec3): void {
+    pole = [p[0], p[1], p[2]];
+    const r = poleFrame(pole, _r);
+    rotate(r, [1, 0, 0], e1);
+    rotate(r, [0, 1, 0], e2);
+    rotate(r, [0, 0, 1], en);
+    disc.quaternion.set(r[1], r[2], r[3], r[0]);
+    ringPoints(PLANE_R, rim);
+    ringPoints(1, unitCircle);
+    poleDot.position.set(en[0], en[1], en[2]);
+    place(poleLabel, en, 0.12, 0, 0.16);
+    _w[0] = PLANE_R * 0.72;
+    _w[1] = -PLANE_R * 0.72;
+    place(planeLabel, toPlane(_w, _x));
+    for (const s of sources) {
+      for (let i = 0; i < s.count; i++) {
+        _z[0] = s.zeta[2 * i];
+        _z[1] = s.zeta[2 * i + 1];
+        const l = inverseStereographicS2(_z, _y);
+        // lifted = R_r(p⁻¹(ζ)): the frame's columns e1, e2, en.
+        s.lifted[3 * i] = e1[0] * l[0] + e2[0] * l[1] + en[0] * l[2];
+        s.lifted[3 * i + 1] = e1[1] * l[0] + e2[1] * l[1] + en[1] * l[2];
+        s.lifted[3 * i + 2] = e1[2] * l[0] + e2[2] * l[1] + en[2] * l[2];
+        toPlane(_z, _x);
+        flat[3 * i] = _x[0];
+        flat[3 * i + 1] = _x[1];
+        flat[3 * i + 2] = _x[2];
+      }
+      s.ghost.setPoints(flat, s.count);
+    }
+    setRotation(rotation);
+  }
+
+  function setRotation(q: Quat): void {
+    rotation = q;
+    mobiusOfQuatFromPole(q, pole, _m);
+    for (const s of sources) {
+      for (let i = 0; i < s.count; i++) {
+        _z[0] = s.zeta[2 * i];
+        _z[1] = s.zeta[2 * i + 1];
+        const w = mobiusApply(_m, _z, _w);
+        const inside = w !== null && w[0] * w[0] + w[1] * w[1] <= PLANE_R * PLANE_R;
+        ok[i] = inside ? 1 : 0;
+        if (inside) {
+          toPlane(w, _x);
+          xyz[3 * i] = _x[0];
+          xyz[3 * i + 1] = _x[1];
+          xyz[3 * i + 2] = _x[2];
+        }
+        _y[0] = s.lifted[3 * i];
+        _y[1] = s.lifted[3 * i + 1];
+        _y[2] = s.lifted[3 * i + 2];
+        rotate(q, _y, _y);
+        flat[3 * i] = _y[0];
+        flat[3 * i + 1] = _y[1];
+        flat[3 * i + 2] = _y[2];
+      }
+      s.plane.set(xyz, ok, s.count, PLANE_R);
+      s.sphere.setPoints(flat, s.count);
+    }
+    // The axis of q (through the sphere), its ends' images: the fixed points.
+    const sn = Math.hypot(q[1], q[2], q[3]);
+    const still = sn < 1e-12;
+    axisLine.object.visible = !still;
+    fixA.visible = fixB.visible = false;
+    uLabel.visible = fixALabel.visible = fixBLabel.visible = false;
+    if (still) return;
+    const s = q[0] < 0 ? -1 : 1;
+    _y[0] = (s * q[1]) / sn;
+    _y[1] = (s * q[2]) / sn;
+    _y[2] = (s * q[3]) / sn;
+    flat[0] = -1.45 * _y[0];
+    flat[1] = -1.45 * _y[1];
+    flat[2] = -1.45 * _y[2];
+    flat[3] = 1.45 * _y[0];
+    flat[4] = 1.45 * _y[1];
+    flat[5] = 1.45 * _y[2];
+    axisLine.setPoints(flat, 2);
+    uLabel.visible = true;
+    place(uLabel, _y, 0.52 * _y[0], 0.52 * _y[1], 0.52 * _y[2] + 0.08);
+    for (const [sign, mesh, label] of [
+      [1, fixA, fixALabel],
+      [-1, fixB, fixBLabel],
+    ] as const) {
+      _x[0] = sign * _y[0];
+      _x[1] = sign * _y[1];
+      _x[2] = sign * _y[2];
+      const z = stereographicFromPole(poleFrame(pole, _r), _x, _z);
+      if (z === null || z[0] * z[0] + z[1] * z[1] > PLANE_R * PLANE_R) continue;
+      toPlane(z, _x);
+      mesh.position.set(_x[0], _x[1], _x[2]);
+      mesh.visible = true;
+      label.visible = true;
+      place(label, _x, 0.1, 0, sign > 0 ? 0.2 : -0.22);
+    }
+  }
+
+  function setCircle(n: Vec3 | null, d: number): void {
+    const show = n !== null;
+    circle.object.visible = show;
+    image.group.visible = show;
+    cLabel.visible = pcLabel.visible = show;
+    for (const r of rays) r.object.visible = show;
+    if (!n) return;
+    // Points of the circle: centre d·n, radius √(1 − d²), in the plane ⊥ n.
+    const a: Vec3 = Math.abs(n[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0];
+    const b1x = n[1] * a[2] - n[2] * a[1];
+    const b1y = n[2] * a[0] - n[0] * a[2];
+    const b1z = n[0] * a[1] - n[1] * a[0];
+    const bl = Math.hypot(b1x, b1y, b1z);
+    const u1: Vec3 = [b1x / bl, b1y / bl, b1z / bl];
+    const u2: Vec3 = [n[1] * u1[2] - n[2] * u1[1], n[2] * u1[0] - n[0] * u1[2], n[0] * u1[1] - n[1] * u1[0]];
+    const rr = Math.sqrt(Math.max(0, 1 - d * d));
+    for (let i = 0; i < CIRCLE_SAMPLES; i++) {
+      const t = (2 * Math.PI * i) / (CIRCLE_SAMPLES - 1);
+      const c = rr * Math.cos(t);
+      const s = rr * Math.sin(t);
+      for (let k = 0; k < 3; k++) circleXyz[3 * i + k] = d * n[k] + c * u1[k] + s * u2[k];
+      flat[3 * i] = circleXyz[3 * i];
+      flat[3 * i + 1] = circleXyz[3 * i + 1];
+      flat[3 * i + 2] = circleXyz[3 * i + 2];
+      _x[0] = circleXyz[3 * i];
+      _x[1] = circleXyz[3 * i + 1];
+      _x[2] = circleXyz[3 * i + 2];
+      const z = stereographicFromPole(ID, _x, _z);
+      const inside = z !== null && z[0] * z[0] + z[1] * z[1] <= PLANE_R * PLANE_R;
+      ok[i] = inside ? 1 : 0;
+      if (inside) {
+        xyz[3 * i] = z[0];
+        xyz[3 * i + 1] = z[1];
+        xyz[3 * i + 2] = 0;
+      }
+    }
+    circle.setPoints(flat, CIRCLE_SAMPLES);
+    image.set(xyz, ok, CIRCLE_SAMPLES, PLANE_R);
+    // Rays from N through points of C to their images (or to the plane's edge).
+    for (let j = 0; j < RAYS; j++) {
+      const i = Math.round((j * (CIRCLE_SAMPLES - 1)) / RAYS);
+      rayXyz[0] = 0;
+      rayXyz[1] = 0;
+      rayXyz[2] = 1;
+      let tx = circleXyz[3 * i];
+      let ty = circleXyz[3 * i + 1];
+      let tz = circleXyz[3 * i + 2];
+      if (ok[i]) {
+        tx = xyz[3 * i];
+        ty = xyz[3 * i + 1];
+        tz = 0;
+      }
+      rayXyz[3] = tx;
+      rayXyz[4] = ty;
+      rayXyz[5] = tz;
+      rays[j].setPoints(rayXyz, 2);
+    }
+    // Labels: C at its lowest point seen from the front, p(C) at an image point inside the plane.
+    let lo = 0;
+    for (let i = 1; i < CIRCLE_SAMPLES; i++) if (circleXyz[3 * i + 1] < circleXyz[3 * lo + 1]) lo = i;
+    place(cLabel, [circleXyz[3 * lo], circleXyz[3 * lo + 1], circleXyz[3 * lo + 2]], 0, -0.12, 0.14);
+    let best = -1;
+    for (let i = 0; i < CIRCLE_SAMPLES; i++)
+      if (ok[i] && (best < 0 || xyz[3 * i + 1] < xyz[3 * best + 1])) best = i;
+    pcLabel.visible = best >= 0;
+    if (best >= 0) place(pcLabel, [xyz[3 * best], xyz[3 * best + 1], 0], 0, -0.18, 0.05);
+  }
+
+  setPole([0, 0, 1]);
+  setCircle(null, 0);
+
+  return {
+    group,
+    sphere,
+    setPole,
+    setRotation,
+    setCircle,
+    setColors(c, w) {
+      rim.setColor(c.ghost);
+      unitCircle.setColor(c.ghost);
+      for (const s of sources) {
+        const accent = s.count === F_SAMPLES;
+        if (!accent) {
+          s.plane.setColor(c.grid);
+          s.sphere.setColor(c.grid);
+          s.ghost.setColor(c.ghost);
+        }
+        s.plane.setWidth(accent ? w + 1 : Math.max(1, w * 0.75));
+        s.sphere.setWidth(accent ? w : Math.max(1, w * 0.6));
+      }
+      circle.setWidth(w + 1);
+      image.setWidth(w + 1);
+      axisLine.setWidth(w);
+      planeLabel.element.style.color = c.text;
+    },
+    setLabelsVisible(v) {
+      for (const l of all) l.element.style.display = v ? '' : 'none';
+    },
+    setPictureVisible(v) {
+      for (const s of sources) {
+        s.plane.group.visible = v;
+        s.ghost.object.visible = v;
+        s.sphere.object.visible = v;
+      }
+    },
+    labels: () => all,
+    dispose() {
+      for (const s of sources) {
+        s.plane.dispose();
+        s.ghost.dispose();
+        s.sphere.dispose();
+      }
+      for (const r of rays) r.dispose();
+      circle.dispose();
+      image.dispose();
+      rim.dispose();
+      unitCircle.dispose();
+      axisLine.dispose();
+      for (const l of all) {
+        l.removeFromParent();
+        l.element.remove();
+      }
+      group.removeFromParent();
+      disposeObject(group);
+    },
+  };
+}

@@ -1,0 +1,216 @@
+/**
+ * The three.js side of the scene: step 1's S¹ figure, the sphere-over-plane rigs of steps 2–4 (one
+ * with the pole N; at step 4 a second one beside it with the pole P), and step 5's Hopf figure. Each
+ * step shows only its own objects and frames them (viewport.frameBox). Updates allocate nothing.
+ */
+import * as THREE from 'three';
+import type { Lang } from '../../app/types';
+import type { MutVec3, Quat, Vec3 } from '../../math';
+import { THEME_VIEW, type ThemeName } from '../../render/colors';
+import type { Box3Like } from '../../render/framing';
+import type { LabelLayer } from '../../render/labels';
+import type { Viewport } from '../../render/viewport';
+import { BASE_CENTRE, BASE_RADIUS, createHopfFigure, S3_BOUND } from './hopf-view';
+import { createRig } from './rig';
+import { createS1Figure } from './s1';
+import { VIEW } from './strings';
+
+export interface StereoView {
+  show(step: number): void;
+  setS1(angleRad: number, image: number | null): void;
+  setCircle(normal: Vec3, offset: number): void;
+  setRotation(q: Quat): void;
+  setPole(pole: Vec3): void;
+  setBase(base: readonly Vec3[]): void;
+  setTheme(theme: ThemeName): void;
+  /** Frames the step's objects (a glide unless `animate` is false). */
+  frame(step: number, animate: boolean): void;
+  /** The point of S¹ (as an angle, radians) under the pointer at step 1, or null. */
+  pickS1(clientX: number, clientY: number): number | null;
+  /** The point of the main sphere under the pointer (steps 2–3), or null. */
+  pickSphere(clientX: number, clientY: number): MutVec3 | null;
+  /** The point of the small S² of base points under the pointer (step 5), or null. */
+  pickBase(clientX: number, clientY: number): MutVec3 | null;
+  dispose(): void;
+}
+
+const STEP_DIR: readonly (readonly [number, number, number])[] = [
+  [0, -1, 0.08],
+  [0.35, -1, 0.62],
+  [0.35, -1, 0.62],
+  [0.2, -1, 0.75],
+  [0.45, -1, 0.42],
+];
+const RIG_GAP = 2.75;
+const ID: Quat = [1, 0, 0, 0];
+const S3_HALF = S3_BOUND;
+
+const _ray = new THREE.Raycaster();
+const _ndc = new THREE.Vector2();
+const _hits: THREE.Intersection[] = [];
+const _plane = new THREE.Plane(new THREE.Vector3(0, 1, 0), 0);
+const _p = new THREE.Vector3();
+
+function box(min: [number, number, number], max: [number, number, number]): Box3Like {
+  return { min, max };
+}
+
+export function createStereoView(
+  viewport: Viewport,
+  layer: LabelLayer,
+  theme: ThemeName,
+  lang: Lang,
+): StereoView {
+  const t = (k: keyof typeof VIEW): string => VIEW[k][lang];
+  const root = new THREE.Group();
+  root.name = 'stereographic';
+  viewport.scene.add(root);
+  const s1 = createS1Figure(layer, { pole: t('pole'), x: t('x'), px: t('px'), line: t('line') });
+  const rigText = {
+    plane: t('plane'),
+    u: t('axis'),
+    pu: t('fixedU'),
+    pmu: t('fixedMinusU'),
+    c: t('circle'),
+    pc: t('image'),
+  };
+  const rigA = createRig(layer, { ...rigText, pole: 'N' });
+  const rigB = createRig(layer, { ...rigText, pole: t('poleP') });
+  const hopf = createHopfFigure(
+    layer,
+    { base: t('base'), infinity: t('infinity') },
+    THEME_VIEW[theme].lineWidthPx,
+  );
+  root.add(s1.group, rigA.group, rigB.group, hopf.group);
+  const captionA = layer.add(rigA.group, t('print'), undefined, new THREE.Vector3(0, 0, 1.75));
+  const captionB = layer.add(rigB.group, t('corrected'), undefined, new THREE.Vector3(0, 0, 1.75));
+  let step = 1;
+
+  function tall(): boolean {
+    return viewport.host.clientHeight > viewport.host.clientWidth * 1.1;
+  }
+
+  function layout(): void {
+    if (step === 4) {
+      if (tall()) {
+        rigA.group.position.set(0, 0, 1.9);
+        rigB.group.position.set(0, 0, -2.3);
+      } else {
+        rigA.group.position.set(-RIG_GAP, 0, 0);
+        rigB.group.position.set(RIG_GAP, 0, 0);
+      }
+    } else rigA.group.position.set(0, 0, 0);
+  }
+
+  function stepBox(): Box3Like {
+    switch (step) {
+      case 1:
+        return box([-3, -0.1, -1.1], [3, 0.1, 1.4]);
+      case 2:
+      case 3:
+        return box([-2, -2, -0.3], [2, 2, 1.1]);
+      case 4:
+        return tall() ? box([-2, -2, -3.4], [2, 2, 3.5]) : box([-4.9, -1.6, -1], [4.9, 1.6, 1.8]);
+      default:
+        return box([-S3_HALF, -1.5, -1.8], [BASE_CENTRE.x + BASE_RADIUS, 1.5, 1.8]);
+    }
+  }
+
+  function applyTheme(th: ThemeName): void {
+    const v = THEME_VIEW[th];
+    const colors = { grid: v.text, ghost: v.grid, text: v.text };
+    rigA.setColors(colors, v.lineWidthPx);
+    rigB.setColors(colors, v.lineWidthPx);
+    s1.setColors(v.text, v.lineWidthPx);
+    hopf.setWidth(v.lineWidthPx);
+    hopf.setNeutral(v.text);
+    captionA.element.style.color = v.text;
+    captionB.element.style.color = v.text;
+    viewport.requestRender();
+  }
+  applyTheme(theme);
+
+  function ndc(clientX: number, clientY: number): void {
+    const r = viewport.canvas.getBoundingClientRect();
+    _ndc.set(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+    _ray.setFromCamera(_ndc, viewport.camera);
+  }
+
+  function hitLocal(mesh: THREE.Mesh, centre: THREE.Vector3, radius: number): MutVec3 | null {
+    _hits.length = 0;
+    _ray.intersectObject(mesh, false, _hits);
+    if (_hits.length === 0) return null;
+    const h = _hits[0].point;
+    return [(h.x - centre.x) / radius, (h.y - centre.y) / radius, (h.z - centre.z) / radius];
+  }
+
+  return {
+    show(s) {
+      step = s;
+      s1.group.visible = s === 1;
+      rigA.group.visible = s >= 2 && s <= 4;
+      rigB.group.visible = s === 4;
+      hopf.group.visible = s === 5;
+      captionA.visible = captionB.visible = s === 4;
+      rigA.setLabelsVisible(s >= 2 && s <= 4);
+      rigA.setPictureVisible(s !== 2);
+      rigB.setLabelsVisible(s === 4);
+      layout();
+      viewport.requestRender();
+    },
+    setS1(angleRad, image) {
+      s1.set(angleRad, image);
+      viewport.requestRender();
+    },
+    setCircle(n, d) {
+      rigA.setCircle(step === 2 ? n : null, d);
+      viewport.requestRender();
+    },
+    setRotation(q) {
+      rigA.setRotation(step >= 3 ? q : ID);
+      rigB.setRotation(q);
+      viewport.requestRender();
+    },
+    setPole(p) {
+      rigB.setPole(p);
+      viewport.requestRender();
+    },
+    setBase(base) {
+      hopf.setBase(base);
+      viewport.requestRender();
+    },
+    setTheme: applyTheme,
+    frame(s, animate) {
+      step = s;
+      layout();
+      const d = STEP_DIR[s - 1] ?? STEP_DIR[1];
+      viewport.frameBox(stepBox(), { fill: 1, animate, durationMs: 700, direction: d });
+    },
+    pickS1(clientX, clientY) {
+      ndc(clientX, clientY);
+      if (!_ray.ray.intersectPlane(_plane, _p)) return null;
+      const r = Math.hypot(_p.x, _p.z);
+      if (Math.abs(r - 1) > 0.35) return null;
+      return Math.atan2(_p.z, _p.x);
+    },
+    pickSphere(clientX, clientY) {
+      ndc(clientX, clientY);
+      return hitLocal(rigA.sphere, rigA.group.position, 1);
+    },
+    pickBase(clientX, clientY) {
+      ndc(clientX, clientY);
+      return hitLocal(hopf.baseSphere, BASE_CENTRE, BASE_RADIUS);
+    },
+    dispose() {
+      for (const c of [captionA, captionB]) {
+        c.removeFromParent();
+        c.element.remove();
+      }
+      s1.dispose();
+      rigA.dispose();
+      rigB.dispose();
+      hopf.dispose();
+      root.removeFromParent();
+    },
+  };
+}
