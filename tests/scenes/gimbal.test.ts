@@ -5,8 +5,9 @@
  */
 import * as THREE from 'three';
 import fc from 'fast-check';
+import katex from 'katex';
 import { describe, expect, it } from 'vitest';
-import type { SceneState, Snapshot } from '../../src/app/types';
+import type { Lang, SceneState, Snapshot } from '../../src/app/types';
 import { parseQuery, validateParam } from '../../src/app/params';
 import {
   EULER_ORDERS,
@@ -25,6 +26,17 @@ import { derivation, derive, describe as describeState } from '../../src/scenes/
 import { otherKind, type GimbalModel } from '../../src/scenes/gimbal/model';
 import type { Params } from '../../src/scenes/gimbal/params';
 import { createRig } from '../../src/scenes/gimbal/rig';
+import { nudgeText, plotTitle, plotVerdict, statusTexts } from '../../src/scenes/gimbal/describe';
+import {
+  APOLLO,
+  DERIVATION,
+  DESCRIBE,
+  HOW,
+  LABELS,
+  LIBS,
+  PANEL,
+  PLOT,
+} from '../../src/scenes/gimbal/strings';
 import { defaultsOf, maxDiff, sceneState, snapshotOf } from './helpers';
 
 type Snap = Snapshot<Params, GimbalModel>;
@@ -219,5 +231,188 @@ describe('gimbal: the rig nests the rings as the product M = R_outer R_middle R_
     );
     expect(Math.abs(outerN.dot(middleN))).toBeCloseTo(1, 12);
     rig.dispose();
+  });
+});
+
+// ---------------------------------------------------------------------------------------------
+// Issue 13: what a student reads, every step, both languages (panel readouts included).
+
+const LANGS = ['en', 'es'] as const;
+const stepState = (step: number, lang: Lang, order: EulerOrder = 'xyz'): Snap =>
+  stateOf({ ...def.steps[step - 1].preset, order }, { step, lang });
+
+/** Every sentence the panel shows for a state (readouts, plot, notes), besides the derivation. */
+function panelTexts(snap: Snap): string[] {
+  const m = snap.model;
+  const lang = snap.lang;
+  const st = statusTexts(m, lang);
+  const texts = [st.big, st.dof, st.middle, st.lost, nudgeText(m, null, lang)];
+  texts.push(
+    nudgeText(m, { axis: 0, deltaDeg: 10, jumpsDeg: [40, 2, -38], dq: 0.0872, maxSpeedRatio: 9 }, lang),
+  );
+  for (const axis of [0, 1, 2] as const) texts.push(plotVerdict(m, axis, lang), plotTitle(m, axis, lang));
+  // Every template too, its slots blanked (the filled ones are above).
+  const records = [PANEL, PLOT, LABELS, DERIVATION, DESCRIBE];
+  for (const r of records) for (const t of Object.values(r)) texts.push(t[lang].replace(/\{\w+\}/g, '…'));
+  for (const t of [...LIBS, ...HOW, ...APOLLO]) texts.push(t[lang]);
+  return texts.filter((t) => t.length > 0);
+}
+
+const CODE = [
+  /\bsrc\//,
+  /\b(?!three\.js)[\w-]+\.(?:ts|js|md|css)\b/,
+  /\bnotes?\.md\b/,
+  /\b[a-z]+[A-Z][A-Za-z0-9]*\b/, // camelCase identifiers (toEuler, eulerRatesFor, setFromRotationMatrix)
+  /\b[A-Za-z_]\w*\(\)/,
+  /\bas_euler\b/,
+];
+
+describe('gimbal: what a student reads (issue 13)', () => {
+  it('every step’s derivation typesets in KaTeX in both languages and several orders; Spanish TeX has no English word and writes sen', () => {
+    for (const order of ['xyz', 'ZXZ', 'yzx'] as const)
+      for (let step = 1; step <= 5; step++)
+        for (const lang of LANGS) {
+          const lines = derivation(stepState(step, lang, order));
+          for (const l of lines) {
+            expect(() =>
+              katex.renderToString(l.tex, { throwOnError: true, trust: false, strict: 'ignore' }),
+            ).not.toThrow();
+            if (lang === 'es') {
+              for (const g of l.tex.match(/\\text\{[^}]*\}/g) ?? [])
+                expect(g, `step ${step}`).not.toMatch(/\b(lock|the|of|and|axis|lost|angle)\b/i);
+              expect(l.tex).not.toMatch(/\\sin\b/);
+            }
+          }
+          // The recovered angles at the lock say so in the reader's language.
+          if (step === 4 && order === 'xyz')
+            expect(
+              lines.some((l) => l.tex.includes(lang === 'es' ? '\\text{(bloqueo)}' : '\\text{(lock)}')),
+            ).toBe(true);
+        }
+  }, 60_000);
+
+  it('no file, module or function name in the derivation, the description and the panel, in both languages', () => {
+    const failures: string[] = [];
+    for (let step = 1; step <= 5; step++)
+      for (const lang of LANGS) {
+        const snap = stepState(step, lang);
+        const prose = [describeState(snap), ...panelTexts(snap)];
+        for (const l of derivation(snap))
+          for (const t of [l.title, l.note, l.erratum]) if (t) prose.push(t[lang]);
+        for (const s of prose) for (const re of CODE) if (re.test(s)) failures.push(`${re.source}: ${s}`);
+        for (const s of prose)
+          if (/\{[a-z][A-Za-z]*\}/.test(s) && !Object.values(PANEL).some((t) => t[lang] === s))
+            failures.push(`unfilled slot: ${s}`);
+      }
+    expect([...new Set(failures)]).toEqual([]);
+  });
+
+  it('Spanish: giro, usted, sen, «…»; English: “…”', () => {
+    for (let step = 1; step <= 5; step++) {
+      const es = [...panelTexts(stepState(step, 'es')), describeState(stepState(step, 'es'))];
+      for (const s of es) {
+        expect(s).not.toMatch(/rotaci[oó]n/i);
+        expect(s).not.toMatch(/\bsin\s*[(φθψα]/);
+        expect(s).not.toMatch(/[“”]/);
+        expect(s).not.toMatch(/\b(tú|puedes|mira|prueba|haz)\b/i);
+      }
+      for (const s of panelTexts(stepState(step, 'en'))) expect(s).not.toMatch(/[«»]/);
+    }
+    for (const p of Object.values(def.params)) {
+      expect(p.label.es).not.toMatch(/rotaci[oó]n|[“”]/);
+      if (p.help) expect(p.help.es).not.toMatch(/rotaci[oó]n|[“”]/);
+    }
+  });
+
+  it('xyz is this lab’s convention, not the lecture’s (item 3)', () => {
+    const order = def.params.order;
+    if (order.kind !== 'enum') throw new Error('order is an enum');
+    const all = [
+      order.help!.en,
+      order.help!.es,
+      ...Object.values(order.optionLabels!).flatMap((t) => [t.en, t.es]),
+    ];
+    for (const s of all)
+      expect(s).not.toMatch(/xyz is the lecture’s|, the lecture’s\)|, la del texto\)|es la M = .* del texto/);
+    expect(order.optionLabels!.xyz.en).toContain('this lab’s');
+    expect(order.help!.en).toMatch(/leaves the order open.*this lab’s convention/);
+    expect(order.help!.es).toMatch(/deja el orden abierto.*este laboratorio/);
+    const libs = LIBS.map((t) => t.en).join(' ');
+    expect(libs).toContain('its ZYX is this lab’s xyz');
+    expect(libs).not.toMatch(/lecture’s Rz/);
+  });
+
+  it('q moves by an arc of δ/2 on S³; 2 sin(δ/4) is the chord in ℝ⁴ (item 7)', () => {
+    const m = stepState(5, 'en').model;
+    const done = nudgeText(
+      m,
+      { axis: 0, deltaDeg: 10, jumpsDeg: [0, 0, 0], dq: 2 * Math.sin((10 * DEG) / 4), maxSpeedRatio: 1 },
+      'en',
+    );
+    expect(done).toContain('|Δq| = 0.0872 in ℝ⁴ (the chord, 2 sin(δ/4)); along S³ its arc is δ/2 = 5°');
+    const es = nudgeText(
+      m,
+      { axis: 0, deltaDeg: 10, jumpsDeg: [0, 0, 0], dq: 0.0872, maxSpeedRatio: 1 },
+      'es',
+    );
+    expect(es).toContain('(la cuerda, 2 sen(δ/4)); sobre S³ su arco es δ/2 = 5°');
+    const never = derivation(stepState(5, 'en')).find((l) => l.title?.en === DERIVATION.neverTitle.en)!;
+    expect(never.note!.en).toContain('along S³ by an arc of δ/2 (the straight chord in ℝ⁴ is 2 sin(δ/4))');
+    expect(never.note!.en).not.toMatch(/moves q by 2 sin/);
+  });
+});
+
+describe('gimbal: at the lock only the lost axis is lost (issue 13 item 1)', () => {
+  it('at step 4 (the lock) a rotation about the outer axis z needs ψ̇ = 1, θ̇ = φ̇ = 0; about the lost axis it is out of reach', () => {
+    const snap = stepState(4, 'en');
+    const d = derive(snap);
+    expect(d.gimbalLock).toBe(true);
+    const rates = d.ratesPerUnitOmega as Record<'x' | 'y' | 'z', number[] | null>;
+    expect(rates.z!.map(Math.abs)).toEqual([0, 0, 1]);
+    // ψ = 20°: ℓ = e_z × R_z(20°) e_y = (−cos 20°, −sin 20°, 0); x and y both have a part along it.
+    expect(maxDiff(d.lostAxis as number[], [-Math.cos(20 * DEG), -Math.sin(20 * DEG), 0])).toBeLessThan(
+      1e-15,
+    );
+    expect(rates.x).toBeNull();
+    const parts = d.rateParts as Record<'x' | 'y' | 'z', { reachable: boolean; rates: (number | null)[] }>;
+    expect(parts.z.reachable).toBe(true);
+    expect(parts.x.reachable).toBe(false);
+    // Only the outer and inner rates are out of reach; the middle one stays finite (φ̇ = e_x·R_z(ψ)e_y).
+    expect(parts.x.rates[0]).toBeNull();
+    expect(parts.x.rates[2]).toBeNull();
+    expect(parts.x.rates[1]).toBeCloseTo(-Math.sin(20 * DEG), 15);
+    expect(JSON.parse(JSON.stringify(d))).toEqual(d);
+  });
+
+  it('the panel and the plot say which rates stay finite and which axis is lost, in words', () => {
+    const m = stepState(4, 'en').model;
+    const st = statusTexts(m, 'en');
+    expect(st.lost).toContain('Lost axis ℓ = (−0.94, −0.34, 0): perpendicular to the outer axis z');
+    expect(st.lost).toContain('Still possible: about z, ψ alone');
+    expect(plotVerdict(m, 2, 'en')).toContain(
+      'About z, the outer axis: θ̇ = 0, φ̇ = 0, ψ̇ = 1 at every middle angle, the lock included',
+    );
+    expect(plotVerdict(m, 0, 'en')).toContain(
+      'φ̇ = −0.34 at every middle angle, the lock included; ψ̇ and θ̇ grow like 1/|det J|',
+    );
+    expect(plotTitle(m, 0, 'en')).toContain('φ̇ = −0.34; ψ̇ and θ̇ out of reach (lost axis)');
+    expect(plotTitle(m, 2, 'en')).toContain('θ̇ = 0, φ̇ = 0, ψ̇ = 1');
+    const es = statusTexts(m, 'es');
+    expect(es.lost).toContain('Eje perdido ℓ = (−0.94, −0.34, 0)');
+    const all = [...panelTexts(stepState(4, 'en')), ...panelTexts(stepState(3, 'en'))].join('\n');
+    expect(all).not.toMatch(/impossible: the axis is lost|grow without bound|must make large jumps/);
+    const lockLine = derivation(stepState(4, 'en')).find((l) => l.title?.en === DERIVATION.lockTitle.en)!;
+    expect(lockLine.tex).toContain('\\ell =');
+    expect(lockLine.note!.en).toContain('The axis lost is ℓ, perpendicular to the outer axis z');
+    expect(describeState(stepState(4, 'en'))).toContain('The lost axis is ℓ = (−0.94, −0.34, 0)');
+  });
+
+  it('the steps are presets: step 3 approaches the lock, steps 4 and 5 are at it (issue 12)', () => {
+    expect(derive(stepState(1, 'en')).gimbalLock).toBe(false);
+    const s3 = derive(stepState(3, 'en'));
+    expect(s3.nearLock).toBe(true);
+    expect(s3.gimbalLock).toBe(false);
+    expect(derive(stepState(4, 'en')).gimbalLock).toBe(true);
+    expect(derive(stepState(5, 'en')).gimbalLock).toBe(true);
   });
 });

@@ -3,10 +3,10 @@
  * are in strings.ts). Reads the same model as the view; never the three.js scene.
  */
 import { fill, fmt } from '../../app/format';
-import { colored, matTex, num, quatIjkTex } from '../../app/tex';
+import { colored, matTex, num, quatIjkTex, vecTex } from '../../app/tex';
 import type { DerivationLine, Snapshot, Text } from '../../app/types';
 import { fromAxisAngle, rotationMatrix3, type Vec3 } from '../../math';
-import { ANGLE_TEX, AXIS_NAMES, DEG, lockExpression, type GimbalModel } from './model';
+import { ANGLE_SYMBOLS, ANGLE_TEX, AXIS_NAMES, DEG, lockExpression, type GimbalModel } from './model';
 import type { Params } from './params';
 import { AXES_KIND, DERIVATION as D } from './strings';
 
@@ -25,6 +25,10 @@ function degTex(deg: number): string {
 /** R_x, R_y or R_z with the axis letter in its colour. */
 function rTex(axis: number): string {
   return `R_{${colored(AXIS_TOKEN[axis], AXIS_NAMES[axis])}}`;
+}
+/** The unit vector e_x, e_y or e_z, the letter in its colour. */
+function eTex(axis: number): string {
+  return `\\mathbf e_{${colored(AXIS_TOKEN[axis], AXIS_NAMES[axis])}}`;
 }
 function qTex(axis: number): string {
   return `q_{${colored(AXIS_TOKEN[axis], AXIS_NAMES[axis])}}`;
@@ -87,7 +91,8 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   // 4. The angle rates and the angular velocity: det J.
   const [c0, c1, c2] = [0, 1, 2].map((k) => `\\dot{${ANGLE_TEX[k]}}`);
   const negative = m.seq.proper ? m.seq.intrinsic : (m.seq.intrinsic ? m.seq.parity : -m.seq.parity) < 0;
-  const detFormula = `${negative ? '-' : ''}\\${m.seq.proper ? 'sin' : 'cos'} ${ANGLE_TEX[1]}`;
+  const sin = snap.lang === 'es' ? '\\operatorname{sen}' : '\\sin';
+  const detFormula = `${negative ? '-' : ''}${m.seq.proper ? sin : '\\cos'} ${ANGLE_TEX[1]}`;
   lines.push({
     title: D.rateTitle,
     tex: `\\omega = J\\,(${c0}, ${c1}, ${c2})^{\\mathsf T},\\quad \\det J = ${detFormula} = ${num(m.determinant)},\\quad \\operatorname{rank} J = ${m.rank}`,
@@ -104,10 +109,16 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   lines.push({
     title: D.lockTitle,
     tex:
-      `${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${rTex(m.seq.middle.axis)}(${lockDeg})\\,${rTex(i.axis)}(${ANGLE_TEX[i.angleIndex]})` +
+      `\\begin{gathered}${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${rTex(m.seq.middle.axis)}(${lockDeg})\\,${rTex(i.axis)}(${ANGLE_TEX[i.angleIndex]})` +
       ` = ${rTex(o.axis)}(${comb})\\,${rTex(m.seq.middle.axis)}(${lockDeg})` +
-      (m.gimbalLock ? `,\\quad ${comb} = ${degTex(m.lock.combinationRad / DEG)}` : ''),
-    note: fillText(D.lockNote, { lockDeg: fmt(m.lockAngleDeg, 0), expr: lockExpression(m) }),
+      (m.gimbalLock ? `,\\quad ${comb} = ${degTex(m.lock.combinationRad / DEG)}` : '') +
+      ` \\\\ \\ell = ${eTex(o.axis)} \\times ${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${eTex(m.seq.middle.axis)} = ${vecTex(m.lostAxis, 2)}\\end{gathered}`,
+    note: fillText(D.lockNote, {
+      lockDeg: fmt(m.lockAngleDeg, 0),
+      expr: lockExpression(m),
+      outer: AXIS_NAMES[o.axis],
+      outerSym: ANGLE_SYMBOLS[o.angleIndex],
+    }),
     highlight: step === 4,
   });
 

@@ -15,6 +15,8 @@ import {
   isGimbalLock,
   lockCombination,
   lockDistance,
+  LOST_AXIS_REL,
+  lostAxis,
   nearestLockAngle,
   parseEulerOrder,
   rotationMatrix3,
@@ -49,6 +51,21 @@ export const AEROSPACE_WORD = ['roll', 'pitch', 'yaw'] as const;
 export type Angles = [number, number, number];
 export type AxisRates = Record<'x' | 'y' | 'z', number[] | null>;
 
+/**
+ * How a unit rotation rate about one world axis is made of the gimbal's three directions: its part
+ * along the outer axis, along the middle ring's axis and along the lost axis. None depends on the
+ * middle angle, so they hold at the lock too.
+ */
+export interface RateParts {
+  readonly outer: number;
+  readonly middle: number;
+  readonly lost: number;
+  /** No part along the lost axis: finite rates at every middle angle, the lock included. */
+  readonly reachable: boolean;
+  /** The angle rates (angle-list order), `null` where out of reach (only at the lock). */
+  readonly rates: readonly (number | null)[];
+}
+
 export interface GimbalModel {
   readonly order: EulerOrder;
   readonly seq: EulerSequence;
@@ -77,6 +94,12 @@ export interface GimbalModel {
   readonly rateMatrix: number[];
   /** The angle rates for a unit rotation rate about x, y and z (null where out of reach). */
   readonly ratesPerAxis: AxisRates;
+  /** The same, part by part: which rates stay finite, for x, y and z. */
+  readonly rateParts: readonly [RateParts, RateParts, RateParts];
+  /** The lost axis ℓ = e_outer × (middle ring's axis), unit, world: lost at the lock (lostAxis). */
+  readonly lostAxis: Angles;
+  /** The middle ring's axis in the world, R_outer e_middle (J's middle column). */
+  readonly middleAxis: Angles;
   /** The same angles in the other kind of the same letters (fixed ↔ moving axes): the reversed product. */
   readonly ghostOrder: EulerOrder;
   readonly ghostQuaternion: MutQuat;
@@ -96,13 +119,18 @@ const UNIT_OMEGA: readonly Angles[] = [
   [0, 0, 1],
 ];
 
-function ratesPerAxis(anglesRad: Angles, order: EulerOrder): AxisRates {
-  const out = {} as AxisRates;
-  AXIS_NAMES.forEach((name, k) => {
-    const rates = eulerRatesFor(UNIT_OMEGA[k], anglesRad, order);
-    out[name] = rates.every(Number.isFinite) ? rates : null;
-  });
-  return out;
+function rateParts(anglesRad: Angles, order: EulerOrder, seq: EulerSequence, m: Angles, l: Angles) {
+  return UNIT_OMEGA.map((w, k): RateParts => {
+    const rates = eulerRatesFor(w, anglesRad, order);
+    const lost = l[k];
+    return {
+      outer: k === seq.outer.axis ? 1 : 0,
+      middle: m[k],
+      lost,
+      reachable: Math.abs(lost) <= LOST_AXIS_REL,
+      rates: rates.map((r) => (Number.isFinite(r) ? r : null)),
+    };
+  }) as [RateParts, RateParts, RateParts];
 }
 
 /** Everything the scene shows, built once per state by the shell. */
@@ -118,6 +146,15 @@ export function model(state: SceneState<Params>): GimbalModel {
   const lockDistanceDeg = lockDistance(anglesRad[1], order) / DEG;
   const gimbalLock = isGimbalLock(anglesRad, order);
   const lock = lockCombination(anglesRad, order);
+  const rateMatrix = eulerRateMatrix(anglesRad, order);
+  const middleAxis: Angles = [rateMatrix[1], rateMatrix[4], rateMatrix[7]];
+  const lost = lostAxis(anglesRad, order) as Angles;
+  const parts = rateParts(anglesRad, order, seq, middleAxis, lost);
+  const ratesPerAxis = {} as AxisRates;
+  AXIS_NAMES.forEach((name, k) => {
+    const r = parts[k].rates;
+    ratesPerAxis[name] = r.every((v) => v !== null) ? (r as number[]) : null;
+  });
   return {
     order,
     seq,
@@ -135,8 +172,11 @@ export function model(state: SceneState<Params>): GimbalModel {
     lock,
     lockAtNearest: gimbalLock ? lock : lockCombination([anglesRad[0], lockAngleRad, anglesRad[2]], order),
     recovered: toEuler(quaternion, order),
-    rateMatrix: eulerRateMatrix(anglesRad, order),
-    ratesPerAxis: ratesPerAxis(anglesRad, order),
+    rateMatrix,
+    ratesPerAxis,
+    rateParts: parts,
+    lostAxis: lost,
+    middleAxis,
     ghostOrder,
     ghostQuaternion,
     ghostAngleRad: angleBetween(quaternion, ghostQuaternion),
@@ -190,6 +230,8 @@ export function derive(snap: Snapshot<Params, GimbalModel>): Record<string, unkn
     },
     rateMatrix: [...m.rateMatrix],
     ratesPerUnitOmega: m.ratesPerAxis,
+    rateParts: { x: m.rateParts[0], y: m.rateParts[1], z: m.rateParts[2] },
+    lostAxis: m.lostAxis,
     gimbals: { outer: ring(m.seq.outer), middle: ring(m.seq.middle), inner: ring(m.seq.inner) },
     ghost: {
       order: m.ghostOrder,

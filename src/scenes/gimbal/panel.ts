@@ -8,28 +8,12 @@
 import { h } from '../../app/dom';
 import { fill, fmt } from '../../app/format';
 import { tr, type Lang } from '../../app/types';
-import {
-  AEROSPACE_WORD,
-  ANGLE_SYMBOLS,
-  AXIS_NAMES,
-  DEG,
-  LECTURE_WORD,
-  lockExpression,
-  type GimbalModel,
-} from './model';
+import { nudgeText, plotVerdict, statusTexts, type NudgeReport } from './describe';
+import { AEROSPACE_WORD, ANGLE_SYMBOLS, AXIS_NAMES, LECTURE_WORD, type GimbalModel } from './model';
 import { createRatePlot } from './plot';
-import { APOLLO, AXES_KIND, LIBS, PANEL as P, RING_NAMES } from './strings';
+import { APOLLO, AXES_KIND, HOW, LIBS, PANEL as P, RING_NAMES } from './strings';
 
-export interface NudgeReport {
-  axis: 0 | 1 | 2;
-  deltaDeg: number;
-  /** Change of each Euler angle along the tracked path, degrees. */
-  jumpsDeg: [number, number, number];
-  /** |q1 − q0| with q1 on q0's side. */
-  dq: number;
-  /** Largest ratio of a ring's angular speed to the body's during the move. */
-  maxSpeedRatio: number;
-}
+export type { NudgeReport } from './describe';
 
 export interface PanelHandlers {
   toLock(): void;
@@ -57,12 +41,14 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
   const statusBig = h('div', { class: 'big' });
   const statusDof = h('div');
   const statusMid = h('div');
+  const statusLost = h('div', { class: 'gimbal-lost', 'data-testid': 'gimbal-lost' });
   const status = h(
     'div',
     { class: 'gimbal-status', 'data-testid': 'gimbal-status' },
     statusBig,
     statusDof,
     statusMid,
+    statusLost,
   );
 
   // Buttons.
@@ -105,11 +91,13 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
 
   // The plot.
   const plot = createRatePlot();
-  const plotNote = h('p', { class: 'gimbal-note' });
+  const plotNote = h('p', { class: 'gimbal-note', 'data-testid': 'gimbal-plot-note' });
 
   // Notes.
   const libsSummary = h('summary');
   const libsBody = LIBS.map(() => h('p'));
+  const howSummary = h('summary');
+  const howBody = HOW.map(() => h('p'));
   const apolloSummary = h('summary');
   const apolloBody = APOLLO.map(() => h('p'));
 
@@ -122,6 +110,7 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
     plot.element,
     plotNote,
     h('details', { class: 'gimbal-note' }, libsSummary, ...libsBody),
+    h('details', { class: 'gimbal-note' }, howSummary, ...howBody),
     h('details', { class: 'gimbal-note' }, apolloSummary, ...apolloBody),
   );
   host.appendChild(root);
@@ -130,47 +119,18 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
   let last: { m: GimbalModel; view: PanelView } | null = null;
   let nudge: NudgeReport | null = null;
 
-  function renderNudge(lang: Lang): void {
-    if (!nudge) {
-      nudgeOut.textContent = tr(P.nudgeIdle, lang);
-      return;
-    }
-    const jumps = nudge.jumpsDeg.map((d, k) => `Δ${ANGLE_SYMBOLS[k]} = ${fmt(d, 1)}°`).join(', ');
-    nudgeOut.textContent = fill(tr(P.nudgeDone, lang), {
-      delta: fmt(nudge.deltaDeg, 0),
-      axis: AXIS_NAMES[nudge.axis],
-      jumps,
-      ratio: fmt(nudge.maxSpeedRatio, 1),
-      dq: fmt(nudge.dq, 4),
-    });
-  }
-
   function update(m: GimbalModel, view: PanelView): void {
     last = { m, view };
     const { lang, busy } = view;
     root.setAttribute('data-projector', view.projector ? '1' : '0');
     status.setAttribute('data-state', m.gimbalLock ? 'lock' : m.nearLock ? 'near' : 'ok');
     status.setAttribute('data-lock', m.gimbalLock ? 'true' : 'false');
-    // det J = ε cos φ (Tait–Bryan, ε the sign of the order's permutation) or ±sin φ (proper Euler).
-    const negative = m.seq.proper ? m.seq.intrinsic : (m.seq.intrinsic ? m.seq.parity : -m.seq.parity) < 0;
-    const detName = `${negative ? '−' : ''}${m.seq.proper ? 'sin' : 'cos'} ${ANGLE_SYMBOLS[1]}`;
-    if (m.gimbalLock) {
-      statusBig.textContent = tr(P.lockBig, lang);
-      statusDof.textContent = fill(tr(P.lockDof, lang), {
-        expr: lockExpression(m, m.lock),
-        value: fmt(m.lock.combinationRad / DEG, 1),
-      });
-    } else {
-      statusBig.textContent = tr(P.freeBig, lang);
-      statusDof.textContent = fill(tr(P.freeDof, lang), { detName, det: fmt(m.determinant, 3) });
-    }
-    statusMid.textContent = fill(tr(P.middle, lang), {
-      sym: ANGLE_SYMBOLS[1],
-      deg: fmt(m.anglesDeg[1], 1),
-      dist: fmt(m.lockDistanceDeg, 1),
-      lock: fmt(m.lockAngleDeg, 0),
-      near: m.nearLock && !m.gimbalLock ? tr(P.approaching, lang) : '',
-    });
+    const st = statusTexts(m, lang);
+    statusBig.textContent = st.big;
+    statusDof.textContent = st.dof;
+    statusMid.textContent = st.middle;
+    statusLost.textContent = st.lost;
+    statusLost.hidden = st.lost === '';
 
     tableTitle.textContent = fill(tr(P.tableTitle, lang), { order: m.order });
     heads.forEach((th, k) => (th.textContent = tr(HEADS[k], lang)));
@@ -201,13 +161,15 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
       b.disabled = busy;
       b.setAttribute('aria-pressed', plotAxis === k ? 'true' : 'false');
     });
-    renderNudge(lang);
+    nudgeOut.textContent = nudgeText(m, nudge, lang);
 
-    plot.update(m, plotAxis, lang, view.projector);
-    plotNote.textContent = tr(P.plotNote, lang);
+    plot.update(m, plotAxis, lang);
+    plotNote.textContent = plotVerdict(m, plotAxis, lang);
 
     libsSummary.textContent = tr(P.libsSummary, lang);
     libsBody.forEach((p, k) => (p.textContent = tr(LIBS[k], lang)));
+    howSummary.textContent = tr(P.howSummary, lang);
+    howBody.forEach((p, k) => (p.textContent = tr(HOW[k], lang)));
     apolloSummary.textContent = tr(P.apolloSummary, lang);
     apolloBody.forEach((p, k) => (p.textContent = tr(APOLLO[k], lang)));
   }
