@@ -21,15 +21,15 @@ export const BODY_RADIUS = 0.62 * BODY_SCALE;
 export const MARKER: Vec3 = [0.3 * BODY_SCALE, 0, 0.4 * BODY_SCALE];
 
 /** Distance of the body from a rotation axis. */
-const RING = 2.2;
+const RING = 2.7;
 /** Distance of the body from the nearest plane, one plane or parallel ones. */
 const STANDOFF = BODY_RADIUS + 0.45;
 /** Sideways shift of the body from the planes' common normal line (keeps it clear of handles). */
 const SIDE = 1.25;
 /** How far a disc's centre sits from the action, within its plane. */
-const DISC_SHIFT = 0.9;
+const DISC_SHIFT = 0.8;
 const DISC_MIN = 1.6;
-const DISC_MAX = 3.6;
+const DISC_MAX = 3.0;
 
 export interface Layout {
   /** Where the body's own origin stands (it is translated there, then moved by the matrices). */
@@ -91,16 +91,39 @@ export interface LayoutInput {
 /** Axes farther than this from the origin are not laid out around (the body stays near it). */
 const NEAR_AXIS = 6;
 
-/** How well a body at `x` reads: its and its images' distance from the planes and from each other. */
-function score(planes: readonly Plane[], copies: readonly (readonly number[])[]): number {
-  let s = Infinity;
-  for (const c of copies) for (const p of planes) s = Math.min(s, planeGap(p, c));
-  for (let i = 0; i < copies.length; i++)
-    for (let j = i + 1; j < copies.length; j++) s = Math.min(s, dist(copies[i], copies[j]) / 2);
-  return s;
+/** Clear enough: a copy this far from every plane, and copies twice this far apart, read well. */
+const CLEAR = BODY_RADIUS + 0.4;
+
+/** The direction the view looks from at first (the viewport's default camera, towards the origin). */
+const VIEW_FROM = unit([4.5, 3.2, 5.5]);
+
+/** Distance of two points as the first view sees them (across its line of sight). */
+function seenApart(a: readonly number[], b: readonly number[]): number {
+  const d = add(a, b, -1);
+  return len(add(d, VIEW_FROM, -dot(d, VIEW_FROM)));
 }
 
-function bodyFor(inp: LayoutInput): { body: V; foot: V | null } {
+/**
+ * How well a body at `x` reads: its and its images' distance from the planes, half their distance
+ * from each other and their distance from the handles' gathering point `hub`, both as the first
+ * view sees them, counted up to CLEAR (beyond that, nearer and more compact is better).
+ */
+function score(
+  planes: readonly Plane[],
+  copies: readonly (readonly number[])[],
+  hub: readonly number[],
+): number {
+  let s = Infinity;
+  for (const c of copies) {
+    for (const p of planes) s = Math.min(s, planeGap(p, c));
+    s = Math.min(s, seenApart(c, hub));
+  }
+  for (let i = 0; i < copies.length; i++)
+    for (let j = i + 1; j < copies.length; j++) s = Math.min(s, seenApart(copies[i], copies[j]) / 2);
+  return Math.min(s, CLEAR) + 0.01 * Math.min(s, 2 * CLEAR);
+}
+
+function bodyFor(inp: LayoutInput): { body: V; foot: V | null; centre: V } {
   const { planes, matrix, info } = inp;
   const s1m = reflectionMatrix(planes[0]);
   const copiesOf = (x: V): V[] => {
@@ -130,7 +153,7 @@ function bodyFor(inp: LayoutInput): { body: V; foot: V | null } {
       for (let k = 0; k < 72; k++) {
         const a = (k * Math.PI) / 36;
         const x = add(add(foot, e1, RING * Math.cos(a)), e2, RING * Math.sin(a));
-        const s = score(planes, copiesOf(x)) - 0.02 * Math.abs(hgt);
+        const s = score(planes, copiesOf(x), axisPoint) - 0.02 * Math.abs(hgt);
         if (s > bestScore + 1e-9) {
           bestScore = s;
           best = x;
@@ -138,7 +161,7 @@ function bodyFor(inp: LayoutInput): { body: V; foot: V | null } {
         }
       }
     }
-    return { body: best, foot: info.type === 'rotation' ? bestFoot : null };
+    return { body: best, foot: info.type === 'rotation' ? bestFoot : null, centre: bestFoot };
   }
   // One plane, parallel planes, three planes, a far axis: beyond the planes along plane 1's normal,
   // shifted sideways, on the side that reads best.
@@ -157,14 +180,14 @@ function bodyFor(inp: LayoutInput): { body: V; foot: V | null } {
   ]) {
     for (const k of [1, 0.5, -1]) {
       const x = add(add(base, n, along), side, SIDE * k);
-      const s = score(planes, copiesOf(x)) - 0.05 * Math.abs(along);
+      const s = score(planes, copiesOf(x), base) - 0.05 * Math.abs(along);
       if (s > bestScore + 1e-9) {
         bestScore = s;
         best = x;
       }
     }
   }
-  return { body: best, foot: null };
+  return { body: best, foot: null, centre: base };
 }
 
 /**
@@ -173,14 +196,19 @@ function bodyFor(inp: LayoutInput): { body: V; foot: V | null } {
  * stay where they were, so that nothing runs away under the pointer.
  */
 export function layoutOf(inp: LayoutInput, keep?: Layout): Layout {
-  const { body, foot } = keep
-    ? { body: keep.body as V, foot: keep.axisFoot ? (keep.axisFoot as V) : null }
+  const { body, foot, centre } = keep
+    ? {
+        body: keep.body as V,
+        foot: keep.axisFoot ? (keep.axisFoot as V) : null,
+        centre: (keep.axisFoot ?? keep.body) as V,
+      }
     : bodyFor(inp);
   const tracePoint = add(body, MARKER);
   const image = mat4MulPoint(inp.matrix, body, [0, 0, 0]) as V;
   const s1 = mat4MulPoint(reflectionMatrix(inp.planes[0]), body, [0, 0, 0]) as V;
   const copies: V[] = inp.planes.length >= 2 ? [body, s1, image] : [body, image];
-  const action: V = foot ?? [(body[0] + image[0]) / 2, (body[1] + image[1]) / 2, (body[2] + image[2]) / 2];
+  // The discs gather round the axis' foot, or the foot of the origin on plane 1.
+  const action = centre;
 
   // Each disc: centred a little way from the action inside its own plane, in the direction that
   // keeps its handles away from the copies and the other discs' handles; sized to reach the copies.

@@ -111,8 +111,8 @@ export const STEPS: readonly StepSpec<Params>[] = [
   {
     title: { en: 'Four planes make a screw', es: 'Cuatro planos dan un movimiento helicoidal' },
     // Planes 1, 2 meet in the vertical line through (0.5, −0.5, 0) at 45°; planes 3, 4 are
-    // horizontal, 0.75 apart: a 90° screw about an axis off the origin, sliding 1.5
-    // (docs/lecture-notes.md W5).
+    // horizontal, 0.75 apart and below the body: a 90° screw about an axis off the origin,
+    // sliding 1.5 (docs/lecture-notes.md W5).
     preset: {
       count: 4,
       n1: [1, 0, 0],
@@ -120,9 +120,9 @@ export const STEPS: readonly StepSpec<Params>[] = [
       n2: [S, S, 0],
       d2: 0,
       n3: [0, 0, 1],
-      d3: 0,
+      d3: -1.5,
       n4: [0, 0, 1],
-      d4: 0.75,
+      d4: -0.75,
     },
   },
   {

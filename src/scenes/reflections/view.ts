@@ -296,7 +296,7 @@ export class ReflectionsView {
     const n1 = c.planes[0].normal;
     // Plane 1's half-plane direction w = u × n1; φ runs from it to plane 2's, about u.
     const w: Vec3 = [u[1] * n1[2] - u[2] * n1[1], u[2] * n1[0] - u[0] * n1[2], u[0] * n1[1] - u[1] * n1[0]];
-    const phiR = Math.max(0.9, 0.45 * L.ringRadius);
+    const phiR = Math.max(1.2, 0.5 * L.ringRadius);
     this.arcPoints(this.phiArc, foot, w, u, 0, c.phiRad!, phiR);
     this.placeOnArc(this.phiLabel, foot, w, u, c.phiRad! / 2, phiR + 0.3);
     // The turn played: the screw's angle about its own axis direction, from the body's direction.
@@ -307,7 +307,7 @@ export class ReflectionsView {
     const su = c.screw!.axisDirection ?? u;
     const turnR = r + BODY_RADIUS + 0.35;
     this.arcPoints(this.turnArc, foot, dirB, su, 0, c.screw!.angleRad, turnR);
-    this.placeOnArc(this.turnLabel, foot, dirB, su, c.screw!.angleRad / 2, turnR + 0.35);
+    this.placeOnArc(this.turnLabel, foot, dirB, su, c.screw!.angleRad / 2, turnR + 0.5);
   }
 
   private arcPoints(
