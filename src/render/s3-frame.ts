@@ -31,7 +31,7 @@ import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js
 import { stereographic } from '../math';
 import type { MutVec3, Quat } from '../math/types';
 import { COLORS } from './colors';
-import type { LabelLayer } from './labels';
+import { LABEL_PRIORITY, type LabelLayer } from './labels';
 import { disposeObject } from './viewport';
 
 /** Where `project` put a point: inside the ball, clamped onto its surface, or at −1 (infinity). */
@@ -140,7 +140,10 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
       parts.push(dotGeometry.clone().translate(d.x, d.y, d.z));
       if (layer) {
         const text = sign > 0 ? name : `−${name}`;
-        labels.push(layer.add(group, text, color, d.clone().multiplyScalar(1.16)));
+        // The axes' names give way to the labels of what a scene puts on the frame.
+        labels.push(
+          layer.add(group, text, color, d.clone().multiplyScalar(1.16), { priority: LABEL_PRIORITY.axis }),
+        );
       }
     }
     const marks = new THREE.Mesh(mergeGeometries(parts), new THREE.MeshBasicMaterial({ color }));

@@ -168,7 +168,7 @@ test('use −q keeps the body and swaps the lift; the loop plays and commits', a
   await page.locator('.scene-menu a[data-scene="algebra"]').click();
   await expect(page.locator('html')).toHaveAttribute('data-qlab-ready', 'algebra');
   await expect(page.locator('.dc-panel')).toHaveCount(0);
-  await expect(page.locator('.qlab-label', { hasText: 'R_q = R_−q' })).toHaveCount(0);
+  await expect(page.locator('.qlab-label', { hasText: 'body: R' })).toHaveCount(0);
   await expectDrawn(page, 1500);
   consoleWatch.expectNone();
 });

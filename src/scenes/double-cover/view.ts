@@ -7,7 +7,6 @@
  */
 import * as THREE from 'three';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import { h } from '../../app/dom';
 import type { Lang } from '../../app/types';
 import type { MutQuat, MutVec3, Vec3 } from '../../math';
 import { antipode, beltFrame, perpendicularTowards, polarQuatDeg } from '../../math/double-cover';
@@ -15,7 +14,7 @@ import { toThreeQuaternion } from '../../render/adapters';
 import { createChiralBody } from '../../render/chiral-body';
 import { COLORS, THEME_VIEW, type ThemeName } from '../../render/colors';
 import type { Box3Like } from '../../render/framing';
-import type { LabelLayer } from '../../render/labels';
+import { LABEL_PRIORITY, type LabelLayer } from '../../render/labels';
 import { createPolyline } from '../../render/polyline';
 import { createS3Frame, createS3Trace, type S3ProjectStatus } from '../../render/s3-frame';
 import { disposeObject, type Viewport } from '../../render/viewport';
@@ -40,13 +39,13 @@ interface Layout {
 }
 // The camera looks from −y (a little from +x and above): x runs to the right, so the body's letter F
 // reads the right way round, and the belt's front face looks at the reader.
-const WIDE: Layout = { frame: [-2.2, 0, 0], wall: [1.9, 0, 1.9], cameraDir: [0.28, -1, 0.36] };
+const WIDE: Layout = { frame: [-2.2, 0, 0], wall: [1.7, 0, 1.9], cameraDir: [0.28, -1, 0.36] };
 const TALL: Layout = { frame: [0, 0, -2.6], wall: [0, 0, 5.3], cameraDir: [0.3, -1, 0.2] };
 /** The frame's extent around its centre (its labels reach a little beyond the bounded region). */
-const FRAME_HALF = [FRAME_BOUND + 0.3, 0.6, FRAME_BOUND + 0.8] as const;
+const FRAME_HALF = [FRAME_BOUND + 0.1, 0.5, FRAME_BOUND + 0.5] as const;
 /** The bench's extent around the wall point: the wall above, the body below, the belt's swing. */
-const BENCH_MIN = [-1.1, -0.9, -BELT_LENGTH - 1.0] as const;
-const BENCH_MAX = [1.1, 0.9, 0.7] as const;
+const BENCH_MIN = [-1.0, -0.5, -BELT_LENGTH - 1.0] as const;
+const BENCH_MAX = [1.0, 0.5, 0.6] as const;
 /** What each presenter step frames: the S³, the bench, or both. */
 const STEP_FRAMES: readonly ('frame' | 'bench' | 'both')[] = [
   'frame',
@@ -57,7 +56,7 @@ const STEP_FRAMES: readonly ('frame' | 'bench' | 'both')[] = [
   'frame',
 ];
 /** Share of the view's shorter side the framed objects fill. */
-const FILL = 0.92;
+const FILL = 0.98;
 
 /** The untwist swings the second axis towards this side (in the picture's plane). */
 const TILT_TOWARDS: Vec3 = [1, 0, 0];
@@ -99,14 +98,12 @@ const Y_UP = new THREE.Vector3(0, 1, 0);
 /** The box of the objects a step is about, in the layout. */
 function stepBox(layout: Layout, step: number): Box3Like {
   const what = STEP_FRAMES[Math.min(STEP_FRAMES.length, Math.max(1, step)) - 1];
-  const min: [number, number, number] = [Infinity, Infinity, Infinity];
-  const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+  const min: [number, number, number] = [0, 0, 0];
+  const max: [number, number, number] = [0, 0, 0];
   for (let i = 0; i < 3; i++) {
-    if (what !== 'bench') {
-      min[i] = Math.min(min[i], layout.frame[i] - FRAME_HALF[i]);
-      max[i] = Math.max(max[i], layout.frame[i] + FRAME_HALF[i]);
-    }
-    if (what !== 'frame') {
+    min[i] = layout.frame[i] - FRAME_HALF[i];
+    max[i] = layout.frame[i] + FRAME_HALF[i];
+    if (what === 'both') {
       min[i] = Math.min(min[i], layout.wall[i] + BENCH_MIN[i]);
       max[i] = Math.max(max[i], layout.wall[i] + BENCH_MAX[i]);
     }
@@ -114,9 +111,9 @@ function stepBox(layout: Layout, step: number): Box3Like {
   return { min, max };
 }
 
-/** A label whose text has real subscripts: "body: R_q = R_−q" (DOM text nodes, never HTML strings). */
-function setBodyLabel(label: CSS2DObject, body: string): void {
-  label.element.replaceChildren(`${body}: R`, h('sub', {}, 'q'), ' = R', h('sub', {}, '−q'));
+/** The body's label, "body: R_q = R_−q", its subscripts set as subscripts by the label layer. */
+function bodyText(body: string): string {
+  return `${body}: R_q = R_{−q}`;
 }
 
 export function createDoubleCoverView(
@@ -188,8 +185,10 @@ export function createDoubleCoverView(
   mqMarker.name = 'point-minus-q';
   mqMarker.userData.point = '-q';
   frame.group.add(qMarker, mqMarker);
-  const qLabel = labels.add(qMarker, text.q, COLORS.q);
-  const mqLabel = labels.add(mqMarker, text.minusQ, COLORS.minusQ);
+  // The two points' names win a contested spot over every other label.
+  const key = { priority: LABEL_PRIORITY.key };
+  const qLabel = labels.add(qMarker, text.q, COLORS.q, undefined, key);
+  const mqLabel = labels.add(mqMarker, text.minusQ, COLORS.minusQ, undefined, key);
 
   // ---- The body, the wall and the belt ------------------------------------------------------
   const bench = new THREE.Group();
@@ -217,8 +216,9 @@ export function createDoubleCoverView(
   wall.position.set(0, 0, 0.06);
   bench.add(wall);
   const wallLabel = labels.add(wall, text.wall, undefined, new THREE.Vector3(0, 0, 0.3));
-  const bodyLabel = labels.add(bodyRoot, '', undefined, new THREE.Vector3(0, 0, -1.05));
-  setBodyLabel(bodyLabel, text.body);
+  const bodyLabel = labels.add(bodyRoot, bodyText(text.body), undefined, new THREE.Vector3(0, 0, -1.05));
+  // No label is drawn over the body.
+  labels.avoid([body]);
 
   const belt = createBelt(BELT_LENGTH);
   bench.add(belt.object);
@@ -247,6 +247,7 @@ export function createDoubleCoverView(
     applyLayout();
     framedStep = step;
     userMoved = false;
+    bench.visible = STEP_FRAMES[Math.min(STEP_FRAMES.length, Math.max(1, step)) - 1] === 'both';
     const l = layout ?? WIDE;
     viewport.frameBox(stepBox(l, step), { fill: FILL, animate, direction: l.cameraDir });
   }
@@ -382,7 +383,7 @@ export function createDoubleCoverView(
     text = VIEW_TEXT[l];
     labels.setText(wallLabel, text.wall);
     labels.setText(lineLabel, text.line);
-    setBodyLabel(bodyLabel, text.body);
+    labels.setText(bodyLabel, bodyText(text.body));
     // The point labels are rewritten at the next pose.
     qStatus = '';
     mqStatus = '';
