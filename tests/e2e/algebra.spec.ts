@@ -3,7 +3,7 @@
  * i, j, k axes and the Hamilton product in KaTeX. The numbers the page reports are compared with
  * src/math computed here, in Node.
  */
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { leftMatrix, mul, normalize, rightMatrix } from '../../src/math';
 import {
   expectDrawn,
@@ -13,6 +13,7 @@ import {
   openScene,
   setState,
   watchConsole,
+  type QlabState,
 } from './helpers';
 
 test.use({ viewport: { width: 900, height: 600 } });
@@ -88,4 +89,188 @@ test('a zero q from the URL falls back to the default with a notice; the erratum
   await setState(page, { step: 6 });
   await expect(page.locator('.deriv-erratum:visible')).toContainText('a₀');
   consoleWatch.expectNone();
+});
+
+/** What each step opened with only `step=N` must show: its preset's numbers and its labels. */
+const STEP_CLAIMS: Record<number, { labels: RegExp[]; check?: (s: QlabState) => void }> = {
+  1: { labels: [/^p \(p₀ = 0\.5\)$/, /^q \(q₀ = 1\)$/, /^pq \(scalar part 0\.5\)$/] },
+  2: { labels: [/^x$/, /^y$/, /^x \+ y$/] },
+  3: { labels: [/^n$/, /^θ = 109\.5°$/] },
+  4: { labels: [/^x$/, /^y$/, /^x×y$/, /^pq$/, /^qp$/] },
+  5: { labels: [/^x$/, /^y$/] },
+  6: {
+    labels: [/^x$/, /^y$/, /^x×y$/],
+    check: (s) => {
+      // Pure p and q: pq = (−x·y, x×y), property (6).
+      expect(s.params.p).toEqual([0, 1, 0, 0]);
+      expect(s.params.q).toEqual([0, 0.5, 1, 1]);
+      expect(s.derived.pq).toEqual([-0.5, 0, -1, 1]);
+    },
+  },
+  7: {
+    labels: [/^i$/, /^j$/, /^ij = k$/],
+    check: (s) => expect((s.derived.unitProduct as { product: string }).product).toBe('k'),
+  },
+  8: { labels: [/^x$/, /^y$/, /^pq$/, /^qp$/] },
+  9: { labels: [/^n$/, /^θ = 109\.5°$/, /^x$/, /^q x q⁻¹$/] },
+};
+
+/** The visible labels' boxes and texts. */
+function visibleLabels(page: Page): Promise<{ text: string; x: number; y: number; w: number; h: number }[]> {
+  return page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('.qlab-label')]
+      .filter((el) => {
+        const st = getComputedStyle(el);
+        const r = el.getBoundingClientRect();
+        return st.display !== 'none' && st.visibility !== 'hidden' && r.width > 0 && el.textContent !== '';
+      })
+      .map((el) => {
+        const r = el.getBoundingClientRect();
+        return { text: el.textContent ?? '', x: r.x, y: r.y, w: r.width, h: r.height };
+      }),
+  );
+}
+
+/** The bounding box of the canvas' pixels that differ from its background. */
+async function drawnBox(page: Page): Promise<{ w: number; h: number; width: number; height: number }> {
+  const png = await page.locator('canvas.qlab-canvas').first().screenshot();
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const g = c.getContext('2d', { willReadFrequently: true })!;
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    const bg = [d[0], d[1], d[2]];
+    let x0 = c.width;
+    let y0 = c.height;
+    let x1 = -1;
+    let y1 = -1;
+    for (let y = 0; y < c.height; y++)
+      for (let x = 0; x < c.width; x++) {
+        const i = 4 * (y * c.width + x);
+        if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 60) {
+          if (x < x0) x0 = x;
+          if (x > x1) x1 = x;
+          if (y < y0) y0 = y;
+          if (y > y1) y1 = y;
+        }
+      }
+    return { w: x1 - x0 + 1, h: y1 - y0 + 1, width: c.width, height: c.height };
+  }, png.toString('base64'));
+}
+
+test.describe('every step opened by its URL alone (issue 12)', () => {
+  test.use({ viewport: { width: 1280, height: 720 } });
+  test('says and draws what its title claims, labels apart and inside the view, the figure filling it', async ({
+    page,
+  }) => {
+    test.setTimeout(240_000);
+    const consoleWatch = watchConsole(page);
+    for (let step = 1; step <= 9; step++) {
+      await openScene(page, `scene=algebra&step=${step}&lang=en`, 'algebra');
+      const s = await getState(page);
+      if (step !== 6 && step !== 7) {
+        expect(s.params.p, `step ${step}`).toEqual([0.5, 1, 0, 0]);
+        expect(s.params.q, `step ${step}`).toEqual([1, 0, 1, 1]);
+      }
+      STEP_CLAIMS[step].check?.(s);
+      // The body's turn and the camera's glide end; the labels are placed.
+      await page.waitForTimeout(1600);
+      const labels = await visibleLabels(page);
+      for (const re of STEP_CLAIMS[step].labels)
+        expect(
+          labels.some((l) => re.test(l.text)),
+          `step ${step}: a label ${re} among ${labels.map((l) => l.text).join(' | ')}`,
+        ).toBe(true);
+      const view = await page.locator('canvas.qlab-canvas').first().boundingBox();
+      for (const a of labels) {
+        expect(a.x, `step ${step} “${a.text}” inside the view`).toBeGreaterThanOrEqual(view!.x - 1);
+        expect(a.y).toBeGreaterThanOrEqual(view!.y - 1);
+        expect(a.x + a.w).toBeLessThanOrEqual(view!.x + view!.width + 1);
+        expect(a.y + a.h).toBeLessThanOrEqual(view!.y + view!.height + 1);
+        for (const b of labels) {
+          if (a === b) continue;
+          const ox = Math.max(0, Math.min(a.x + a.w, b.x + b.w) - Math.max(a.x, b.x));
+          const oy = Math.max(0, Math.min(a.y + a.h, b.y + b.h) - Math.max(a.y, b.y));
+          const smaller = Math.min(a.w * a.h, b.w * b.h);
+          expect(ox * oy, `step ${step}: “${a.text}” over “${b.text}”`).toBeLessThanOrEqual(0.2 * smaller);
+        }
+      }
+      const box = await drawnBox(page);
+      const shorter = Math.min(box.width, box.height);
+      expect(Math.max(box.w, box.h), `step ${step}: the figure's extent`).toBeGreaterThanOrEqual(
+        0.5 * shorter,
+      );
+    }
+    consoleWatch.expectNone();
+  });
+});
+
+test('a step reached by a message glides p and q to its preset; the labels, the derivation and qlab:state follow the frame', async ({
+  page,
+  baseURL,
+}) => {
+  test.setTimeout(120_000);
+  // Embedded, so that the page tells its host every live frame (qlab:state with the frame's values).
+  await page.setContent(
+    `<iframe id="f" style="width:1000px;height:640px" src="${baseURL}?scene=algebra&p=1.5,1,0,0&q=1,0,1,1&step=2&lang=en&embed=1"></iframe>`,
+  );
+  await page.evaluate(() => {
+    const w = window as unknown as { __states: number[] };
+    w.__states = [];
+    window.addEventListener('message', (e) => {
+      const d = e.data as { type?: string; params?: { p?: number[] } };
+      if (d?.type === 'qlab:state' && d.params?.p) w.__states.push(d.params.p[0]);
+    });
+  });
+  const frame = page.frameLocator('#f');
+  await expect(frame.locator('html')).toHaveAttribute('data-qlab-ready', 'algebra');
+  const inner = page.frames().find((f) => f.url().includes('scene=algebra'))!;
+  // Step 1's preset sets p back to (0.5, (1, 0, 0)): p₀ glides from 1.5 to 0.5.
+  await page.evaluate(() =>
+    (document.getElementById('f') as HTMLIFrameElement).contentWindow!.postMessage(
+      { type: 'qlab:set-state', params: { step: 1 } },
+      '*',
+    ),
+  );
+  const samples: { state: number; label: number; tex: string }[] = [];
+  for (let i = 0; i < 60; i++) {
+    const seen = await inner.evaluate(() => {
+      const label = [...document.querySelectorAll('.qlab-label')]
+        .map((el) => el.textContent ?? '')
+        .find((t) => t.startsWith('p (p₀ = '));
+      const tex = [...document.querySelectorAll('.deriv-math annotation')]
+        .map((a) => a.textContent)
+        .join(' ');
+      return { label: label ? Number(label.slice(8, -1).replace('−', '-')) : NaN, tex };
+    });
+    const states = await page.evaluate(() => (window as unknown as { __states: number[] }).__states);
+    samples.push({ state: states[states.length - 1], ...seen });
+    if (seen.label === 0.5 && i > 2) break;
+    await page.waitForTimeout(30);
+  }
+  const during = samples.filter((s) => s.label > 0.5 && s.label < 1.5);
+  expect(during.length, 'frames seen during the glide').toBeGreaterThan(0);
+  // p₀ moves at most 1 · 1.5 / 0.7 s per second (smoothstep): about 0.32 in 150 ms. The view's
+  // label, the derivation and the host's qlab:state agree within that.
+  for (const s of during) {
+    const m = /p &= (-?[\d.]+) /.exec(s.tex);
+    expect(m, s.tex).not.toBeNull();
+    expect(Math.abs(Number(m![1]) - s.label), 'derivation vs view').toBeLessThan(0.35);
+    expect(Math.abs(s.state - s.label), 'qlab:state vs view').toBeLessThan(0.35);
+  }
+  const states = await page.evaluate(() => (window as unknown as { __states: number[] }).__states);
+  expect(
+    states.some((p0) => p0 > 0.5 && p0 < 1.5),
+    'live frames told to the host',
+  ).toBe(true);
+  await expect
+    .poll(() => page.evaluate(() => (window as unknown as { __states: number[] }).__states.at(-1)))
+    .toBe(0.5);
+  await expect(frame.locator('.qlab-label', { hasText: /^p \(p₀ = 0\.5\)$/ })).toHaveCount(1);
+  await expect(frame.locator('.deriv-math annotation', { hasText: 'p &= 0.5 +' })).toHaveCount(1);
 });

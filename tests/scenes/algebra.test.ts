@@ -148,8 +148,8 @@ describe('algebra scene: what the lecture prints and the page shows (issue 13)',
   });
   it('the symbolic matrices stand beside the live ones at the steps of (8)–(10), typeset as printed', () => {
     const s8 = scene.derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 8)).map((l) => l.tex);
-    expect(s8[0]).toContain('L_q = \\begin{pmatrix}a_0 & -a_1 & -a_2 & -a_3 \\\\ a_1 & a_0 & -a_3 & a_2');
-    expect(s8[1]).toContain('D_q = \\begin{pmatrix}a_0 & -a_1 & -a_2 & -a_3 \\\\ a_1 & a_0 & a_3 & -a_2');
+    expect(s8[0]).toContain('L_q &= \\begin{pmatrix}a_0 & -a_1 & -a_2 & -a_3 \\\\ a_1 & a_0 & -a_3 & a_2');
+    expect(s8[1]).toContain('D_q &= \\begin{pmatrix}a_0 & -a_1 & -a_2 & -a_3 \\\\ a_1 & a_0 & a_3 & -a_2');
     // Beside each: the live matrix (q = (1, (0, 1, 1)): the first row of L_q is 1, 0, −1, −1).
     expect(s8[0]).toContain('\\begin{pmatrix}1 & 0 & -1 & -1');
     const s9 = scene.derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 9)).map((l) => l.tex);

@@ -103,7 +103,7 @@ export function derivation(snap: AlgebraSnapshot): DerivationLine[] {
         ),
         line(
           D.c2Title,
-          `\\begin{gathered} a_0 + a_1 ${I} + a_2 ${J} + a_3 ${K} = z + w\\,${J}, \\quad z = a_0 + a_1 ${I},\\ w = a_2 + a_3 ${I} \\\\ (z_1 + w_1 ${J})(z_2 + w_2 ${J}) = (z_1 z_2 - w_1 \\bar w_2) + (z_1 w_2 + w_1 \\bar z_2)\\,${J} \\end{gathered}`,
+          `\\begin{aligned} a_0 + a_1 ${I} + a_2 ${J} + a_3 ${K} &= z + w\\,${J}, \\\\ &\\quad z = a_0 + a_1 ${I},\\ w = a_2 + a_3 ${I} \\\\ (z_1 + w_1 ${J})(z_2 + w_2 ${J}) &= (z_1 z_2 - w_1 \\bar w_2) \\\\ &\\quad + (z_1 w_2 + w_1 \\bar z_2)\\,${J} \\end{aligned}`,
           { highlight: true, note: D.c2Note },
         ),
         line(
@@ -195,12 +195,12 @@ export function derivation(snap: AlgebraSnapshot): DerivationLine[] {
       return [
         line(
           D.leftTitle,
-          `\\begin{gathered} L_q = ${symbolicTex(L_SYMBOLIC)} = ${matTex(m.Lq, 4, 4)} \\\\ L_q\\,p = L_q ${col4(m.p)} = ${col4(m.qp)} = qp, \\qquad L_q^{\\mathsf T} L_q = |q|^2 I \\end{gathered}`,
+          `\\begin{aligned} L_q &= ${symbolicTex(L_SYMBOLIC)} \\\\ &= ${matTex(m.Lq, 4, 4)} \\\\ L_q\\,p &= L_q ${col4(m.p)} = ${col4(m.qp)} = qp \\\\ L_q^{\\mathsf T} L_q &= |q|^2 I \\end{aligned}`,
           { highlight: true, note: D.leftNote },
         ),
         line(
           D.rightTitle,
-          `\\begin{gathered} D_q = ${symbolicTex(D_SYMBOLIC)} = ${matTex(m.Dq, 4, 4)} \\\\ D_q\\,p = D_q ${col4(m.p)} = ${col4(m.pq)} = pq \\end{gathered}`,
+          `\\begin{aligned} D_q &= ${symbolicTex(D_SYMBOLIC)} \\\\ &= ${matTex(m.Dq, 4, 4)} \\\\ D_q\\,p &= D_q ${col4(m.p)} = ${col4(m.pq)} = pq \\end{aligned}`,
           { note: D.rightNote },
         ),
       ];

@@ -22,7 +22,9 @@ export { describe } from './describe';
 const GLIDE_DURATION_MS = 700;
 const TURN_DURATION_MS = 1200;
 /** Share of the view's shorter side the step's objects fill. */
-const STEP_FILL = 0.8;
+const STEP_FILL = 0.9;
+/** How far the camera leans towards the tip of n at a rotation step (added to its direction). */
+const TOWARDS_N = 0.9;
 
 const copy4 = (a: ArrayLike<number>): Quat => [a[0], a[1], a[2], a[3]];
 const sameQuat = (a: Quat, b: Quat): boolean =>
@@ -119,11 +121,26 @@ export function mount(
     return [p, q];
   }
 
-  /** Frames what the step is about, for the pair p, q it ends with. */
+  /**
+   * Frames what the step is about, for the pair p, q it ends with. At a rotation step the camera
+   * turns towards the tip of n, where the turn is seen counter-clockwise and the arc θ face on.
+   */
   function frameStep(step: number, p: Quat, q: Quat, u1: Unit, u2: Unit, animate: boolean): void {
     fillFrame(p, q, target);
     const pts = stepPoints(step, target, [UNIT_QUAT[u1], UNIT_QUAT[u2], current.model.unitProduct]);
-    viewport.frameBox(boxOfPoints(pts), { fill: STEP_FILL, animate });
+    let direction: [number, number, number] | undefined;
+    if (shows(step).rotation) {
+      const { position, target: look } = viewport.getView();
+      const d = [position[0] - look[0], position[1] - look[1], position[2] - look[2]];
+      const len = Math.hypot(d[0], d[1], d[2]) || 1;
+      const n = target.turn.axis;
+      direction = [
+        d[0] / len + TOWARDS_N * n[0],
+        d[1] / len + TOWARDS_N * n[1],
+        d[2] / len + TOWARDS_N * n[2],
+      ];
+    }
+    viewport.frameBox(boxOfPoints(pts), { fill: STEP_FILL, animate, direction });
   }
 
   /** At a rotation step the body turns from 1 to q/|q| (at once under reduced motion). */

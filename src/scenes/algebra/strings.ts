@@ -107,8 +107,8 @@ export const D = {
   // Step 8
   leftTitle: { en: '(8) Left multiplication by q', es: '(8) Multiplicación por q a la izquierda' },
   leftNote: {
-    en: 'The lecture writes q = (a₀, (a₁, a₂, a₃)): here a₀ = q₀ and y = (a₁, a₂, a₃). Left: the matrix in those letters, as printed; right: with the current numbers. Its columns are q, qi, qj, qk.',
-    es: 'El texto escribe q = (a₀, (a₁, a₂, a₃)): aquí a₀ = q₀ e y = (a₁, a₂, a₃). A la izquierda, la matriz en esas letras, como en el texto; a la derecha, con los números actuales. Sus columnas son q, qi, qj, qk.',
+    en: 'The lecture writes q = (a₀, (a₁, a₂, a₃)): here a₀ = q₀ and y = (a₁, a₂, a₃). First the matrix in those letters, as printed, then with the current numbers. Its columns are q, qi, qj, qk.',
+    es: 'El texto escribe q = (a₀, (a₁, a₂, a₃)): aquí a₀ = q₀ e y = (a₁, a₂, a₃). Primero la matriz en esas letras, como en el texto; después, con los números actuales. Sus columnas son q, qi, qj, qk.',
   },
   rightTitle: { en: '(9) Right multiplication by q', es: '(9) Multiplicación por q a la derecha' },
   rightNote: {

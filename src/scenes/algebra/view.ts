@@ -16,7 +16,7 @@ import { toThreeQuaternion } from '../../render/adapters';
 import { createAxes } from '../../render/axes';
 import { createChiralBody } from '../../render/chiral-body';
 import { COLORS, THEME_VIEW } from '../../render/colors';
-import { createLabelLayer } from '../../render/labels';
+import { createLabelLayer, LABEL_PRIORITY } from '../../render/labels';
 import { disposeObject, type Viewport } from '../../render/viewport';
 import { ROTATION_STEPS, UNIT_STEP } from './describe';
 import { UNIT_QUAT, unitName, type AlgebraSnapshot, type Frame } from './model';
@@ -24,7 +24,7 @@ import { LABELS } from './strings';
 import { Arc, MeshArrow, perpendicular, Rod } from './shapes';
 
 /** The axes reach this far past the step's longest arrow (and never shorter than MIN_AXIS). */
-const AXIS_MARGIN = 1.2;
+const AXIS_MARGIN = 1.12;
 const MIN_AXIS = 1.6;
 const AXIS_BUILT = 2.2;
 /** The axis n is drawn this long; the angle arc has this radius and sits this far along n. */
@@ -138,11 +138,14 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
     ['k', COLORS.k, [0, 0, 1]],
   ] as const) {
     const d = AXIS_BUILT + 0.18;
-    labels.add(axes, name, color, new THREE.Vector3(tip[0] * d, tip[1] * d, tip[2] * d));
+    labels.add(axes, name, color, new THREE.Vector3(tip[0] * d, tip[1] * d, tip[2] * d), {
+      priority: LABEL_PRIORITY.axis,
+    });
   }
 
   const body = createChiralBody();
   root.add(body);
+  labels.avoid([body]);
 
   let current = snap;
   let frame = snap.model.frame;
@@ -151,14 +154,28 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
   const shaftGeo = new THREE.CylinderGeometry(1, 1, 1, 14);
   const headGeo = new THREE.ConeGeometry(1, 1, 18);
   const text = (): string => THEME_VIEW[current.theme].text;
-  const labelled = (s: string, color: string) => (parent: THREE.Object3D) => labels.add(parent, s, color);
+  const labelled =
+    (s: string, color: string, priority: number = LABEL_PRIORITY.key) =>
+    (parent: THREE.Object3D) =>
+      labels.add(parent, s, color, undefined, { priority });
   const arrowX = new MeshArrow(shaftGeo, headGeo, COLORS.plane1, labelled('x', COLORS.plane1));
   const arrowY = new MeshArrow(shaftGeo, headGeo, COLORS.plane2, labelled('y', COLORS.plane2));
   const arrowCross = new MeshArrow(shaftGeo, headGeo, COLORS.plane3, labelled('x×y', COLORS.plane3));
   const arrowSum = new MeshArrow(shaftGeo, headGeo, text(), labelled('x + y', text()));
   const arrowPQ = new MeshArrow(shaftGeo, headGeo, text(), labelled('pq', text()));
-  const arrowQP = new MeshArrow(shaftGeo, headGeo, text(), labelled('qp', text()), 0.45);
-  const arrowAxis = new MeshArrow(shaftGeo, headGeo, COLORS.axis, labelled('n', COLORS.axis));
+  const arrowQP = new MeshArrow(
+    shaftGeo,
+    headGeo,
+    text(),
+    labelled('qp', text(), LABEL_PRIORITY.normal),
+    0.45,
+  );
+  const arrowAxis = new MeshArrow(
+    shaftGeo,
+    headGeo,
+    COLORS.axis,
+    labelled('n', COLORS.axis, LABEL_PRIORITY.normal),
+  );
   const arrowRx = new MeshArrow(shaftGeo, headGeo, COLORS.plane1, labelled('q x q⁻¹', COLORS.plane1));
   const arrowU1 = new MeshArrow(shaftGeo, headGeo, COLORS.i, labelled('', COLORS.i));
   const arrowU2 = new MeshArrow(shaftGeo, headGeo, COLORS.j, labelled('', COLORS.j));
@@ -180,7 +197,7 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
   const angleArc = new Arc(COLORS.axis, headGeo);
   const handArc = new Arc(COLORS.plane3, headGeo);
   root.add(angleArc.group, handArc.group);
-  const angleLabel = labels.add(root, '', COLORS.axis);
+  const angleLabel = labels.add(root, '', COLORS.axis, undefined, { priority: LABEL_PRIORITY.normal });
   const edgeX = new Rod(shaftGeo, text());
   const edgeY = new Rod(shaftGeo, text());
   root.add(edgeX.mesh, edgeY.mesh);
@@ -236,6 +253,7 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
     if (withText) {
       labels.setText(arrowX.label, s.pqArrows ? fill(tr(LABELS.p, lang), { s: fmt(f.p[0]) }) : 'x');
       labels.setText(arrowY.label, s.pqArrows ? fill(tr(LABELS.q, lang), { s: fmt(f.q[0]) }) : 'y');
+      labels.setText(arrowPQ.label, s.pqArrows ? fill(tr(LABELS.pq, lang), { s: fmt(f.pq[0]) }) : 'pq');
     }
     arrowCross.set(f.cross, r, s.cross);
     _v[0] = f.sum[1];
