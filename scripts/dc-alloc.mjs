@@ -2,7 +2,10 @@
 // sampling heap profiler (objects later collected by minor and major GC included), 1280x720, software
 // WebGL. A quick measurement for the scene's own work (issue 16), not the frame benchmark:
 //
-//   node scripts/dc-alloc.mjs --dist dist-dc [--seconds 4] [--runs 2] [--top 12]
+//   node scripts/dc-alloc.mjs --dist dist-dc[,dist-other] [--seconds 4] [--warmup 3000] [--runs 2] [--top 12]
+//
+// Several builds (comma-separated) are measured in turn, run by run, so that they share the machine's
+// conditions; on a loaded machine V8 optimises late, so warm up long enough before comparing.
 //
 // For each of the 720° loop and the belt trick it prints frames drawn, bytes allocated per frame,
 // and the functions that allocated most (self size, by function and source position).
@@ -17,7 +20,9 @@ const opt = (name, fallback) => {
   const i = args.indexOf(`--${name}`);
   return i >= 0 && args[i + 1] ? args[i + 1] : fallback;
 };
-const dist = opt('dist', 'dist');
+const dists = opt('dist', 'dist').split(',');
+let dist = dists[0];
+const warmupMs = Number(opt('warmup', 3000));
 const seconds = Number(opt('seconds', 4));
 const runs = Number(opt('runs', 2));
 const top = Number(opt('top', 12));
@@ -59,7 +64,7 @@ async function measure(label, query, start) {
   await page.waitForTimeout(500);
   const cdp = await context.newCDPSession(page);
   await start(page);
-  await page.waitForTimeout(400); // the animation's first frames (shader compile, first upload)
+  await page.waitForTimeout(warmupMs); // the first frames: shader compiles, first uploads, the JIT
   await cdp.send('HeapProfiler.collectGarbage');
   const f0 = await page.evaluate(() => window.__qlab.frames);
   await cdp.send('HeapProfiler.startSampling', {
@@ -74,9 +79,20 @@ async function measure(label, query, start) {
   let total = 0;
   for (const v of byFn.values()) total += v;
   const frames = f1 - f0;
+  const per = (v) => Math.round(v / Math.max(1, frames));
+  // By chunk: the scene's own code (scene, s3-frame, the shared math/body chunk), three.js and the
+  // shell (index), KaTeX (the derivation typeset again for live values), and the browser's own.
+  const byChunk = new Map();
+  for (const [k, v] of byFn) {
+    const file = k.split(' ')[1] ?? '';
+    const chunk = file.startsWith(':') ? '(native)' : file.split(/-|\.js/)[0];
+    byChunk.set(chunk, (byChunk.get(chunk) ?? 0) + v);
+  }
   console.log(
-    `\n${label}: ${frames} frames in ${seconds} s, ${Math.round(total / Math.max(1, frames))} bytes/frame`,
+    `\n${label}: ${frames} frames in ${seconds} s, ${per(total)} bytes/frame, ${Math.round(total / seconds)} bytes/s`,
   );
+  const chunks = [...byChunk].sort((a, b) => b[1] - a[1]).map(([c, v]) => `${c} ${per(v)}`);
+  console.log(`  by chunk, bytes/frame: ${chunks.join(', ')}`);
   const rows = [...byFn.entries()].sort((a, b) => b[1] - a[1]).slice(0, top);
   for (const [k, v] of rows)
     console.log(`  ${String(Math.round(v / Math.max(1, frames))).padStart(7)}  ${k}`);
@@ -85,14 +101,16 @@ async function measure(label, query, start) {
 }
 
 try {
-  for (let r = 0; r < runs; r++) {
-    await measure('the 720° loop', 'scene=double-cover&angle=0&lang=en', (page) =>
-      page.getByRole('button', { name: /Play θ/ }).click(),
-    );
-    await measure('the belt trick', 'scene=double-cover&angle=720&untwist=0&lang=en', (page) =>
-      page.getByRole('button', { name: /Untwist the belt/ }).click(),
-    );
-  }
+  for (let r = 0; r < runs; r++)
+    for (const d of dists) {
+      dist = d;
+      await measure(`${d}: the 720° loop`, 'scene=double-cover&angle=0&lang=en', (page) =>
+        page.getByRole('button', { name: /Play θ/ }).click(),
+      );
+      await measure(`${d}: the belt trick`, 'scene=double-cover&angle=720&untwist=0&lang=en', (page) =>
+        page.getByRole('button', { name: /Untwist the belt/ }).click(),
+      );
+    }
 } finally {
   await browser.close();
   server.close();

@@ -4,8 +4,16 @@
  * at 1920x1080 in the projector theme, 1024x768, a 390x844 phone and a 700x450 embed; a Spanish
  * step 3. Each must also draw and render its formulas.
  */
-import { test } from '@playwright/test';
-import { expectDrawn, expectFormulas, openScene } from './helpers';
+import { test, type Page } from '@playwright/test';
+import { expectDrawn, expectFormulas } from './helpers';
+
+/** Opens `./?query` and waits until the scene is mounted and drawn (patient: a loaded machine is slow). */
+async function openScene(page: Page, query: string, sceneId: string): Promise<void> {
+  await page.goto(`./?${query}`);
+  await page.waitForFunction((id) => document.documentElement.dataset.qlabReady === id, sceneId, {
+    timeout: 120_000,
+  });
+}
 
 const SHOTS: { name: string; width: number; height: number; query: string }[] = [];
 for (const step of [1, 2, 3, 4, 5, 6])
