@@ -9,7 +9,8 @@ import { classifyIsometry, composeReflections, screwMatrix, screwOf, type Plane 
 import { boundingSphere, fitDistance } from '../../src/render/framing';
 import { compose } from '../../src/scenes/reflections/model';
 import { FRAME_SHARE } from '../../src/scenes/reflections/layout';
-import { PARAMS, type Params } from '../../src/scenes/reflections/params';
+import { PARAMS, STEPS, type Params } from '../../src/scenes/reflections/params';
+import { PNG } from 'pngjs';
 import {
   expectDrawn,
   expectFormulas,
@@ -292,5 +293,87 @@ test('the motion’s frame loop allocates nothing: JS heap flat over 600 animate
   const t = Number((await getState(page)).params.t);
   expect(t).toBeGreaterThanOrEqual(0);
   expect(t).toBeLessThanOrEqual(1);
+  console.expectNone();
+});
+
+test('every step opened by URL with only step=N shows its own figure: planes, type, labels apart, figure filling the view', async ({
+  page,
+}) => {
+  test.setTimeout(400_000);
+  const console = watchConsole(page);
+  const claims: [string, (d: Derived) => void][] = [
+    ['reflection', () => {}],
+    ['rotation', (d) => expect(d.angleRad).toBeCloseTo(Math.PI / 3, 10)],
+    ['rotation', (d) => expect(d.angleRad).toBeCloseTo(Math.PI / 2, 10)],
+    ['translation', (d) => expect(maxAbsDiff(d.translation!, [1.5, 0, 0])).toBeLessThan(1e-12)],
+    ['screw', (d) => expect(d.screw!.slide).toBeCloseTo(1.5, 10)],
+    ['rotation', (d) => expect(d.angleRad).toBeCloseTo(2 * Math.acos(0.6), 10)],
+  ];
+  for (let step = 1; step <= claims.length; step++) {
+    await openScene(page, `scene=reflections&step=${step}`, 'reflections');
+    const [type, check] = claims[step - 1];
+    const s = await waitForType(page, type);
+    const d = expectMatchesMath(s);
+    check(d);
+    // The step's own planes, as its preset sets them.
+    const preset = STEPS[step - 1].preset as Record<string, unknown>;
+    for (const [k, v] of Object.entries(preset)) expect(s.params[k], `step ${step}: ${k}`).toEqual(v);
+    // The body stands off every acting plane (its images are never cut by a disc).
+    const body = (s.derived as { body: number[] }).body;
+    for (const p of d.planes) {
+      const gap = Math.abs(p.normal[0] * body[0] + p.normal[1] * body[1] + p.normal[2] * body[2] - p.offset);
+      expect(gap, `step ${step}: the body's distance from a plane`).toBeGreaterThan(0.7);
+    }
+    // Let the framing and the motion settle, then read the labels and the drawn pixels.
+    await page.waitForTimeout(3500);
+    const boxes = await page.$$eval('.qlab-labels .qlab-label', (els) =>
+      els
+        .filter((e) => (e.textContent ?? '') !== '' && getComputedStyle(e).display !== 'none')
+        .map((e) => {
+          const r = e.getBoundingClientRect();
+          return { text: e.textContent ?? '', x: r.x, y: r.y, w: r.width, h: r.height };
+        }),
+    );
+    expect(boxes.length).toBeGreaterThan(1);
+    for (let i = 0; i < boxes.length; i++)
+      for (let j = i + 1; j < boxes.length; j++) {
+        const a = boxes[i];
+        const b = boxes[j];
+        const ix = Math.max(0, Math.min(a.x + a.w, b.x + b.w) - Math.max(a.x, b.x));
+        const iy = Math.max(0, Math.min(a.y + a.h, b.y + b.h) - Math.max(a.y, b.y));
+        const smaller = Math.min(a.w * a.h, b.w * b.h);
+        expect(ix * iy, `step ${step}: labels “${a.text}” and “${b.text}” overlap`).toBeLessThanOrEqual(
+          0.2 * smaller,
+        );
+      }
+    // What is drawn (everything that is not the background) spans at least half the shorter side.
+    const canvas = page.locator('canvas.qlab-canvas');
+    const cb = (await canvas.boundingBox())!;
+    const png = PNG.sync.read(await canvas.screenshot());
+    const bg = [png.data[0], png.data[1], png.data[2]];
+    let minX = Infinity;
+    let minY = Infinity;
+    let maxX = -Infinity;
+    let maxY = -Infinity;
+    for (let y = 0; y < png.height; y += 2)
+      for (let x = 0; x < png.width; x += 2) {
+        const o = 4 * (y * png.width + x);
+        const diff =
+          Math.abs(png.data[o] - bg[0]) +
+          Math.abs(png.data[o + 1] - bg[1]) +
+          Math.abs(png.data[o + 2] - bg[2]);
+        if (diff > 30) {
+          minX = Math.min(minX, x);
+          maxX = Math.max(maxX, x);
+          minY = Math.min(minY, y);
+          maxY = Math.max(maxY, y);
+        }
+      }
+    const shorter = Math.min(png.width, png.height);
+    expect(Math.max(maxX - minX, maxY - minY), `step ${step}: the figure's extent`).toBeGreaterThan(
+      0.5 * shorter,
+    );
+    expect(cb.width).toBeGreaterThan(0);
+  }
   console.expectNone();
 });
