@@ -22,7 +22,7 @@ import {
   type Vec3,
 } from '../../math';
 import { COLORS } from '../../render/colors';
-import type { LabelLayer } from '../../render/labels';
+import { LABEL_PRIORITY, type LabelLayer } from '../../render/labels';
 import { createPolyline, type Polyline } from '../../render/polyline';
 import { disposeObject } from '../../render/viewport';
 import { createBrokenCurve, type BrokenCurve } from './curves';
@@ -68,7 +68,6 @@ export interface Rig {
   /** Step 2: the circle n·x = d (in this rig's own frame, pole N) and its image; null hides it. */
   setCircle(normal: Vec3 | null, offset: number): void;
   setColors(c: RigColors, widthPx: number): void;
-  setLabelsVisible(v: boolean): void;
   /** The grid and the F (hidden at step 2, where the circle is the picture). */
   setPictureVisible(v: boolean): void;
   labels(): readonly CSS2DObject[];
@@ -138,13 +137,13 @@ export function createRig(
   });
   group.add(axisLine.object);
 
-  const poleLabel = layer.add(group, text.pole, COLORS.k);
-  const planeLabel = layer.add(group, text.plane);
+  const poleLabel = layer.add(group, text.pole, COLORS.k, undefined, { priority: LABEL_PRIORITY.key });
+  const planeLabel = layer.add(group, text.plane, undefined, undefined, { priority: LABEL_PRIORITY.axis });
   const uLabel = layer.add(group, text.u, COLORS.axis);
-  const fixALabel = layer.add(group, text.pu, COLORS.axis);
-  const fixBLabel = layer.add(group, text.pmu, COLORS.axis);
-  const cLabel = layer.add(group, text.c, COLORS.plane2);
-  const pcLabel = layer.add(group, text.pc, COLORS.plane2);
+  const fixALabel = layer.add(group, text.pu, COLORS.axis, undefined, { priority: LABEL_PRIORITY.key });
+  const fixBLabel = layer.add(group, text.pmu, COLORS.axis, undefined, { priority: LABEL_PRIORITY.key });
+  const cLabel = layer.add(group, text.c, COLORS.plane2, undefined, { priority: LABEL_PRIORITY.key });
+  const pcLabel = layer.add(group, text.pc, COLORS.plane2, undefined, { priority: LABEL_PRIORITY.key });
   const all = [poleLabel, planeLabel, uLabel, fixALabel, fixBLabel, cLabel, pcLabel];
 
   // ---- The picture -------------------------------------------------------------------------
@@ -433,9 +432,6 @@ export function createRig(
       image.setWidth(w + 1);
       axisLine.setWidth(w);
       planeLabel.element.style.color = c.text;
-    },
-    setLabelsVisible(v) {
-      for (const l of all) l.element.style.display = v ? '' : 'none';
     },
     setPictureVisible(v) {
       for (const s of sources) {

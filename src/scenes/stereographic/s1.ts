@@ -5,7 +5,7 @@
  */
 import * as THREE from 'three';
 import { COLORS } from '../../render/colors';
-import type { LabelLayer } from '../../render/labels';
+import { LABEL_PRIORITY, type LabelLayer } from '../../render/labels';
 import { createPolyline } from '../../render/polyline';
 import { disposeObject } from '../../render/viewport';
 
@@ -52,7 +52,9 @@ export function createS1Figure(
   const poleLabel = layer.add(group, text.pole, COLORS.k, new THREE.Vector3(0.1, 0, 1.25));
   const xLabel = layer.add(group, text.x, COLORS.bodyAccent);
   const pLabel = layer.add(group, text.px, COLORS.bodyAccent);
-  const lineLabel = layer.add(group, text.line, undefined, new THREE.Vector3(LINE_HALF - 0.2, 0, 0.22));
+  const lineLabel = layer.add(group, text.line, undefined, new THREE.Vector3(LINE_HALF - 0.2, 0, 0.22), {
+    priority: LABEL_PRIORITY.axis,
+  });
   const labels = [poleLabel, xLabel, pLabel, lineLabel];
 
   return {

@@ -152,9 +152,7 @@ export function createStereoView(
       rigB.group.visible = s === 4;
       hopf.group.visible = s === 5;
       captionA.visible = captionB.visible = s === 4;
-      rigA.setLabelsVisible(s >= 2 && s <= 4);
       rigA.setPictureVisible(s !== 2);
-      rigB.setLabelsVisible(s === 4);
       layout();
       viewport.requestRender();
     },

@@ -1,0 +1,248 @@
+/**
+ * Scene `stereographic` in a real Chromium, through `qlab:state`: each step's `derived` says what the
+ * step shows (steps opened by URL with only `step` get their preset; reached by messages they play
+ * to it), every derived field checked against src/math here in Node; the presenter keys play the
+ * rotation with live values that agree with the panel and the derivation; Spanish; embed; the 3D
+ * labels do not overlap; the step's objects fill at least half of the view's shorter side.
+ */
+import { expect, test, type Page } from '@playwright/test';
+
+// Software WebGL on shared cores: a page load alone can take half a minute here.
+test.setTimeout(180_000);
+import {
+  hopf,
+  inverseStereographic,
+  mobiusApply,
+  rotate,
+  stereographicS2,
+  type Mobius,
+  type Quat,
+  type Vec3,
+} from '../../src/math';
+import { expectDrawn, expectFormulas, getState, openScene, setState, watchConsole } from './helpers';
+
+type D = Record<string, unknown>;
+const mob = (d: D): Mobius => {
+  const m = d.mobius as Record<string, [number, number]>;
+  return [...m.a, ...m.b, ...m.c, ...m.d];
+};
+
+/** Waits until the state satisfies `ok` (an animation or a queued change may still be on its way). */
+async function until(page: Page, ok: (d: D, p: D) => boolean): Promise<{ derived: D; params: D }> {
+  let last: { derived: D; params: D } | null = null;
+  for (let i = 0; i < 150; i++) {
+    const s = await getState(page);
+    last = { derived: s.derived, params: s.params };
+    if (ok(s.derived, s.params)) return last;
+    await page.waitForTimeout(100);
+  }
+  throw new Error(`state never satisfied the condition: ${JSON.stringify(last?.params)}`);
+}
+
+/** No two visible 3D labels overlap by more than 20 % of the smaller; returns how many are shown. */
+async function expectLabelsApart(page: Page): Promise<number> {
+  const r = await page.evaluate(() => {
+    const boxes = [...document.querySelectorAll<HTMLElement>('.qlab-label')]
+      .filter(
+        (el) =>
+          el.offsetParent !== null &&
+          getComputedStyle(el).display !== 'none' &&
+          el.textContent!.trim() !== '',
+      )
+      .map((el) => ({ t: el.textContent, r: el.getBoundingClientRect() }));
+    const bad: string[] = [];
+    for (let i = 0; i < boxes.length; i++)
+      for (let j = i + 1; j < boxes.length; j++) {
+        const a = boxes[i].r;
+        const b = boxes[j].r;
+        const ow = Math.min(a.right, b.right) - Math.max(a.left, b.left);
+        const oh = Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top);
+        if (ow > 0 && oh > 0 && ow * oh > 0.2 * Math.min(a.width * a.height, b.width * b.height))
+          bad.push(`${boxes[i].t} / ${boxes[j].t}`);
+      }
+    return { bad, n: boxes.length };
+  });
+  expect(r.bad).toEqual([]);
+  return r.n;
+}
+
+/** The bounding box of the drawn pixels (away from the background) spans at least half the shorter side. */
+async function expectFilled(page: Page): Promise<void> {
+  const png = await page.locator('canvas.qlab-canvas').first().screenshot();
+  const share = await page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const g = c.getContext('2d', { willReadFrequently: true })!;
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    const bg = [d[0], d[1], d[2]];
+    let x0 = c.width,
+      x1 = -1,
+      y0 = c.height,
+      y1 = -1;
+    for (let y = 0; y < c.height; y++)
+      for (let x = 0; x < c.width; x++) {
+        const i = 4 * (y * c.width + x);
+        if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 40) {
+          if (x < x0) x0 = x;
+          if (x > x1) x1 = x;
+          if (y < y0) y0 = y;
+          if (y > y1) y1 = y;
+        }
+      }
+    return Math.max(x1 - x0, y1 - y0) / Math.min(c.width, c.height);
+  }, png.toString('base64'));
+  expect(share).toBeGreaterThan(0.5);
+}
+
+test('step 4 opened by URL with only step: the print’s map is not Euclidean, the pole on the axis makes it one', async ({
+  page,
+}) => {
+  const con = watchConsole(page);
+  await openScene(page, 'scene=stereographic&step=4', 'stereographic');
+  const s = await getState(page);
+  const d = s.derived;
+  expect(d.euclidean).toBe(false);
+  expect(d.poleOnAxis).toBe(true);
+  expect(d.poleEuclidean).toBe(true);
+  // M(p(x)) = p(R_q x), ad − bc = 1
+  const m = mob(d);
+  const q = d.quaternion as Quat;
+  for (const x of [
+    [0, 0.6, -0.8],
+    [0.36, 0.48, 0.8],
+    [-1, 0, 0],
+  ] as Vec3[]) {
+    const w = mobiusApply(m, stereographicS2(x))!;
+    const want = stereographicS2(rotate(q, x))!;
+    expect(Math.hypot(w[0] - want[0], w[1] - want[1])).toBeLessThan(1e-9);
+  }
+  expect(m[0] * m[6] - m[1] * m[7] - (m[2] * m[4] - m[3] * m[5])).toBeCloseTo(1, 9);
+  await expectFormulas(page);
+  await expectDrawn(page);
+  await expectFilled(page);
+  await expectLabelsApart(page);
+  await expect(page.locator('.st-step4 .st-claim')).toBeVisible();
+  await expect(page.locator('.st-step4 .st-fix')).toBeVisible();
+  // The pole back to N: now the right-hand map is not Euclidean either.
+  await page.locator('.st-north').click();
+  const off = await until(
+    page,
+    (x) => x.poleEuclidean === false && Math.abs((x.pole as number[])[2] - 1) < 1e-6,
+  );
+  expect(off.derived.poleOnAxis).toBe(false);
+  await page.locator('.st-follow').click();
+  await until(page, (x) => x.poleEuclidean === true);
+  con.expectNone();
+});
+
+test('each step reached by a message shows its preset: derived fields against src/math', async ({ page }) => {
+  const con = watchConsole(page);
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await openScene(page, 'scene=stereographic&step=1', 'stereographic');
+  let s = await until(page, (_d, p) => p.angle === 60);
+  expect((s.derived.s1 as { image: number }).image).toBeCloseTo(0.5 / (1 - Math.sqrt(3) / 2), 9);
+  await expectLabelsApart(page);
+
+  await setState(page, { step: 2 });
+  s = await until(page, (_d, p) => p.step === 2 && p.place === 30 && p.circle === 'latitude');
+  const img = (s.derived.circle as { image: { kind: string; radius: number; centre: number[] } }).image;
+  expect(img.kind).toBe('circle');
+  expect(img.radius).toBeCloseTo(Math.sqrt(3), 9);
+  await expectLabelsApart(page);
+
+  await setState(page, { step: 3 });
+  s = await until(page, (_d, p) => p.step === 3 && (p.q as number[])[0] === 0.5);
+  const fp = s.derived.fixedPoints as ([number, number] | null)[];
+  expect(fp).toHaveLength(2);
+  const m = mob(s.derived);
+  for (const z of fp) {
+    const w = mobiusApply(m, z)!;
+    expect(Math.hypot(w[0] - z![0], w[1] - z![1])).toBeLessThan(1e-9);
+  }
+  expect(s.derived.euclidean).toBe(false);
+  await expectFilled(page);
+  await expectLabelsApart(page);
+
+  await setState(page, { step: 5 });
+  s = await until(page, (_d, p) => p.step === 5);
+  const base = s.derived.base as Vec3[];
+  const fibres = s.derived.fibres as { kind: string; centre: Vec3; normal: Vec3; radius: number }[];
+  expect(fibres).toHaveLength(base.length);
+  for (let i = 0; i < base.length; i++) {
+    const f = fibres[i];
+    expect(f.kind).toBe('circle');
+    // a point of the circle: centre + radius · (a unit vector ⊥ normal)
+    const n = f.normal;
+    const a: Vec3 = Math.abs(n[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0];
+    const e = [n[1] * a[2] - n[2] * a[1], n[2] * a[0] - n[0] * a[2], n[0] * a[1] - n[1] * a[0]];
+    const l = Math.hypot(...e);
+    const y: Vec3 = [0, 1, 2].map((j) => f.centre[j] + (f.radius * e[j]) / l) as unknown as Vec3;
+    const h = hopf(inverseStereographic(y));
+    for (let j = 0; j < 3; j++) expect(h[j]).toBeCloseTo(base[i][j], 7);
+  }
+  await page.locator('.st-base-circle').click();
+  s = await until(page, (d) => (d.base as unknown[]).length === 8);
+  await expectDrawn(page);
+  await expectLabelsApart(page);
+  con.expectNone();
+});
+
+test('the presenter key plays the rotation: live values in qlab:state, the derivation and the end agree', async ({
+  page,
+}) => {
+  const con = watchConsole(page);
+  await openScene(page, 'scene=stereographic&step=2', 'stereographic');
+  await page.locator('canvas.qlab-canvas').focus();
+  // Collect the change notifications (no id) that the page sends while the rotation plays.
+  await page.evaluate(() => {
+    const w = window as unknown as { __seen: number[][] };
+    w.__seen = [];
+    window.addEventListener('message', (e) => {
+      const d = e.data as { type?: string; id?: unknown; derived?: { quaternion?: number[] } };
+      if (d?.type === 'qlab:state' && d.id === undefined && d.derived?.quaternion)
+        w.__seen.push(d.derived.quaternion);
+    });
+  });
+  await page.keyboard.press('ArrowRight');
+  // Mid-animation the live q is neither the identity nor the end, and the derivation shows it.
+  await page.waitForFunction(
+    () => (window as unknown as { __seen: number[][] }).__seen.some((q) => q[0] < 0.999 && q[0] > 0.52),
+    null,
+    { timeout: 60_000, polling: 50 },
+  );
+  const end = await until(
+    page,
+    (d, p) => (p.q as number[])[0] === 0.5 && (d.quaternion as number[])[0] === 0.5,
+  );
+  const a = (end.derived.mobius as { a: [number, number] }).a;
+  expect(a[0]).toBeCloseTo(0.5, 12);
+  await expect(page.locator('.derivation')).toContainText('0.5');
+  await expect(page.locator('.st-play')).toHaveAttribute('aria-pressed', 'false');
+  con.expectNone();
+});
+
+test('Spanish, step 4: the claim and its correction in Spanish, formulas typeset', async ({ page }) => {
+  const con = watchConsole(page);
+  await openScene(page, 'scene=stereographic&step=4&lang=es', 'stereographic');
+  await expect(page.locator('.st-claim blockquote')).toContainText('«');
+  await expect(page.locator('.st-fix')).toContainText('el polo sigue al eje');
+  await expect(page.locator('.st-follow')).toHaveText('Polo en el eje');
+  await expectFormulas(page);
+  con.expectNone();
+});
+
+test('embed, step 5: the fibres drawn with no chrome', async ({ page }) => {
+  const con = watchConsole(page);
+  await page.setViewportSize({ width: 700, height: 450 });
+  await openScene(page, 'scene=stereographic&step=5&embed=1', 'stereographic');
+  await expect(page.locator('.app-header')).toBeHidden();
+  await expectDrawn(page);
+  const s = await getState(page);
+  expect((s.derived.fibres as unknown[]).length).toBe(5);
+  con.expectNone();
+});
