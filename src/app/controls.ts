@@ -4,6 +4,7 @@
  * labelled (with its unit), keyboard-operable (native inputs: arrows step by `step`), and sends its
  * value to the shell, which validates it like a URL value. Labels are plain text.
  */
+import { h } from './dom';
 import { formatNumber, parseNumber } from './params';
 import { tr, type Lang, type ParamSpec, type ParamValue, type SceneDefinition } from './types';
 
@@ -40,8 +41,7 @@ export function createControls(
   opts: ControlsOptions,
 ): ControlsPanel {
   const syncers: ((params: Readonly<Record<string, ParamValue>>) => void)[] = [];
-  const root = document.createElement('div');
-  root.className = 'controls-list';
+  const root = h('div', { class: 'controls-list' });
   container.appendChild(root);
 
   function numberPair(
@@ -55,24 +55,16 @@ export function createControls(
     onValue: (x: number, live: boolean) => void,
   ): { set(x: number): void } {
     const id = `ctl-${++uid}`;
-    const row = document.createElement('div');
-    row.className = 'ctl-row';
-    const label = document.createElement('label');
-    label.htmlFor = id;
-    label.textContent = labelText;
-    const range = document.createElement('input');
-    range.type = 'range';
-    range.id = id;
-    range.min = String(min);
-    range.max = String(max);
-    range.step = String(step);
-    const field = document.createElement('input');
-    field.type = 'number';
-    field.className = 'ctl-number';
-    field.step = String(step);
-    field.min = String(-fieldLimit);
-    field.max = String(fieldLimit);
-    field.setAttribute('aria-label', ariaLabel);
+    const label = h('label', { for: id }, labelText);
+    const range = h('input', { type: 'range', id, min: String(min), max: String(max), step: String(step) });
+    const field = h('input', {
+      type: 'number',
+      class: 'ctl-number',
+      step: String(step),
+      min: String(-fieldLimit),
+      max: String(fieldLimit),
+      'aria-label': ariaLabel,
+    });
     if (ariaLabel !== labelText) range.setAttribute('aria-label', ariaLabel);
     field.inputMode = 'decimal';
     range.addEventListener('input', () => {
@@ -89,8 +81,7 @@ export function createControls(
     };
     field.addEventListener('input', () => fromField(true));
     field.addEventListener('change', () => fromField(false));
-    row.append(label, range, field);
-    parent.appendChild(row);
+    parent.appendChild(h('div', { class: 'ctl-row' }, label, range, field));
     return {
       set(x) {
         range.value = String(Math.max(min, Math.min(max, x)));
@@ -106,9 +97,7 @@ export function createControls(
     if (spec.control === false) continue;
     const unit = spec.unit ? ` (${spec.unit})` : '';
     const label = `${tr(spec.label, lang)}${unit}`;
-    const wrap = document.createElement('div');
-    wrap.className = `ctl ctl-${spec.kind}`;
-    wrap.dataset.param = name;
+    const wrap = h('div', { class: `ctl ctl-${spec.kind}`, 'data-param': name });
     let helpId: string | undefined;
     if (spec.help) {
       helpId = `ctl-help-${++uid}`;
@@ -124,10 +113,7 @@ export function createControls(
       }
       case 'quat':
       case 'vec3': {
-        const fs = document.createElement('fieldset');
-        const legend = document.createElement('legend');
-        legend.textContent = label;
-        fs.appendChild(legend);
+        const fs = h('fieldset', {}, h('legend', {}, label));
         const names = COMPONENT_NAMES[spec.kind];
         const r = componentRange(spec);
         const limit = spec.maxAbs ?? 1e6;
@@ -149,12 +135,8 @@ export function createControls(
       }
       case 'bool': {
         const id = `ctl-${++uid}`;
-        const box = document.createElement('input');
-        box.type = 'checkbox';
-        box.id = id;
-        const lab = document.createElement('label');
-        lab.htmlFor = id;
-        lab.textContent = label;
+        const box = h('input', { type: 'checkbox', id });
+        const lab = h('label', { for: id }, label);
         box.addEventListener('change', () => opts.onChange(name, box.checked, false));
         wrap.append(box, lab);
         syncers.push((p) => {
@@ -164,17 +146,10 @@ export function createControls(
       }
       case 'enum': {
         const id = `ctl-${++uid}`;
-        const lab = document.createElement('label');
-        lab.htmlFor = id;
-        lab.textContent = label;
-        const sel = document.createElement('select');
-        sel.id = id;
-        for (const o of spec.options) {
-          const opt = document.createElement('option');
-          opt.value = o;
-          opt.textContent = spec.optionLabels?.[o] ? tr(spec.optionLabels[o], lang) : o;
-          sel.appendChild(opt);
-        }
+        const lab = h('label', { for: id }, label);
+        const sel = h('select', { id });
+        for (const o of spec.options)
+          sel.append(h('option', { value: o }, spec.optionLabels?.[o] ? tr(spec.optionLabels[o], lang) : o));
         sel.addEventListener('change', () => opts.onChange(name, sel.value, false));
         wrap.append(lab, sel);
         syncers.push((p) => {
@@ -184,10 +159,7 @@ export function createControls(
       }
     }
     if (spec.help && helpId) {
-      const help = document.createElement('p');
-      help.className = 'ctl-help';
-      help.id = helpId;
-      help.textContent = tr(spec.help, lang);
+      const help = h('p', { class: 'ctl-help', id: helpId }, tr(spec.help, lang));
       wrap.appendChild(help);
       wrap.querySelectorAll('input, select').forEach((el) => {
         el.setAttribute('aria-describedby', helpId);

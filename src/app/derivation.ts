@@ -7,6 +7,7 @@
  * only the lines whose numbers moved.
  */
 import 'katex/dist/katex.min.css';
+import { h } from './dom';
 import { t } from './i18n';
 import { tr, type DerivationLine, type Lang } from './types';
 
@@ -61,20 +62,13 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
   });
 
   function makeLine(): LineView {
-    const root = document.createElement('li');
-    root.className = 'deriv-line';
-    const title = document.createElement('h3');
-    title.className = 'deriv-title';
-    const math = document.createElement('div');
-    math.className = 'deriv-math';
-    const note = document.createElement('p');
-    note.className = 'deriv-note';
-    const erratum = document.createElement('p');
-    erratum.className = 'deriv-erratum';
-    const erratumLabel = document.createElement('strong');
-    const erratumText = document.createElement('span');
-    erratum.append(erratumLabel, ' ', erratumText);
-    root.append(title, math, note, erratum);
+    const title = h('h3', { class: 'deriv-title' });
+    const math = h('div', { class: 'deriv-math' });
+    const note = h('p', { class: 'deriv-note' });
+    const erratumLabel = h('strong');
+    const erratumText = h('span');
+    const erratum = h('p', { class: 'deriv-erratum' }, erratumLabel, ' ', erratumText);
+    const root = h('li', { class: 'deriv-line' }, title, math, note, erratum);
     list.appendChild(root);
     return { root, title, math, note, erratum, erratumText, erratumLabel, tex: null };
   }

@@ -3,6 +3,7 @@
  * the notice carries a parameter's name, shortened, never its value. Its own chunk: loaded only when
  * there is something to say.
  */
+import { h } from './dom';
 import { fill } from './format';
 import type { Lang, Text } from './types';
 
@@ -95,15 +96,9 @@ export function createNoticeArea(el: HTMLElement, initialLang: Lang): NoticeArea
         const text = noticeText(notice, 'en');
         if (shown.some((s) => noticeText(s.notice, 'en') === text)) continue;
         if (shown.length >= MAX_SHOWN) break;
-        const box = document.createElement('div');
-        box.className = 'notice';
-        box.setAttribute('role', 'status');
-        const span = document.createElement('span');
-        const button = document.createElement('button');
-        button.type = 'button';
-        button.className = 'notice-dismiss';
-        button.textContent = '×';
-        box.append(span, button);
+        const span = h('span');
+        const button = h('button', { type: 'button', class: 'notice-dismiss' }, '×');
+        const box = h('div', { class: 'notice', role: 'status' }, span, button);
         const item = { notice, text: span, button };
         button.addEventListener('click', () => {
           box.remove();

@@ -19,6 +19,7 @@ import {
   type Notice,
   type ParsedQuery,
 } from './params';
+import { setsNoSceneParam, withStepPreset } from './presets';
 import { throttle } from './protocol';
 import type { Lang, ParamValue, SceneDefinition } from './types';
 import type { ThemeName } from '../render/colors';
@@ -82,32 +83,6 @@ export interface StoreSinks {
   notices(list: readonly Notice[]): void;
   /** Writes the URL's query (`history.replaceState`, or `pushState` for a new entry). */
   writeUrl(query: string, push: boolean): void;
-}
-
-/** The step's preset over `params`, each value validated like any other (a bad one is skipped, with a notice). */
-export function withStepPreset(
-  def: SceneDefinition,
-  params: Params,
-  step: number,
-  notices: Notice[],
-): Params {
-  const preset = def.steps[step - 1]?.preset;
-  if (!preset) return params;
-  const out: Record<string, ParamValue> = { ...params };
-  for (const [name, value] of Object.entries(preset)) {
-    const spec = Object.prototype.hasOwnProperty.call(def.params, name) ? def.params[name] : undefined;
-    if (!spec || value === undefined) continue;
-    const r = validateParam(name, spec, value);
-    if (r.notice) notices.push(r.notice);
-    if (r.ok) out[name] = r.value;
-  }
-  return out;
-}
-
-/** True when `names` includes none of the scene's own parameters (the step's preset then applies). */
-export function setsNoSceneParam(def: SceneDefinition, names: Iterable<string>): boolean {
-  for (const n of names) if (Object.prototype.hasOwnProperty.call(def.params, n)) return false;
-  return true;
 }
 
 /** The first state, from a parsed URL: a URL that sets none of the scene's parameters gets its step's preset. */
@@ -231,6 +206,22 @@ export function createStore(
 
   const paramsChange = (live: boolean): Change => ({ ...NO_CHANGE, live });
 
+  /** The reader chose a language or theme: it is written to the URL from now on, even if unchanged. */
+  function chosen<K extends 'lang' | 'theme'>(
+    key: K,
+    given: 'langGiven' | 'themeGiven',
+    value: Common[K],
+  ): Mutation {
+    return (s) => {
+      if (value === s.common[key])
+        return s[given] ? null : { next: { ...s, [given]: true }, change: NO_CHANGE };
+      return {
+        next: { ...s, [given]: true, common: { ...s.common, [key]: value } },
+        change: { ...NO_CHANGE, [key]: true },
+      };
+    };
+  }
+
   function validated(
     s: StoreState,
     patch: Readonly<Record<string, unknown>>,
@@ -275,26 +266,8 @@ export function createStore(
         return { next: { ...s, common: { ...s.common, step: n } }, change: NO_CHANGE };
       });
     },
-    setLang(lang) {
-      commit((s) => {
-        if (lang === s.common.lang)
-          return s.langGiven ? null : { next: { ...s, langGiven: true }, change: NO_CHANGE };
-        return {
-          next: { ...s, langGiven: true, common: { ...s.common, lang } },
-          change: { ...NO_CHANGE, lang: true },
-        };
-      });
-    },
-    setTheme(theme) {
-      commit((s) => {
-        if (theme === s.common.theme)
-          return s.themeGiven ? null : { next: { ...s, themeGiven: true }, change: NO_CHANGE };
-        return {
-          next: { ...s, themeGiven: true, common: { ...s.common, theme } },
-          change: { ...NO_CHANGE, theme: true },
-        };
-      });
-    },
+    setLang: (lang) => commit(chosen('lang', 'langGiven', lang)),
+    setTheme: (theme) => commit(chosen('theme', 'themeGiven', theme)),
     setScene(def) {
       commit((s) => {
         if (def.id === s.def.id) return null;

@@ -6,10 +6,10 @@
  */
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { parseQuery, type Notice } from '../../src/app/params';
+import { withStepPreset } from '../../src/app/presets';
 import {
   createStore,
   initialState,
-  withStepPreset,
   type Change,
   type StoreState,
   type StoreSinks,
