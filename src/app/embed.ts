@@ -7,6 +7,7 @@
  */
 import type { Lifecycle } from './lifecycle';
 import { paramsForMessage } from './params';
+import { createMessageQueue } from './messages';
 import { readIncoming, throttle, type StateMessage } from './protocol';
 import type { Store, StoreState, Change } from './store';
 import type { Snapshot } from './types';
@@ -128,33 +129,46 @@ export function createEmbed(store: Store, viewEl: HTMLElement): Embed {
   new ResizeObserver(postResize).observe(document.body);
 
   // ---------- Messages ----------
-  let readyPromise: Promise<void> = new Promise(() => undefined);
-  let queue: Promise<void> = Promise.resolve();
+  let startQueue: () => void = () => undefined;
+  // Requests are coalesced: handled at most once per animation frame (messages.ts).
+  const requests = createMessageQueue({
+    ready: new Promise<void>((resolve) => (startQueue = resolve)),
+    async apply(raw) {
+      store.applyRaw(raw);
+      await lifecycle?.shown();
+    },
+    state: () => stateMessage(),
+    send(from, reply) {
+      post(from.target as Window, reply, from.origin);
+      // The host has just been told this state: no second, throttled notification of it.
+      if (embedded && from.target === window.parent) lastNotified = key();
+    },
+    other(msg, from) {
+      if (msg.type !== 'qlab:get-image') return;
+      const image = { type: 'qlab:image', dataUrl: lifecycle?.viewport?.snapshot() ?? null };
+      post(from.target as Window, msg.id !== undefined ? { ...image, id: msg.id } : image, from.origin);
+    },
+    schedule(cb) {
+      // At the next frame; where no frame comes (a hidden page), soon anyway.
+      let done = false;
+      const run = (): void => {
+        if (done) return;
+        done = true;
+        cancelAnimationFrame(raf);
+        clearTimeout(timer);
+        cb();
+      };
+      const raf = requestAnimationFrame(run);
+      const timer = setTimeout(run, 100);
+    },
+  });
   window.addEventListener('message', (e: MessageEvent) => {
     // Our own outgoing messages (a page posting to itself) and foreign shapes are ignored.
     const msg = readIncoming(e.data);
     if (!msg) return;
-    const source = e.source ?? (e.origin === location.origin ? window : null);
+    const target = e.source ?? (e.origin === location.origin ? window : null);
     const origin = e.origin && e.origin !== 'null' ? e.origin : '*';
-    queue = queue
-      .then(async () => {
-        await readyPromise;
-        if (msg.type === 'qlab:get-image') {
-          const image = { type: 'qlab:image', dataUrl: lifecycle?.viewport?.snapshot() ?? null };
-          post(source, msg.id !== undefined ? { ...image, id: msg.id } : image, origin);
-          return;
-        }
-        if (msg.type === 'qlab:set-state') {
-          store.applyRaw(msg.params);
-          await lifecycle?.shown();
-        }
-        const reply = stateMessage();
-        if (msg.id !== undefined) reply.id = msg.id;
-        post(source, reply, origin);
-        // The host has just been told this state: no second, throttled notification of it.
-        if (embedded && source === window.parent) lastNotified = key();
-      })
-      .catch((err) => console.error(err));
+    requests.push(msg, { target, origin });
   });
 
   return {
@@ -173,13 +187,14 @@ export function createEmbed(store: Store, viewEl: HTMLElement): Embed {
     },
     start(lc, whenReady) {
       lifecycle = lc;
-      readyPromise = whenReady.then(() => {
+      void whenReady.then(() => {
         ready = true;
         const readyMsg = { type: 'qlab:ready', scene: store.state.def.id };
         if (embedded) post(window.parent, readyMsg, '*');
         post(window, readyMsg, location.origin);
         lastNotified = key();
         postResize();
+        startQueue();
       });
     },
   };

@@ -334,3 +334,100 @@ test('Share / embed shows this exact view as a URL and an iframe snippet; Conven
   await expect(conv).toContainText('Rz(ψ)·Ry(φ)·Rx(θ)');
   consoleWatch.expectNone();
 });
+
+test('a burst of 2,000 messages from a host page is absorbed: every id answered, the last values win, the frame keeps drawing', async ({
+  page,
+}) => {
+  test.setTimeout(180_000);
+  const consoleWatch = watchConsole(page);
+  // A host page of the same origin with one embed (served by the test itself).
+  await page.route('**/burst-host.html', (route) =>
+    route.fulfill({
+      contentType: 'text/html',
+      body: '<!doctype html><title>host</title><link rel="icon" href="data:,"><iframe id="f" src="./?scene=algebra&embed=1&lang=en" width="640" height="420" style="border:0"></iframe>',
+    }),
+  );
+  await page.goto('./burst-host.html');
+  const frame = page.frameLocator('#f');
+  await expect(frame.locator('html')).toHaveAttribute('data-qlab-ready', 'algebra');
+  const result = await page.evaluate(async () => {
+    const f = (document.getElementById('f') as HTMLIFrameElement).contentWindow!;
+    const qlab = (f as unknown as { __qlab: { frames: number } }).__qlab;
+    const expected = new Set<string>();
+    const answers = new Map<string, { q: number[]; step: number }>();
+    let lastQ: number[] = [];
+    const done = new Promise<void>((resolve) => {
+      window.addEventListener('message', (e) => {
+        const d = e.data as { type?: string; id?: string; params?: { q: number[]; step: number } };
+        if (e.source !== f || d?.type !== 'qlab:state' || typeof d.id !== 'string') return;
+        answers.set(d.id, d.params!);
+        if (answers.size === expected.size) resolve();
+      });
+    });
+    // The frame's own animation frames while the burst is absorbed: the page must keep drawing.
+    let ticks = 0;
+    let ticking = true;
+    const tick = (): void => {
+      ticks++;
+      if (ticking) f.requestAnimationFrame(tick);
+    };
+    f.requestAnimationFrame(tick);
+    const framesBefore = qlab.frames;
+    const junk: unknown[] = [
+      null,
+      42,
+      'qlab:set-state',
+      [],
+      { type: 'qlab:set-state', params: 'q=0,0,0,0', id: 'junk-a' },
+      { type: 'qlab:set-state', params: [1, 2], id: 'junk-b' },
+      { type: 'other' },
+    ];
+    const start = performance.now();
+    for (let i = 0; i < 2000; i++) {
+      if (i % 4 === 3) {
+        f.postMessage(junk[i % junk.length], '*');
+        continue;
+      }
+      const id = `burst-${i}`;
+      expected.add(id);
+      if (i % 10 === 0) {
+        // Valid shape, bad values: answered, validated like the URL (a notice, the value kept).
+        f.postMessage({ type: 'qlab:set-state', params: { q: [0, 0, 0, 0], step: 99 }, id }, '*');
+        continue;
+      }
+      lastQ = [1, (i % 7) / 4, (i % 5) / 2, 0.5];
+      f.postMessage({ type: 'qlab:set-state', params: { q: lastQ, step: 1 + (i % 8) }, id }, '*');
+    }
+    const lastStep = 1 + (1998 % 8);
+    await done;
+    const elapsedMs = performance.now() - start;
+    ticking = false;
+    return {
+      expected: expected.size,
+      answered: [...expected].filter((id) => answers.has(id)).length,
+      last: answers.get('burst-1998'),
+      lastQ,
+      lastStep,
+      elapsedMs,
+      ticks,
+      drawn: qlab.frames - framesBefore,
+    };
+  });
+  expect(result.expected).toBe(1500);
+  expect(result.answered).toBe(result.expected);
+  // The answer to the last request says the final state: the last valid values won.
+  expect(result.last!.q).toEqual(result.lastQ);
+  expect(result.last!.step).toBe(result.lastStep);
+  // The frame kept producing animation frames and drew the changes while it absorbed the burst.
+  test.info().annotations.push({
+    type: 'burst',
+    description: `${result.elapsedMs.toFixed(0)} ms, ${result.ticks} animation frames, ${result.drawn} drawn`,
+  });
+  expect(result.ticks).toBeGreaterThan(0);
+  expect(result.drawn).toBeGreaterThan(0);
+  // A generous bound (about a second here on a free machine; software GL, shared cores).
+  expect(result.elapsedMs).toBeLessThan(60_000);
+  const s = await frame.locator('html').evaluate(() => location.search);
+  expect(new URLSearchParams(s).get('q')).toBe(result.lastQ.join(','));
+  consoleWatch.expectNone();
+});
