@@ -127,7 +127,6 @@ for (const step of [1, 2, 3, 4, 5, 6]) {
     // The step's objects fill at least half of the view's shorter side, and nothing touches the edge.
     const box = await drawnBox(page);
     const shorter = Math.min(box.w, box.h);
-    console.log(`step ${step}: drawn box ${JSON.stringify(box)}`);
     expect(Math.max(box.x1 - box.x0, box.y1 - box.y0)).toBeGreaterThanOrEqual(0.5 * shorter);
     expect(box.x0, 'cut at the left edge').toBeGreaterThan(4);
     expect(box.y0, 'cut at the top edge').toBeGreaterThan(4);
@@ -163,9 +162,9 @@ test('while the loop plays, the panel, the derivation and qlab:state follow the 
     .exec(first.qRow)!
     .slice(1)
     .map((x) => Number(x.replace('−', '-')));
-  const half = (Number(/θ = ([\d.]+)°/.exec((await read()).live)![1]) * Math.PI) / 360;
-  expect(Math.abs(q[0] - Math.cos(half))).toBeLessThan(0.2);
-  expect(Math.abs(q[3] - Math.sin(half))).toBeLessThan(0.2);
+  const half = (panelDeg * Math.PI) / 360;
+  expect(Math.abs(q[0] - Math.cos(half))).toBeLessThan(0.002);
+  expect(Math.abs(q[3] - Math.sin(half))).toBeLessThan(0.002);
 
   // Paused, all three say the same angle.
   await page.getByRole('button', { name: 'Pause', exact: true }).first().click();

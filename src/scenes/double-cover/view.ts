@@ -40,21 +40,17 @@ interface Layout {
 // The camera looks from −y (a little from +x and above): x runs to the right, so the body's letter F
 // reads the right way round, and the belt's front face looks at the reader.
 const WIDE: Layout = { frame: [-2.2, 0, 0], wall: [1.7, 0, 1.9], cameraDir: [0.28, -1, 0.36] };
-const TALL: Layout = { frame: [0, 0, -2.6], wall: [0, 0, 5.3], cameraDir: [0.3, -1, 0.2] };
+const TALL: Layout = { frame: [0, 0, -2.6], wall: [0, 0, 4.8], cameraDir: [0.3, -1, 0.2] };
 /** The frame's extent around its centre (its labels reach a little beyond the bounded region). */
 const FRAME_HALF = [FRAME_BOUND + 0.1, 0.5, FRAME_BOUND + 0.5] as const;
 /** The bench's extent around the wall point: the wall above, the body below, the belt's swing. */
 const BENCH_MIN = [-1.0, -0.5, -BELT_LENGTH - 1.0] as const;
 const BENCH_MAX = [1.0, 0.5, 0.6] as const;
-/** What each presenter step frames: the S³, the bench, or both. */
-const STEP_FRAMES: readonly ('frame' | 'bench' | 'both')[] = [
-  'frame',
-  'both',
-  'both',
-  'both',
-  'bench',
-  'frame',
-];
+/**
+ * What each presenter step frames: the S³ alone (the bench is not drawn), or the S³ and the bench
+ * (the body's rotation, the loop, the belt beside the points that drive them).
+ */
+const STEP_FRAMES: readonly ('frame' | 'both')[] = ['frame', 'both', 'both', 'both', 'both', 'frame'];
 /** Share of the view's shorter side the framed objects fill. */
 const FILL = 0.98;
 
@@ -236,7 +232,7 @@ export function createDoubleCoverView(
   function applyLayout(): boolean {
     const w = Math.max(1, viewport.host.clientWidth);
     const hgt = Math.max(1, viewport.host.clientHeight);
-    const next = w / hgt < 0.95 ? TALL : WIDE;
+    const next = w / hgt < 0.75 ? TALL : WIDE;
     if (next === layout) return false;
     layout = next;
     frame.group.position.set(next.frame[0], next.frame[1], next.frame[2]);
