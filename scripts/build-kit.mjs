@@ -17,7 +17,7 @@ const KIT_BUDGET_BYTES = 5 * 1024;
 
 const entries = [
   { entry: 'src/embed/kit.ts', file: 'embed.js', name: 'QuaternionLabKit' },
-  { entry: 'src/embed/reveal.ts', file: 'reveal-qlab.js', name: 'RevealQlab' },
+  { entry: 'src/embed/reveal.ts', file: 'reveal-qlab.js', name: 'RevealQlabModule' },
 ];
 for (const e of entries) {
   await build({

@@ -7,10 +7,12 @@
  * fragments do: the plugin gives the slide one invisible fragment per step after the first and keeps
  * the scene's step equal to 1 + the number of those fragments shown. Leaving the slide keeps the
  * frame and its state; coming back from the following slide arrives at the scene's last step, as
- * reveal.js does with fragments. In the overview and in the PDF export (`?print-pdf`) each scene is
- * shown as a still image of its view (asked from the frame with `qlab:get-image`).
+ * reveal.js does with fragments. In the overview and in the print view (PDF export) each scene is
+ * shown as a still image of its view (asked from the frame with `qlab:get-image`). A scene on a slide
+ * not shown yet loads but draws only when its slide is shown: its step fragments are added then
+ * (at once when the author gives `data-qlab-steps`).
  */
-import { QuaternionLab, type Lab, type LabState } from './kit';
+import { optionsFromElement, QuaternionLab, type Lab, type LabState } from './kit';
 
 interface RevealEvent {
   readonly currentSlide?: HTMLElement;
@@ -22,7 +24,9 @@ interface RevealDeck {
   on(type: string, fn: (e: RevealEvent) => void): void;
   getCurrentSlide(): HTMLElement | undefined;
   syncFragments(slide: HTMLElement): HTMLElement[];
-  isPrintingPDF(): boolean;
+  /** reveal.js 6 (older versions: isPrintingPDF). */
+  isPrintView?(): boolean;
+  isPrintingPDF?(): boolean;
   isOverview(): boolean;
 }
 
@@ -101,15 +105,14 @@ function hideStill(entry: SlideLab): void {
 
 export const RevealQlab = {
   id: 'qlab',
-  init(deck: RevealDeck): Promise<void> {
+  async init(deck: RevealDeck): Promise<void> {
     const entries: SlideLab[] = [];
     const hosts = document.querySelectorAll<HTMLElement>('.reveal .slides section [data-qlab]');
     for (const host of hosts) {
       const slide = host.closest('section');
       if (!slide) continue;
-      host.dataset.qlabLazy = 'false';
-      const lab = QuaternionLab.scan(host.parentElement ?? host)[0];
-      if (!lab) continue;
+      // The kit may already have made this div an embed (it scans the page when it loads): reuse it.
+      const lab = await QuaternionLab.embed(host, { ...optionsFromElement(host), lazy: false });
       entries.push({ slide, host, lab, steps: 1, shown: 1, still: null });
     }
 
@@ -133,20 +136,29 @@ export const RevealQlab = {
       for (const e of entries) hideStill(e);
     });
 
-    // Learn each scene's step count and starting step, then give its slide the fragments.
-    const setUp = entries.map(async (entry) => {
-      try {
-        const state = await entry.lab.get();
-        entry.steps = stepsOf(entry.host, state);
-        entry.shown = Number(state.params.step) || 1;
+    // Each scene's step count: from `data-qlab-steps` at once, else from the frame once it is ready
+    // (a frame on a slide not shown yet loads but draws nothing until its slide is shown). The deck
+    // does not wait for the frames.
+    for (const entry of entries) {
+      const declared = Number(entry.host.dataset.qlabSteps);
+      if (Number.isInteger(declared) && declared >= 1) {
+        entry.steps = declared;
         addFragments(deck, entry);
-        if (deck.isPrintingPDF()) await showStill(entry);
-        syncSlide(deck.getCurrentSlide());
-      } catch (err) {
-        console.error(err);
       }
-    });
-    return Promise.all(setUp).then(() => undefined);
+      void entry.lab.ready
+        .then(() => entry.lab.get())
+        .then(async (state) => {
+          const steps = stepsOf(entry.host, state);
+          entry.shown = Number(state.params.step) || 1;
+          if (steps !== entry.steps || !entry.slide.querySelector(`.${FRAGMENT_CLASS}`)) {
+            entry.steps = steps;
+            addFragments(deck, entry);
+          }
+          if (deck.isPrintView?.() ?? deck.isPrintingPDF?.()) await showStill(entry);
+          syncSlide(deck.getCurrentSlide());
+        })
+        .catch((err) => console.error(err));
+    }
   },
 };
 
