@@ -166,7 +166,7 @@ export function derivation(snap: SlerpSnapshot): DerivationLine[] {
   const body = params.precision === '32';
   lines.push({
     title: DERIV.precisionTitle,
-    tex: `\\begin{gathered}\\varepsilon_{\\text{${DERIV.direct[lang]}, f32}} \\le ${sciTex(direct)}\\ \\text{rad} \\\\ \\varepsilon_{q\\leftarrow q\\,dq,\\ \\text{f32}} = ${sciTex(acc32)}\\ \\text{rad},\\quad \\varepsilon_{q\\leftarrow q\\,dq,\\ \\text{f64}} = ${sciTex(acc64)}\\ \\text{rad}\\end{gathered}`,
+    tex: `\\begin{gathered}\\varepsilon(q_t,\\ \\text{f32}) \\le ${sciTex(direct)}\\ \\text{rad} \\\\ \\varepsilon(q\\leftarrow q\\,dq,\\ \\text{f32}) = ${sciTex(acc32)}\\ \\text{rad} \\\\ \\varepsilon(q\\leftarrow q\\,dq,\\ \\text{f64}) = ${sciTex(acc64)}\\ \\text{rad}\\end{gathered}`,
     note: {
       en: fill(DERIV.precisionNote.en, {
         frames: FRAMES.en,

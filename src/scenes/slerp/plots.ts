@@ -16,6 +16,9 @@ import { TEXT } from './strings';
 
 type Method = 'slerp' | 'nlerp' | 'euler';
 const DASH = { slerp: 'solid', nlerp: 'dashed', euler: 'dotted' } as const;
+/** The charts' viewBox: wide, so that they read both in the panel and below the bodies in the view. */
+const CHART_W = 520;
+const CHART_H = 230;
 
 /** A translate transform on `el` whose numbers the frame loop sets without building strings. */
 export function movable(owner: SVGSVGElement, el: SVGGraphicsElement): SVGTransform {
@@ -56,6 +59,8 @@ export function speedChart(m: PathModel, compare: Compare, lang: Lang): SpeedCha
     x: { scale: 'linear', min: 0, max: 1, label: 't' },
     y: { scale: 'linear', min: 0, max, label: TEXT.speedAxis[lang] },
     series,
+    width: CHART_W,
+    height: CHART_H,
   });
   // The legend in SLERP-first order.
   const legend = plot.element.querySelector('.qlab-plot-legend');

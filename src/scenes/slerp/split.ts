@@ -25,14 +25,14 @@ export interface Rect {
 }
 
 /** Share of the view the second panel takes: of the width side by side, of the height stacked. */
-export const REGION_SHARE = 0.46;
+export const REGION_SHARE = 0.48;
 
 /**
- * Where the bodies and the second panel go in a w × h view: side by side when the view is wide
- * (w ≥ 1.2 h), else stacked (the panel below). Pure.
+ * Where the bodies and the second panel go in a w × h view: the round S³ beside the bodies when the
+ * view is wide (w ≥ 1.2 h), a (wide) chart below them, and anything below them on a tall view. Pure.
  */
-export function layoutSplit(w: number, h: number, bodies: Rect, region: Rect): void {
-  if (w >= 1.2 * h) {
+export function layoutSplit(w: number, h: number, mode: SplitMode, bodies: Rect, region: Rect): void {
+  if (mode === 's3' && w >= 1.2 * h) {
     const rw = Math.round(w * REGION_SHARE);
     Object.assign(bodies, { x: 0, y: 0, w: w - rw, h });
     Object.assign(region, { x: w - rw, y: 0, w: rw, h });
@@ -99,7 +99,8 @@ export function createSplit(viewport: Viewport, s3Radius: number): Split {
       element.hidden = true;
       return;
     }
-    layoutSplit(w, h, bodies, region);
+    layoutSplit(w, h, mode, bodies, region);
+    element.dataset.layout = region.y > 0 ? 'below' : 'beside';
     // The bodies' centre of view at the centre of their rectangle (same scale as the whole view).
     main.setViewOffset(w, h, w / 2 - (bodies.x + bodies.w / 2), h / 2 - (bodies.y + bodies.h / 2), w, h);
     element.hidden = false;
@@ -110,7 +111,7 @@ export function createSplit(viewport: Viewport, s3Radius: number): Split {
     element.dataset.mode = mode;
     camera.aspect = region.w / region.h;
     camera.updateProjectionMatrix();
-    const d = fitDistance(s3Radius, camera.fov, camera.aspect, 0.9);
+    const d = fitDistance(s3Radius, camera.fov, camera.aspect, 0.95);
     camera.position.copy(S3_VIEW_DIR).multiplyScalar(d);
     camera.lookAt(0, 0, 0);
     viewport.requestRender();

@@ -154,7 +154,6 @@ export const DERIV = {
     es: 'Cada fotograma gira cada punto del cuerpo (los puntos sobre él) por x ↦ q x q̄ con la q de ese fotograma; q y −q dan los mismos puntos.',
   },
   precisionTitle: { en: 'Resolution: float32 and float64', es: 'Resolución: float32 y float64' },
-  direct: { en: 'from the ends', es: 'desde los extremos' },
   precisionNote: {
     en: 'The lecture’s warning about resolution, measured over {frames} frames: evaluating the path from its two ends every frame in float32 is off by about {direct} rad, invisible; multiplying by a small step frame after frame (q ← q·dq) drifts, to {acc} rad in float32. Rule: evaluate from the key orientations, never accumulate.{body}',
     es: 'La advertencia de la lección sobre la resolución, medida en {frames} fotogramas: evaluar el camino desde sus dos extremos en cada fotograma en float32 se desvía unos {direct} rad, invisible; multiplicar por un paso pequeño fotograma a fotograma (q ← q·dq) deriva, hasta {acc} rad en float32. Regla: evaluar desde las orientaciones clave, nunca acumular.{body}',

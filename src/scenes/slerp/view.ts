@@ -31,12 +31,16 @@ const SPACING = 3.0;
 const POS = { nlerp: SPACING, slerp: 0, euler: -SPACING } as const;
 /** Half the size of the box around one body and its label (world units). */
 const BODY_HALF = 1.3;
-const BODY_BELOW = 1.95;
+const BODY_BELOW = 1.8;
+/** Half the size of the box around the SLERP body's axes and their labels. */
+const AXES_HALF = 1.95;
+/** Share of the bodies' part the row fills (of its width or its height, whichever binds). */
+const FILL = 0.92;
 /** Points in the cloud on the SLERP body. */
 export const CLOUD_POINTS = 260;
 /** The S³ frame's bounded region (radius), and the radius its panel frames (the labels included). */
 const S3_BOUND = 1.5;
-const S3_RADIUS = 2.0;
+const S3_RADIUS = 1.45;
 /** The direction the camera looks at the bodies from: the front (+y), a little right and above. */
 const VIEW_DIR = [0.09, 0.97, 0.24] as const;
 
@@ -107,7 +111,7 @@ export function createView(viewport: Viewport): View {
     ghostsF.push(gf);
     a.add(gs, gf);
     root.add(a);
-    const l = labels.add(a, TEXT.method[key].en, COLORS[key], new THREE.Vector3(0, 0, -1.6), {
+    const l = labels.add(a, TEXT.method[key].en, COLORS[key], new THREE.Vector3(0, 0, -1.5), {
       priority: LABEL_PRIORITY.key,
     });
     l.element.classList.add('slerp-method-label');
@@ -195,16 +199,25 @@ export function createView(viewport: Viewport): View {
     let x1 = -Infinity;
     for (const key of ['slerp', 'nlerp', 'euler'] as const)
       if (anchors[key].visible) {
-        x0 = Math.min(x0, POS[key] - BODY_HALF);
-        x1 = Math.max(x1, POS[key] + BODY_HALF);
+        // The SLERP body carries the i, j, k axes and their labels: a little more room.
+        const half = key === 'slerp' ? AXES_HALF : BODY_HALF;
+        x0 = Math.min(x0, POS[key] - half);
+        x1 = Math.max(x1, POS[key] + half);
       }
     const b = split.bodies;
     const w = Math.max(1, viewport.host.clientWidth);
     const h = Math.max(1, viewport.host.clientHeight);
-    // frameBox fits to the whole view's shorter side; the bodies' part is smaller.
-    const fill = Math.min(0.95, (0.86 * Math.min(b.w, b.h)) / Math.min(w, h));
+    // The row is wide and short: frame a sphere (frameBox fits one to the shorter side) of the radius
+    // at which the row's half-width fits the bodies' part's width and its half-height its height.
+    const halfW = (x1 - x0) / 2;
+    const halfH = (AXES_HALF + BODY_BELOW) / 2;
+    const S = Math.min(b.w, b.h);
+    const R = Math.max((halfW * S) / b.w, (halfH * S) / b.h);
+    const cx = (x0 + x1) / 2;
+    const cz = (AXES_HALF - BODY_BELOW) / 2;
+    const fill = Math.min(1, (FILL * S) / Math.min(w, h));
     viewport.frameBox(
-      { min: [x0, -BODY_HALF, -BODY_BELOW], max: [x1, BODY_HALF, BODY_HALF] },
+      { min: [cx - R, 0, cz], max: [cx + R, 0, cz] },
       { fill, animate, durationMs: 700, direction: canonical ? VIEW_DIR : undefined },
     );
     lastW = w;
