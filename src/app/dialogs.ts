@@ -3,6 +3,7 @@
  * code and prose stay out of the first load. Text only (`textContent`); the share fields are form
  * values, never HTML.
  */
+import { COLOR_ROLES } from '../render/colors';
 import { h } from './dom';
 import type { Lang, Text } from './types';
 
@@ -22,7 +23,11 @@ export const DIALOG_TEXT = {
   keyNext: { en: 'next step', es: 'paso siguiente' },
   keyPrev: { en: 'previous step', es: 'paso anterior' },
   keyFirstLast: { en: 'first / last step', es: 'primer / último paso' },
-  keyFullscreen: { en: 'fullscreen on / off', es: 'pantalla completa sí / no' },
+  keyFullscreen: { en: 'the view in fullscreen on / off', es: 'la vista a pantalla completa sí / no' },
+  keyStage: {
+    en: 'stage mode on / off: the view on the whole screen, the step’s key formula under it, the derivation as a drawer',
+    es: 'modo escenario sí / no: la vista en toda la pantalla, la fórmula clave del paso debajo, el desarrollo como panel lateral',
+  },
   keyBlank: { en: 'blank the screen / show it again', es: 'pantalla en negro / volver a mostrarla' },
   keyProjector: { en: 'projector theme on / off', es: 'tema de proyector sí / no' },
   keyHelp: { en: 'this list of keys', es: 'esta lista de teclas' },
@@ -62,8 +67,8 @@ export const DIALOG_TEXT = {
     es: 'Dos reflexiones se componen como T = S₂∘S₁: el plano 1 actúa primero.',
   },
   convColors: {
-    en: 'Colours (Okabe–Ito, safe for colour blindness): i, j, k in the same colours in formulas and in the view, always with a label too.',
-    es: 'Colores (Okabe–Ito, aptos para daltonismo): i, j, k con los mismos colores en las fórmulas y en la vista, siempre con etiqueta.',
+    en: 'Colours (Okabe–Ito and Paul Tol’s muted set, safe for colour blindness): one meaning per colour in every scene, the same in formulas and in the view, always with a label too:',
+    es: 'Colores (Okabe–Ito y la serie atenuada de Paul Tol, aptos para daltonismo): un significado por color en todas las escenas, el mismo en las fórmulas y en la vista, siempre con etiqueta:',
   },
 } as const satisfies Record<string, Text>;
 
@@ -85,6 +90,7 @@ const KEYS: [string, Key][] = [
   ['←  PageUp', 'keyPrev'],
   ['Home  End', 'keyFirstLast'],
   ['F', 'keyFullscreen'],
+  ['V', 'keyStage'],
   ['B', 'keyBlank'],
   ['P', 'keyProjector'],
   ['?', 'keyHelp'],
@@ -139,7 +145,18 @@ export function createDialogs(root: HTMLElement, initialLang: Lang): Dialogs {
   const conv = makeDialog('conventions-dialog', 'convTitle');
   const convList = h('ul', { class: 'conv-list' });
   for (const key of CONVENTIONS) convList.append(tx(h('li', {}), key));
-  conv.body.append(convList);
+  // The colour legend: a swatch (the line colour) and the meaning (in the text colour) per token.
+  const legend = h('ul', { class: 'color-legend' });
+  const legendItems = COLOR_ROLES.map((role) => {
+    const swatch = h('span', { class: 'color-swatch', 'aria-hidden': 'true' });
+    swatch.style.setProperty('--swatch', `var(--c-${role.token}-line)`);
+    const name = h('span', { class: 'color-name' });
+    name.style.setProperty('--swatch-text', `var(--c-${role.token})`);
+    const li = h('li', { 'data-token': role.token }, swatch, name);
+    legend.append(li);
+    return { role, name };
+  });
+  conv.body.append(convList, legend);
 
   const share = makeDialog('share-dialog', 'shareTitle');
   const shareUrl = h('input', {
@@ -182,6 +199,7 @@ export function createDialogs(root: HTMLElement, initialLang: Lang): Dialogs {
 
   function setLang(l: Lang): void {
     lang = l;
+    for (const { role, name } of legendItems) name.textContent = role[l];
     for (const { el, key, attr } of nodes) {
       const text = DIALOG_TEXT[key][lang];
       if (attr) el.setAttribute(attr, text);

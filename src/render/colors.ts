@@ -1,7 +1,14 @@
 /**
  * Colour tokens shared by CSS, KaTeX and three.js: one home, so that the i, j, k of a formula are the
- * i, j, k of the 3D view. Okabe–Ito palette (safe for the common colour-vision deficiencies, and it
- * survives a washed-out projector); each token is used with a second cue (label, dash, shape).
+ * i, j, k of the 3D view. One meaning per colour across all scenes: every token below has a colour
+ * of its own, and every colour is used with a second cue (a label, a dash, a shape).
+ *
+ * Okabe–Ito's seven hues (safe for the common colour-vision deficiencies; they survive a washed-out
+ * projector) name the axes, q and −q, and SLERP / NLERP; the planes and the Euler path take Paul Tol's
+ * muted set (made for the same readers), the body and its images neutrals. The hues are the lines'
+ * colours on the dark and projector backgrounds; `colorFor(token, theme, use)` gives each theme its
+ * shade: lines at least 3:1 against the view's background, text (labels, coloured formula letters)
+ * 4.5:1 (the unit test computes every ratio). The CSS variables `--c-<token>` follow the theme.
  */
 export const OKABE_ITO = {
   orange: '#E69F00',
@@ -14,42 +21,50 @@ export const OKABE_ITO = {
   black: '#000000',
 } as const;
 
-/** Semantic colours. `i`, `j`, `k` are the x, y, z axes (the pure units). */
+/** Paul Tol's muted scheme (the hues Okabe–Ito has no room for). */
+export const TOL_MUTED = {
+  rose: '#CC6677',
+  cyan: '#88CCEE',
+  indigo: '#332288',
+  sand: '#DDCC77',
+  olive: '#999933',
+  wine: '#882255',
+} as const;
+
+/** The tokens: what each colour means, everywhere. */
 export const COLORS = {
+  /** The x axis and the unit i (and whatever turns about x: the gimbal's x ring). */
   i: OKABE_ITO.vermillion,
+  /** The y axis and the unit j. */
   j: OKABE_ITO.bluishGreen,
+  /** The z axis and the unit k. */
   k: OKABE_ITO.blue,
-  plane1: OKABE_ITO.orange,
-  plane2: OKABE_ITO.skyBlue,
-  plane3: OKABE_ITO.reddishPurple,
-  plane4: OKABE_ITO.yellow,
+  /** The quaternion q (its point on S³, its arrow, q_s and q_f). */
   q: OKABE_ITO.orange,
+  /** Its antipode −q (−q_f). */
   minusQ: OKABE_ITO.reddishPurple,
-  body: '#8a8f98',
-  bodyAccent: OKABE_ITO.orange,
-  mirrored: OKABE_ITO.reddishPurple,
-  axis: OKABE_ITO.reddishPurple,
-  slerp: OKABE_ITO.orange,
-  nlerp: OKABE_ITO.skyBlue,
-  euler: OKABE_ITO.vermillion,
+  /** The SLERP path and body. */
+  slerp: OKABE_ITO.skyBlue,
+  /** The NLERP path and body. */
+  nlerp: OKABE_ITO.yellow,
+  /** Euler-angle interpolation (and Euler angles' own readouts). */
+  euler: TOL_MUTED.olive,
+  /** The reflection planes 1–4 and their normals n₁…n₄. */
+  plane1: TOL_MUTED.rose,
+  plane2: TOL_MUTED.cyan,
+  plane3: '#7B6FD0',
+  plane4: TOL_MUTED.sand,
+  /** The body (the chiral F, the aircraft). */
+  body: '#8A8F98',
+  /** The body's nose and marks: a darker neutral, no hue of its own. */
+  bodyAccent: '#4F555E',
+  /** A mirror image of the body (det −1): a dark slate beside the body's grey (light on dark themes). */
+  mirrored: '#4A5160',
+  /** A rotation axis u (drawn dashed): the ink of the page (white on dark themes). */
+  axis: '#1B1B1B',
 } as const;
 
 export type ColorToken = keyof typeof COLORS;
-
-export type ThemeName = 'light' | 'dark' | 'projector';
-
-/** Per-theme colours of the view itself (background, grid, text). */
-export const THEME_VIEW = {
-  light: { background: '#f7f7f5', grid: '#c9c9c4', text: '#1b1b1b', lineWidthPx: 2 },
-  dark: { background: '#15171b', grid: '#3a3d44', text: '#eeeeee', lineWidthPx: 2 },
-  // Projector: high contrast, thick lines, readable from the back row.
-  projector: { background: '#000000', grid: '#5a5a5a', text: '#ffffff', lineWidthPx: 5 },
-} as const;
-
-/** Writes the tokens as CSS custom properties (`--c-i`, `--c-plane1`, ...) on an element. */
-export function applyColorVariables(el: HTMLElement): void {
-  for (const [name, value] of Object.entries(COLORS)) el.style.setProperty(`--c-${name}`, value);
-}
 
 /** Colours of materials that carry no meaning (machined parts, glass): one home, like the tokens. */
 export const MATERIAL_COLORS = {
@@ -59,3 +74,133 @@ export const MATERIAL_COLORS = {
   /** A highlight (aligned gimbal axes): the palette's yellow, with a thicker solid line as second cue. */
   highlight: OKABE_ITO.yellow,
 } as const;
+
+export type ThemeName = 'light' | 'dark' | 'projector';
+
+/** Per-theme colours of the view itself (background, grid, text). */
+export const THEME_VIEW = {
+  light: { background: '#f7f7f5', grid: '#c9c9c4', text: '#1b1b1b', lineWidthPx: 2 },
+  dark: { background: '#15171b', grid: '#4a4d55', text: '#eeeeee', lineWidthPx: 2 },
+  // Projector: high contrast, thick lines, readable from the back row; the grid reaches 3:1 too.
+  projector: { background: '#000000', grid: '#6e6e6e', text: '#ffffff', lineWidthPx: 5 },
+} as const;
+
+/** The contrast each use needs against the view's background (WCAG: graphics 3:1, text 4.5:1). */
+export const CONTRAST = { line: 3, text: 4.5 } as const;
+
+const channel = (c: number): number => {
+  const s = c / 255;
+  return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4;
+};
+function rgb(hex: string): [number, number, number] {
+  const n = parseInt(hex.slice(1), 16);
+  return [(n >> 16) & 255, (n >> 8) & 255, n & 255];
+}
+/** WCAG relative luminance of `#rrggbb`. */
+export function luminance(hex: string): number {
+  const [r, g, b] = rgb(hex);
+  return 0.2126 * channel(r) + 0.7152 * channel(g) + 0.0722 * channel(b);
+}
+/** WCAG contrast ratio of two `#rrggbb` colours (1 … 21). */
+export function contrastRatio(a: string, b: string): number {
+  const x = luminance(a);
+  const y = luminance(b);
+  return (Math.max(x, y) + 0.05) / (Math.min(x, y) + 0.05);
+}
+const hex2 = (v: number): string =>
+  Math.round(Math.max(0, Math.min(255, v)))
+    .toString(16)
+    .padStart(2, '0');
+
+/**
+ * The colour itself when it reaches `ratio` against `background`, else the nearest shade that does:
+ * mixed towards black on a light background, towards white on a dark one (same hue family).
+ */
+export function shadeFor(color: string, background: string, ratio: number): string {
+  if (contrastRatio(color, background) >= ratio) return color.toLowerCase();
+  const towards = luminance(background) > 0.18 ? 0 : 255;
+  const [r, g, b] = rgb(color);
+  for (let t = 0.02; t <= 1.0001; t += 0.02) {
+    const c = `#${hex2(r + (towards - r) * t)}${hex2(g + (towards - g) * t)}${hex2(b + (towards - b) * t)}`;
+    if (contrastRatio(c, background) >= ratio) return c;
+  }
+  return towards === 0 ? '#000000' : '#ffffff';
+}
+
+/** Neutrals that turn over on a dark background (dark ink becomes light ink, not a grey). */
+const ON_DARK: Partial<Record<ColorToken, string>> = {
+  mirrored: '#C9CED8',
+  axis: '#F2F2F2',
+  bodyAccent: '#2E3238',
+};
+
+type Shades = Record<ThemeName, Record<'line' | 'text', Record<ColorToken, string>>>;
+const SHADES: Shades = (() => {
+  const out = {} as Shades;
+  for (const theme of ['light', 'dark', 'projector'] as const) {
+    out[theme] = { line: {} as Record<ColorToken, string>, text: {} as Record<ColorToken, string> };
+    for (const use of ['line', 'text'] as const)
+      for (const [token, value] of Object.entries(COLORS) as [ColorToken, string][])
+        out[theme][use][token] = shadeFor(
+          (theme !== 'light' && ON_DARK[token]) || value,
+          THEME_VIEW[theme].background,
+          CONTRAST[use],
+        );
+  }
+  return out;
+})();
+
+/** A token's colour in a theme: `line` (3:1 against the view, for three.js) or `text` (4.5:1). */
+export function colorFor(token: ColorToken, theme: ThemeName, use: 'line' | 'text' = 'line'): string {
+  return SHADES[theme][use][token];
+}
+
+/** Any colour (a token's value, or a neutral) made readable as text in a theme. */
+export function textColor(color: string, theme: ThemeName): string {
+  return /^#[0-9a-f]{6}$/i.test(color) ? shadeFor(color, THEME_VIEW[theme].background, CONTRAST.text) : color;
+}
+
+/** The legend of the Conventions dialog: every token with what it means. */
+export const COLOR_ROLES: readonly { token: ColorToken; en: string; es: string }[] = [
+  { token: 'i', en: 'x axis, i', es: 'eje x, i' },
+  { token: 'j', en: 'y axis, j', es: 'eje y, j' },
+  { token: 'k', en: 'z axis, k', es: 'eje z, k' },
+  { token: 'q', en: 'q (q_s, q_f)', es: 'q (q_s, q_f)' },
+  { token: 'minusQ', en: '−q', es: '−q' },
+  { token: 'slerp', en: 'SLERP', es: 'SLERP' },
+  { token: 'nlerp', en: 'NLERP', es: 'NLERP' },
+  { token: 'euler', en: 'Euler angles', es: 'ángulos de Euler' },
+  { token: 'plane1', en: 'plane 1, n₁', es: 'plano 1, n₁' },
+  { token: 'plane2', en: 'plane 2, n₂', es: 'plano 2, n₂' },
+  { token: 'plane3', en: 'plane 3, n₃', es: 'plano 3, n₃' },
+  { token: 'plane4', en: 'plane 4, n₄', es: 'plano 4, n₄' },
+  { token: 'body', en: 'the body', es: 'el cuerpo' },
+  { token: 'mirrored', en: 'a mirror image (det −1)', es: 'una imagen especular (det −1)' },
+  { token: 'axis', en: 'a rotation axis u', es: 'un eje de giro u' },
+];
+
+function themeOf(el: HTMLElement): ThemeName {
+  const t = el.dataset.theme;
+  return t === 'dark' || t === 'projector' ? t : 'light';
+}
+
+/**
+ * Writes the tokens as CSS custom properties on an element, in the shade its theme
+ * (`data-theme`) needs for text: `--c-i`, `--c-plane1`, ... (and `--c-<token>-line` for lines), and
+ * keeps them so when the theme changes.
+ */
+export function applyColorVariables(el: HTMLElement): void {
+  let last: ThemeName | null = null;
+  const write = (): void => {
+    const theme = themeOf(el);
+    if (theme === last) return;
+    last = theme;
+    for (const token of Object.keys(COLORS) as ColorToken[]) {
+      el.style.setProperty(`--c-${token}`, colorFor(token, theme, 'text'));
+      el.style.setProperty(`--c-${token}-line`, colorFor(token, theme, 'line'));
+    }
+  };
+  write();
+  if (typeof MutationObserver !== 'undefined')
+    new MutationObserver(write).observe(el, { attributes: true, attributeFilter: ['data-theme'] });
+}

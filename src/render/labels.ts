@@ -14,6 +14,7 @@
  */
 import * as THREE from 'three';
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+import { textColor, type ThemeName } from './colors';
 import type { Viewport } from './viewport';
 
 /** Conventional priorities: coordinate-axis names give way to everything else. */
@@ -337,6 +338,14 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
     }
   };
   const stop = viewport.onAfterRender(frame);
+  const theme = (): ThemeName => {
+    const t = document.documentElement.dataset.theme;
+    return t === 'dark' || t === 'projector' ? t : 'light';
+  };
+  const recolor = new MutationObserver(() => {
+    for (const r of recs) if (r.el.dataset.color) r.el.style.color = textColor(r.el.dataset.color, theme());
+  });
+  recolor.observe(document.documentElement, { attributes: true, attributeFilter: ['data-theme'] });
 
   function remove(r: Rec): void {
     sizes.unobserve(r.el);
@@ -350,7 +359,11 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
       const div = document.createElement('div');
       div.className = 'qlab-label';
       writeLabelText(div, text);
-      if (color) div.style.color = color;
+      // A token's hue, in the shade that reads as text on this theme's background (4.5:1).
+      if (color) {
+        div.dataset.color = color;
+        div.style.color = textColor(color, theme());
+      }
       const label = new CSS2DObject(div);
       div.style.pointerEvents = 'none';
       (div as HTMLElement & { __qlabLabel?: CSS2DObject }).__qlabLabel = label;
@@ -393,6 +406,7 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
     dispose() {
       stop();
       sizes.disconnect();
+      recolor.disconnect();
       for (const r of recs) remove(r);
       recs.length = 0;
       layer.remove();
