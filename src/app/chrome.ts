@@ -12,7 +12,7 @@ import type { DialogKind, Dialogs } from './dialogs';
 import { h } from './dom';
 import { t, type UiKey } from './i18n';
 import type { NoticeArea } from './notices';
-import { LANGS, THEMES, type Notice } from './params';
+import { LANGS, setPageParam, THEMES, type Notice } from './params';
 import { installPresenterKeys } from './presenter';
 import { SCENES } from './registry';
 import type { Change, Store, StoreState } from './store';
@@ -153,6 +153,98 @@ export function createChrome(root: HTMLElement, store: Store, opts: { defaultThe
 
   root.replaceChildren(header, noticesEl, main, blank);
 
+  // ---------- Stage mode (layout=stage, V), the embed tabs, embedHeight=auto ----------
+  // Stage: the view on the whole screen below a one-line header, the current step's key formula (the
+  // first highlighted derivation line, its typeset copy) as a caption under it, the derivation as a
+  // drawer. Narrow embeds: View · Derivation · Controls as tabs (app.css shows one at a time).
+  const pageQuery = new URLSearchParams(location.search);
+  const stageStep = h('p', { class: 'stage-step stage-only' });
+  const drawerButton = tx(
+    h('button', {
+      type: 'button',
+      class: 'tool-button stage-only',
+      'data-tool': 'drawer',
+      'aria-expanded': 'false',
+      'aria-controls': 'qlab-side',
+    }),
+    'stageDerivation',
+  );
+  side.id = 'qlab-side';
+  header.insertBefore(stageStep, menu);
+  header.querySelector('.tools')?.prepend(drawerButton);
+  const caption = h('div', { class: 'stage-caption stage-only', 'aria-hidden': 'true' });
+  viewSection.insertBefore(caption, viewHint);
+  let stage = false;
+  let captionQueued = false;
+  const updateCaption = (): void => {
+    captionQueued = false;
+    if (!stage) return;
+    const src =
+      derivList.querySelector('.deriv-line.is-current .katex-display') ??
+      derivList.querySelector('.katex-display');
+    const copy = src?.cloneNode(true) as HTMLElement | undefined;
+    copy?.querySelectorAll('.katex-mathml').forEach((m) => m.remove());
+    if (copy) caption.replaceChildren(copy);
+    else caption.replaceChildren();
+  };
+  new MutationObserver(() => {
+    if (stage && !captionQueued) {
+      captionQueued = true;
+      requestAnimationFrame(updateCaption);
+    }
+  }).observe(derivList, { subtree: true, childList: true, attributes: true, attributeFilter: ['class'] });
+  function setDrawer(open: boolean): void {
+    html.classList.toggle('stage-drawer-open', open);
+    drawerButton.setAttribute('aria-expanded', String(open));
+  }
+  function setStage(on: boolean): void {
+    stage = on;
+    html.classList.toggle('is-stage', on);
+    setPageParam('layout', on ? 'stage' : null);
+    if (!on) setDrawer(false);
+    updateCaption();
+    if (store.state) history.replaceState(null, '', `${location.pathname}${store.query()}${location.hash}`);
+  }
+  drawerButton.addEventListener('click', () => setDrawer(!html.classList.contains('stage-drawer-open')));
+  document.addEventListener('keydown', (e) => {
+    if (e.key === 'Escape' && html.classList.contains('stage-drawer-open') && !e.defaultPrevented)
+      setDrawer(false);
+  });
+  stage = pageQuery.get('layout') === 'stage';
+  html.classList.toggle('is-stage', stage);
+  setPageParam('layout', stage ? 'stage' : null);
+  const embedAuto = pageQuery.get('embedHeight') === 'auto';
+  html.classList.toggle('embed-auto', embedAuto);
+  setPageParam('embedHeight', embedAuto ? 'auto' : null);
+
+  const TABS = [
+    ['view', 'embedTabView'],
+    ['derivation', 'embedTabDerivation'],
+    ['controls', 'embedTabControls'],
+  ] as const;
+  const tabBar = tx(h('div', { class: 'embed-tabs', role: 'tablist' }), 'embedTabs', 'aria-label');
+  const tabButtons = TABS.map(([name, key]) => {
+    const b = tx(
+      h('button', {
+        type: 'button',
+        role: 'tab',
+        class: 'embed-tab',
+        'data-tab': name,
+        'aria-selected': 'false',
+      }),
+      key,
+    );
+    b.addEventListener('click', () => setTab(name));
+    tabBar.append(b);
+    return b;
+  });
+  function setTab(name: (typeof TABS)[number][0]): void {
+    html.dataset.embedTab = name;
+    tabButtons.forEach((b) => b.setAttribute('aria-selected', String(b.dataset.tab === name)));
+  }
+  setTab('view');
+  root.insertBefore(tabBar, main);
+
   // ---------- Dialogs (keys, conventions, share: their own chunk) ----------
   let dialogs: Promise<Dialogs> | null = null;
   function toggleDialog(kind: DialogKind): void {
@@ -225,6 +317,7 @@ export function createChrome(root: HTMLElement, store: Store, opts: { defaultThe
     prevButton.disabled = common.step <= 1;
     nextButton.disabled = common.step >= n;
     stepBar.hidden = n <= 1;
+    stageStep.textContent = `${tr(def.title, common.lang)} · ${stepIndicator.textContent}`;
   }
 
   // ---------- Events ----------
@@ -252,6 +345,8 @@ export function createChrome(root: HTMLElement, store: Store, opts: { defaultThe
     stepCount: () => store.state.def.steps.length,
     projector: () => setTheme(store.state.common.theme === 'projector' ? themeBeforeProjector : 'projector'),
     help: () => toggleDialog('help'),
+    stage: () => setStage(!stage),
+    fullscreenTarget: () => left,
     scene: (i) => {
       if (i < SCENES.length) store.setScene(SCENES[i]);
     },

@@ -51,6 +51,12 @@ export const UI = {
   share: { en: 'Share / embed', es: 'Compartir / insertar' },
   noticesLabel: { en: 'Notices', es: 'Avisos' },
   erratum: { en: 'On the printed lecture', es: 'Sobre el texto impreso' },
+  stageDerivation: { en: 'Derivation', es: 'Desarrollo' },
+  stageLeave: { en: 'Leave stage mode (V)', es: 'Salir del modo escenario (V)' },
+  embedTabs: { en: 'Show', es: 'Mostrar' },
+  embedTabView: { en: 'View', es: 'Vista' },
+  embedTabDerivation: { en: 'Derivation', es: 'Desarrollo' },
+  embedTabControls: { en: 'Controls', es: 'Controles' },
   blankHint: {
     en: 'Screen blanked: press B to show it again.',
     es: 'Pantalla en negro: pulse B para volver a mostrarla.',

@@ -11,6 +11,7 @@ export type KeyAction =
   | { type: 'blank' }
   | { type: 'projector' }
   | { type: 'help' }
+  | { type: 'stage' }
   | { type: 'scene'; index: number };
 
 export interface KeyLike {
@@ -48,6 +49,9 @@ export function keyAction(e: KeyLike): KeyAction | null {
       return { type: 'projector' };
     case '?':
       return { type: 'help' };
+    case 'v':
+    case 'V':
+      return { type: 'stage' };
   }
   if (/^[1-9]$/.test(e.key)) return { type: 'scene', index: Number(e.key) - 1 };
   return null;
@@ -82,6 +86,10 @@ export interface PresenterTargets {
   projector(): void;
   help(): void;
   scene(index: number): void;
+  /** V: stage mode on / off (the view on the whole screen, the key formula as its caption). */
+  stage?(): void;
+  /** What F puts in fullscreen: the view (default: the whole page). */
+  fullscreenTarget?(): Element;
 }
 
 /** Listens for the presenter keys on the document (README, "Presenter keys"). */
@@ -113,7 +121,10 @@ export function installPresenterKeys(to: PresenterTargets): void {
         break;
       case 'fullscreen':
         if (document.fullscreenElement) void document.exitFullscreen().catch(() => undefined);
-        else void document.documentElement.requestFullscreen?.().catch(() => undefined);
+        else
+          void (to.fullscreenTarget?.() ?? document.documentElement)
+            .requestFullscreen?.()
+            .catch(() => undefined);
         break;
       case 'blank':
         blank.hidden = !blank.hidden;
@@ -123,6 +134,9 @@ export function installPresenterKeys(to: PresenterTargets): void {
         break;
       case 'help':
         to.help();
+        break;
+      case 'stage':
+        to.stage?.();
         break;
       case 'scene':
         to.scene(action.index);
