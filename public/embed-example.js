@@ -1,6 +1,8 @@
 // The example host page's script: keeps two Quaternion Lab frames in sync through the postMessage
 // protocol (README, "Embedding"). Text only (textContent); the frames' messages are data, never HTML.
-const frames = [...document.querySelectorAll('iframe[data-qlab]')];
+// The frames kept in sync (a frame with data-auto-height only reports its height).
+const frames = [...document.querySelectorAll('iframe[data-qlab]:not([data-auto-height])')];
+const allFrames = [...document.querySelectorAll('iframe[data-qlab]')];
 const log = document.getElementById('log');
 const origin = location.origin;
 
@@ -9,7 +11,7 @@ function say(text) {
 }
 
 function frameOf(source) {
-  return frames.find((f) => f.contentWindow === source);
+  return allFrames.find((f) => f.contentWindow === source);
 }
 
 /** The parameters both frames share: everything but the language and the theme of each reader. */
@@ -33,7 +35,13 @@ window.addEventListener('message', (e) => {
   const d = e.data;
   if (!from || !d || typeof d !== 'object' || typeof d.type !== 'string') return;
   if (d.type === 'qlab:ready') say(`${from.id}: ready (${String(d.scene)})`);
-  else if (d.type === 'qlab:resize') say(`${from.id}: content height ${Number(d.height)} px`);
+  else if (d.type === 'qlab:resize') {
+    const height = Number(d.height);
+    say(`${from.id}: content height ${height} px`);
+    // A frame with embedHeight=auto gets the height its content asks for (within sane bounds).
+    if (from.hasAttribute('data-auto-height') && Number.isFinite(height))
+      from.style.height = `${Math.min(4000, Math.max(240, Math.ceil(height)))}px`;
+  } else if (!frames.includes(from)) return;
   else if (d.type === 'qlab:state') {
     const params = shared(d.params ?? {});
     say(`${from.id}: state ${JSON.stringify([d.scene, params]).slice(0, 160)}`);
