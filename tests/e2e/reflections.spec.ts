@@ -87,6 +87,7 @@ async function waitForType(page: Page, type: string): Promise<QlabState> {
 test('two planes: intersecting, parallel, coincident and nearly parallel, through the URL and set-state', async ({
   page,
 }) => {
+  test.setTimeout(150_000); // software WebGL on two shared cores
   const console = watchConsole(page);
   // Intersecting, from the URL: rotation by 2φ = 2·acos(0.6) about (0, −0.6, 0.8).
   await openScene(page, 'scene=reflections&count=2&n1=1,0,0&d1=0&n2=0.6,0.64,0.48&d2=0', 'reflections');
@@ -127,6 +128,7 @@ test('two planes: intersecting, parallel, coincident and nearly parallel, throug
 test('four planes make a screw; a rigid motion typed in the panel comes back as four planes', async ({
   page,
 }) => {
+  test.setTimeout(150_000); // software WebGL on two shared cores
   const console = watchConsole(page);
   await openScene(page, 'scene=reflections&step=5', 'reflections');
   // The URL gave no planes: step 5's own are applied.
@@ -172,6 +174,7 @@ test('four planes make a screw; a rigid motion typed in the panel comes back as 
 test('one plane: the mirror image; a zero normal falls back to the default with a notice', async ({
   page,
 }) => {
+  test.setTimeout(150_000); // software WebGL on two shared cores
   const console = watchConsole(page);
   await openScene(page, 'scene=reflections&count=1&n1=0,0,0&d1=0.5', 'reflections');
   await expect(page.locator('.notice').first()).toContainText('n1');
@@ -187,6 +190,7 @@ test('one plane: the mirror image; a zero normal falls back to the default with 
 });
 
 test('presenter keys apply each step’s planes; the proof of Theorem 2.1 says −q̄', async ({ page }) => {
+  test.setTimeout(150_000); // software WebGL on two shared cores
   const console = watchConsole(page);
   await openScene(page, 'scene=reflections', 'reflections');
   expect(derivedOf(await getState(page)).type).toBe('reflection');
