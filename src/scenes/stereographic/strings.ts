@@ -11,6 +11,7 @@ export const VIEW: Record<string, Text> = {
   px: { en: 'p(x)', es: 'p(x)' },
   line: { en: 'ℝ', es: 'ℝ' },
   plane: { en: 'ℂ (x₃ = 0)', es: 'ℂ (x₃ = 0)' },
+  planeP: { en: 'ℂ (the plane ⊥ P)', es: 'ℂ (el plano ⊥ P)' },
   circle: { en: 'C', es: 'C' },
   image: { en: 'p(C)', es: 'p(C)' },
   fixedU: { en: 'p(u)', es: 'p(u)' },

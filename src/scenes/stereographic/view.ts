@@ -75,7 +75,7 @@ export function createStereoView(
     pc: t('image'),
   };
   const rigA = createRig(layer, { ...rigText, pole: 'N' });
-  const rigB = createRig(layer, { ...rigText, pole: t('poleP') });
+  const rigB = createRig(layer, { ...rigText, plane: t('planeP'), pole: t('poleP') });
   const hopf = createHopfFigure(
     layer,
     { base: t('base'), infinity: t('infinity') },
