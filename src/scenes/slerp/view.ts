@@ -163,12 +163,12 @@ export function createView(viewport: Viewport): View {
     dashSize: 0.1,
   });
   s3.group.add(trace.object, otherTrace.object);
-  const dotGeometry = new THREE.SphereGeometry(0.1, 20, 14);
+  const dotGeometry = new THREE.SphereGeometry(0.075, 20, 14);
   const mkDot = (color: string, label: string | null): THREE.Mesh => {
     const m = new THREE.Mesh(dotGeometry, new THREE.MeshBasicMaterial({ color }));
     s3.group.add(m);
     if (label) {
-      const l = split.labels.add(m, label, color, new THREE.Vector3(0.16, 0, 0.2), {
+      const l = split.labels.add(m, label, color, new THREE.Vector3(0.14, 0, 0.16), {
         priority: LABEL_PRIORITY.key,
       });
       l.element.classList.add('slerp-s3-label');
@@ -179,7 +179,7 @@ export function createView(viewport: Viewport): View {
   const dotQf = mkDot(COLORS.q, 'q_f');
   const dotMinusQf = mkDot(COLORS.minusQ, '−q_f');
   const dotQt = mkDot(COLORS.slerp, 'q_t');
-  dotQt.scale.setScalar(1.5);
+  dotQt.scale.setScalar(1.3);
   const place = (m: THREE.Mesh, q: Quat): void => {
     m.visible = s3.project(q, _v) !== 'infinity';
     m.position.copy(_v);
