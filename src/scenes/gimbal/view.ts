@@ -20,7 +20,7 @@ import {
 import { toThreeQuaternion } from '../../render/adapters';
 import { createAxes } from '../../render/axes';
 import { COLORS, THEME_VIEW } from '../../render/colors';
-import { createLabelLayer } from '../../render/labels';
+import { createLabelLayer, LABEL_PRIORITY } from '../../render/labels';
 import type { Viewport } from '../../render/viewport';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { createAircraft } from './aircraft';
@@ -31,12 +31,26 @@ import { LABELS, RING_NAMES } from './strings';
 
 /** Where the quaternion twin sits, beside the rig. */
 const TWIN_POS = new THREE.Vector3(0.4, 4.0, 0.3);
-/** What the camera frames: the rig (radius about 2.4 at the origin) and the twin beside it. */
-const FRAME_BOX = { min: [-2.0, -2.4, -2.4], max: [2.4, 5.4, 2.4] } as const;
+/**
+ * What the camera frames: the rig (radius about 2.45 at the origin) and the twin beside it, about
+ * FRAME_HALF_WIDE across the screen and FRAME_HALF_TALL up it from FRAME_CENTRE. frameBox fits a
+ * sphere to the view's shorter side, so the sphere asked for is the one whose fit leaves room for
+ * both extents at this view's shape (a wide view needs only the height; a tall one the width).
+ */
+const FRAME_CENTRE = [0.2, 1.3, 0] as const;
+const FRAME_HALF_TALL = 2.75;
+const FRAME_HALF_WIDE = 3.9;
 const FRAME_DIR = [6.0, 2.75, 3.15] as const;
+const FRAME_FILL = 0.95;
 /** The viewport's own starting camera: a view still there was not moved by the reader. */
 const DEFAULT_CAMERA = [4.5, 3.2, 5.5] as const;
 const Y_AXIS = new THREE.Vector3(0, 1, 0);
+/** The bars' base (twin frame, z) and how far from it a component's name sits. */
+const BAR_BASE_Z = -1.2;
+const BAR_LABEL_BELOW = BAR_BASE_Z - 0.22;
+const BAR_LABEL_ABOVE = BAR_BASE_Z + 0.22;
+/** Ring labels sit this far outside their ring, so that they never lie on the tube. */
+const RING_LABEL_OUT = 0.42;
 
 export interface GimbalView {
   /** Shows the stored state (rebuilds the rig when the order changed). */
@@ -52,18 +66,33 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
   viewport.scene.add(world);
   const labels = createLabelLayer(viewport);
 
-  // A camera the shell restored (a remount) is left where the reader put it.
+  // Every step is about the rig and the twin beside it: framed at mount (unless the shell restored
+  // the reader's camera on a remount) and again, gliding, when the step changes; the reader's orbit
+  // is kept within a step.
   const v = viewport.getView();
   const untouched = v.position.every((c, k) => Math.abs(c - DEFAULT_CAMERA[k]) < 1e-6);
-  if (untouched) viewport.frameBox(FRAME_BOX, { direction: FRAME_DIR, fill: 0.9 });
+  function frameBox(): { min: [number, number, number]; max: [number, number, number] } {
+    const w = viewport.host.clientWidth;
+    const h = viewport.host.clientHeight;
+    const aspect = w > 0 && h > 0 ? w / h : 1;
+    const r =
+      aspect >= 1
+        ? Math.max(FRAME_HALF_TALL, FRAME_HALF_WIDE / aspect)
+        : Math.max(FRAME_HALF_WIDE, FRAME_HALF_TALL * aspect);
+    const a = r / Math.sqrt(3);
+    const c = FRAME_CENTRE;
+    return { min: [c[0] - a, c[1] - a, c[2] - a], max: [c[0] + a, c[1] + a, c[2] + a] };
+  }
+  if (untouched) viewport.frameBox(frameBox(), { direction: FRAME_DIR, fill: FRAME_FILL });
+  let step = initial.step;
 
-  // World axes, small, at the stand's foot.
-  const axes = createAxes(0.9);
-  axes.position.set(-0.6, 3.7, 2.1);
+  // World axes, small, between the rig and the twin, below them.
+  const axes = createAxes(0.8);
+  axes.position.set(0.6, 2.4, -2.3);
   world.add(axes);
   (['x (i)', 'y (j)', 'z (k)'] as const).forEach((t, k) => {
     const p = new THREE.Vector3(k === 0 ? 1.1 : 0, k === 1 ? 1.1 : 0, k === 2 ? 1.1 : 0);
-    labels.add(axes, t, AXIS_COLORS[k], p);
+    labels.add(axes, t, AXIS_COLORS[k], p, { priority: LABEL_PRIORITY.axis });
   });
 
   // The rig, rebuilt when the order changes.
@@ -73,9 +102,10 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
   let ringLabels: CSS2DObject[] = [];
 
   // Ghost of the other order (step 2): same angles, product reversed.
-  const ghost = createAircraft({ length: 1.7, opacity: 0.5, color: COLORS.plane2, accent: COLORS.plane2 });
+  const ghost = createAircraft({ length: 1.7, opacity: 0.5, color: COLORS.euler, accent: COLORS.euler });
   world.add(ghost);
-  const ghostLabel = labels.add(ghost, '', COLORS.plane2, new THREE.Vector3(0.95, 0, 0.15));
+  // Above the ghost's fin, away from the inner ring's label; it gives way to the rings' labels.
+  const ghostLabel = labels.add(ghost, '', COLORS.euler, new THREE.Vector3(-0.5, 0, 0.75), { priority: -1 });
 
   // The quaternion twin: the same orientation from q alone, and q's components as bars.
   const twinGroup = new THREE.Group();
@@ -83,16 +113,21 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
   world.add(twinGroup);
   const twin = createAircraft({ length: 1.7 });
   twinGroup.add(twin);
-  const twinLabel = labels.add(twinGroup, '', COLORS.q, new THREE.Vector3(0, 0, 1.2));
+  const twinLabel = labels.add(twinGroup, '', COLORS.q, new THREE.Vector3(0, 0, 1.2), {
+    priority: LABEL_PRIORITY.key,
+  });
   const barColors = [COLORS.q, COLORS.i, COLORS.j, COLORS.k];
   const barGeom = new THREE.BoxGeometry(0.22, 0.22, 1);
   const bars = barColors.map((c, k) => {
     const mesh = new THREE.Mesh(barGeom, new THREE.MeshStandardMaterial({ color: c, roughness: 0.5 }));
     mesh.position.set(0, -0.84 + k * 0.56, -1.2);
     twinGroup.add(mesh);
-    labels.add(twinGroup, `a${'₀₁₂₃'[k]}`, c, new THREE.Vector3(0.3, -0.84 + k * 0.56, -2.35));
     return mesh;
   });
+  // Each component's name at its bar's foot, on the side the bar does not grow to (pose moves it).
+  const barLabels = barColors.map((c, k) =>
+    labels.add(twinGroup, `a_${k}`, c, new THREE.Vector3(0, -0.84 + k * 0.56, BAR_LABEL_BELOW)),
+  );
   const barBase = new THREE.Mesh(
     new THREE.BoxGeometry(0.5, 2.2, 0.02),
     new THREE.MeshStandardMaterial({ color: COLORS.body, transparent: true, opacity: 0.5 }),
@@ -111,8 +146,8 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
     lostArrow.add(shaft, head);
   }
   world.add(lostArrow);
-  const lostLabel = labels.add(world, '', COLORS.minusQ);
-  const alignedLabel = labels.add(world, '', COLORS.euler);
+  const lostLabel = labels.add(world, '', COLORS.minusQ, undefined, { priority: LABEL_PRIORITY.key });
+  const alignedLabel = labels.add(world, '', COLORS.euler, undefined, { priority: LABEL_PRIORITY.key });
 
   // Scratch (pose allocates nothing).
   const rad: MutVec3 = [0, 0, 0];
@@ -126,9 +161,12 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
       l.removeFromParent();
       l.element.remove();
     }
-    ringLabels = [rig.outer, rig.middle, rig.inner].map((ring, k) =>
-      labels.add(ring.object, '', undefined, rig.labelAnchors[k]),
-    );
+    ringLabels = [rig.outer, rig.middle, rig.inner].map((ring, k) => {
+      const at = rig.labelAnchors[k].clone();
+      at.setLength(at.length() + RING_LABEL_OUT);
+      return labels.add(ring.object, '', undefined, at, { priority: 1 });
+    });
+    labels.avoid([rig.body]);
   }
   buildRingLabels();
 
@@ -164,7 +202,8 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
     for (let k = 0; k < 4; k++) {
       const c = qq[k];
       bars[k].scale.z = Math.max(Math.abs(c), 0.004);
-      bars[k].position.z = -1.2 + c / 2;
+      bars[k].position.z = BAR_BASE_Z + c / 2;
+      barLabels[k].position.z = c >= 0 ? BAR_LABEL_BELOW : BAR_LABEL_ABOVE;
     }
     const locked = isGimbalLock(rad, order);
     rig.outer.setHighlight(locked);
@@ -190,6 +229,10 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
 
   function update(snap: Snapshot<Params, GimbalModel>): void {
     const m = snap.model;
+    if (snap.step !== step) {
+      step = snap.step;
+      viewport.frameBox(frameBox(), { direction: FRAME_DIR, fill: FRAME_FILL, animate: !snap.reducedMotion });
+    }
     if (m.order !== order) {
       order = m.order;
       rig.dispose();
