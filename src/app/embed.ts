@@ -54,7 +54,7 @@ export function createEmbed(store: Store, viewEl: HTMLElement): Embed {
   function stateMessage(snap?: Snapshot): StateMessage {
     const { def, common } = store.state;
     const lc = lifecycle;
-    const shown = snap ?? lc?.snapshot();
+    const shown = snap ?? lc?.displayed();
     return {
       type: 'qlab:state',
       scene: def.id,

@@ -44,6 +44,8 @@ export interface Lifecycle {
   readonly mounted: boolean;
   /** The current state with its model (cached per state). */
   snapshot(): Snapshot;
+  /** What is shown now: during an animation the live frame's values (`ctx.live`), else `snapshot()`. */
+  displayed(): Snapshot;
   /** `derive` of a snapshot (the current one by default); {} when none or when it throws. */
   derive(snap?: Snapshot): Record<string, unknown>;
   /** Resolves when the latest scene shown has loaded (or failed). */
@@ -130,7 +132,8 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
   function describe(snap: Snapshot): void {
     if (!module) return;
     try {
-      chrome.readout.textContent = module.describe(snap);
+      const text = module.describe(snap);
+      if (chrome.readout.textContent !== text) chrome.readout.textContent = text;
     } catch (err) {
       console.error(err);
     }
@@ -146,10 +149,14 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
 
   /** Values of the frame on screen while a scene animates (`ctx.live`); never stored or written to the URL. */
   let liveParams: Record<string, ParamValue> | null = null;
+  /** What the derivation, readout and `qlab:state` show now: the live frame's values, else the state. */
+  let liveSnap: Snapshot | null = null;
   const renderLive = throttle(() => {
     if (!module) return;
-    const shown = liveParams ? withModel(stateOf(liveParams)) : snapshot();
+    liveSnap = liveParams ? withModel(stateOf(liveParams)) : null;
+    const shown = liveSnap ?? snapshot();
     renderDerivation(shown);
+    describe(shown);
     opts.onLive(shown);
   }, LIVE_THROTTLE_MS);
 
@@ -286,12 +293,14 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
       return handle !== null;
     },
     snapshot,
+    displayed: () => liveSnap ?? snapshot(),
     derive,
     shown: () => showing,
     mountView,
     unmountView,
     update(state, change) {
       liveParams = null;
+      liveSnap = null;
       if (change.scene) {
         showing = showScene(state.def);
         return;

@@ -431,3 +431,44 @@ test('a burst of 2,000 messages from a host page is absorbed: every id answered,
   expect(new URLSearchParams(s).get('q')).toBe(result.lastQ.join(','));
   consoleWatch.expectNone();
 });
+
+test('the derivation re-typesets only the lines whose TeX changed', async ({ page }) => {
+  const consoleWatch = watchConsole(page);
+  await openScene(page, 'scene=algebra&step=1&lang=en', 'algebra');
+  await expectFormulas(page);
+  // Tag every typeset formula and remember its TeX (KaTeX keeps the source in the MathML annotation).
+  const before = await page.evaluate(() =>
+    [...document.querySelectorAll('.deriv-math')].map((m, i) => {
+      const k = m.querySelector('.katex') as (HTMLElement & { __tag?: number }) | null;
+      if (k) k.__tag = i;
+      return m.querySelector('annotation')?.textContent ?? '';
+    }),
+  );
+  expect(before.length).toBeGreaterThan(1);
+  // Change q only: the lines that do not mention q's numbers keep their typeset nodes.
+  await setState(page, { q: [2, 0, 1, 1] });
+  await expect
+    .poll(() => page.evaluate(() => document.querySelector('.deriv-math annotation')?.textContent ?? ''))
+    .not.toBe('');
+  const after = await page.evaluate(() =>
+    [...document.querySelectorAll('.deriv-math')].map((m) => ({
+      tex: m.querySelector('annotation')?.textContent ?? '',
+      tag: (m.querySelector('.katex') as (HTMLElement & { __tag?: number }) | null)?.__tag ?? null,
+    })),
+  );
+  expect(after.length).toBe(before.length);
+  let kept = 0;
+  let redone = 0;
+  after.forEach((line, i) => {
+    if (line.tex === before[i]) {
+      expect(line.tag, `line ${i} kept its TeX, so it must not be typeset again`).toBe(i);
+      kept++;
+    } else {
+      expect(line.tag, `line ${i} changed, so it is typeset again`).toBeNull();
+      redone++;
+    }
+  });
+  expect(kept).toBeGreaterThan(0);
+  expect(redone).toBeGreaterThan(0);
+  consoleWatch.expectNone();
+});
