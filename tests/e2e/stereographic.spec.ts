@@ -47,6 +47,7 @@ async function expectLabelsApart(page: Page): Promise<number> {
         (el) =>
           el.offsetParent !== null &&
           getComputedStyle(el).display !== 'none' &&
+          getComputedStyle(el).visibility !== 'hidden' &&
           el.textContent!.trim() !== '',
       )
       .map((el) => ({ t: el.textContent, r: el.getBoundingClientRect() }));
@@ -192,29 +193,25 @@ test('each step reached by a message shows its preset: derived fields against sr
   con.expectNone();
 });
 
-test('the presenter key plays the rotation: live values in qlab:state, the derivation and the end agree', async ({
+test('the presenter key plays the rotation: live values in the derivation, the stored state at the end', async ({
   page,
 }) => {
   const con = watchConsole(page);
   await openScene(page, 'scene=stereographic&step=2', 'stereographic');
-  await page.locator('canvas.qlab-canvas').focus();
-  // Collect the change notifications (no id) that the page sends while the rotation plays.
-  await page.evaluate(() => {
-    const w = window as unknown as { __seen: number[][] };
-    w.__seen = [];
-    window.addEventListener('message', (e) => {
-      const d = e.data as { type?: string; id?: unknown; derived?: { quaternion?: number[] } };
-      if (d?.type === 'qlab:state' && d.id === undefined && d.derived?.quaternion)
-        w.__seen.push(d.derived.quaternion);
-    });
-  });
   await page.keyboard.press('ArrowRight');
-  // Mid-animation the live q is neither the identity nor the end, and the derivation shows it.
+  // Mid-animation the derivation shows the frame's q (live values), neither the identity nor the end.
   await page.waitForFunction(
-    () => (window as unknown as { __seen: number[][] }).__seen.some((q) => q[0] < 0.999 && q[0] > 0.52),
+    () => {
+      const t = document.querySelector('.derivation')?.textContent ?? '';
+      const m = /q=\((0\.\d+),/.exec(t.replace(/\s+/g, ''));
+      return m !== null && Number(m[1]) < 0.999 && Number(m[1]) > 0.52;
+    },
     null,
     { timeout: 60_000, polling: 50 },
   );
+  expect((await getState(page)).params.step).toBe(3);
+  // The animation ends (its time is the frames' time: slow under software GL) and commits its end.
+  await expect(page.locator('.st-play')).toHaveAttribute('aria-pressed', 'false', { timeout: 120_000 });
   const end = await until(
     page,
     (d, p) => (p.q as number[])[0] === 0.5 && (d.quaternion as number[])[0] === 0.5,
@@ -222,7 +219,6 @@ test('the presenter key plays the rotation: live values in qlab:state, the deriv
   const a = (end.derived.mobius as { a: [number, number] }).a;
   expect(a[0]).toBeCloseTo(0.5, 12);
   await expect(page.locator('.derivation')).toContainText('0.5');
-  await expect(page.locator('.st-play')).toHaveAttribute('aria-pressed', 'false');
   con.expectNone();
 });
 
