@@ -137,6 +137,8 @@ export function createPanel(container: HTMLElement, lang: Lang, cb: PanelCallbac
     for (const [e, key] of texts) e.textContent = tr(STR[key], l);
     playBtn.textContent = tr(playingNow ? STR.playing : STR.play, l);
     proofLink.textContent = fill(tr(STR.statementLink, l), { step: THEOREM_STATEMENT_STEP });
+    // The same language on the other side of the link (English is the page's default).
+    proofLink.setAttribute('href', l === 'en' ? STATEMENT_HREF : `${STATEMENT_HREF}&lang=${l}`);
     showError();
   }
   setLang(lang);
