@@ -2,7 +2,7 @@
  * Screenshots of scene `double-cover` for a person to look at (screenshots/double-cover/,
  * git-ignored): every step at 1280x720 (each opened by its URL with only `step`), and steps 2 and 5
  * at 1920x1080 in the projector theme, 1024x768, a 390x844 phone and a 700x450 embed; a Spanish
- * step 3. Each must also draw and render its formulas.
+ * step 3. Each must also draw, and render its formulas where the page shows them (not in an embed).
  */
 import { test, type Page } from '@playwright/test';
 import { expectDrawn, expectFormulas } from './helpers';
@@ -36,7 +36,8 @@ for (const shot of SHOTS) {
   test(`screenshot ${shot.name}`, async ({ page }) => {
     await page.setViewportSize({ width: shot.width, height: shot.height });
     await openScene(page, `scene=double-cover&${shot.query}`, 'double-cover');
-    await expectFormulas(page);
+    // An embed shows the view alone (no derivation panel).
+    if (!shot.query.includes('embed=1')) await expectFormulas(page);
     await expectDrawn(page, 1500);
     await page.screenshot({ path: `screenshots/double-cover/${shot.name}.png` });
   });
