@@ -38,7 +38,7 @@ const TWIN_POS = new THREE.Vector3(0.4, 4.0, 0.3);
  * both extents at this view's shape (a wide view needs only the height; a tall one the width).
  */
 const FRAME_CENTRE = [0.2, 1.3, 0] as const;
-const FRAME_HALF_TALL = 2.75;
+const FRAME_HALF_TALL = 3.1;
 const FRAME_HALF_WIDE = 3.9;
 const FRAME_DIR = [6.0, 2.75, 3.15] as const;
 const FRAME_FILL = 0.95;
@@ -88,7 +88,7 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
 
   // World axes, small, between the rig and the twin, below them.
   const axes = createAxes(0.8);
-  axes.position.set(0.6, 2.4, -2.3);
+  axes.position.set(0.6, 2.5, -2.0);
   world.add(axes);
   (['x (i)', 'y (j)', 'z (k)'] as const).forEach((t, k) => {
     const p = new THREE.Vector3(k === 0 ? 1.1 : 0, k === 1 ? 1.1 : 0, k === 2 ? 1.1 : 0);
