@@ -1,5 +1,6 @@
 /** Entry point: the styles and the shell. Everything else lives in src/app and the scenes. */
 import './styles/app.css';
+import './styles/print.css';
 import { startShell } from './app/shell';
 
 const root = document.getElementById('app');

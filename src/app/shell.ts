@@ -14,6 +14,7 @@ import { browserLang } from './i18n';
 import { createLifecycle, type Lifecycle } from './lifecycle';
 import { parseQuery } from './params';
 import { SCENES } from './registry';
+import { installPrint } from './print';
 import { createStore, initialState } from './store';
 
 export function startShell(root: HTMLElement): void {
@@ -62,6 +63,7 @@ export function startShell(root: HTMLElement): void {
   });
   const lc = lifecycle;
   installDebug(store, lc);
+  installPrint(root, store, lc);
 
   window.addEventListener('popstate', () => {
     const { common } = store.state;
