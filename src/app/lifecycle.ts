@@ -91,12 +91,10 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
   }
   function withModel(state: SceneState): Snapshot {
     let model: unknown = undefined;
-    if (module?.model) {
-      try {
-        model = module.model(state);
-      } catch (err) {
-        console.error(err);
-      }
+    try {
+      model = module?.model(state);
+    } catch (err) {
+      console.error(err);
     }
     return { ...state, model };
   }

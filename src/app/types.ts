@@ -234,9 +234,8 @@ export interface SceneModule<V = AnyParams, M = unknown> {
   /**
    * Pure: the validated state -> the scene's model (everything the scene computes from it). The shell
    * calls it once per state and passes the result, as `snapshot.model`, to all the functions below.
-   * (Optional only while scenes move to this shape: without it `model` is undefined.)
    */
-  model?(state: SceneState<V>): M;
+  model(state: SceneState<V>): M;
   /** Builds the view (and any panel DOM) and returns its handle. */
   mount(host: SceneHost, snapshot: Snapshot<V, M>, ctx: SceneContext<V>): SceneHandle<V, M>;
   /**
