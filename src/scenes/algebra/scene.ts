@@ -24,7 +24,7 @@ const TURN_DURATION_MS = 1200;
 /** Share of the view's shorter side the step's objects fill. */
 const STEP_FILL = 0.9;
 /** How far the camera leans towards the tip of n at a rotation step (added to its direction). */
-const TOWARDS_N = 0.9;
+const TOWARDS_N = 1.4;
 
 const copy4 = (a: ArrayLike<number>): Quat => [a[0], a[1], a[2], a[3]];
 const sameQuat = (a: Quat, b: Quat): boolean =>

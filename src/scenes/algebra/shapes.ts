@@ -76,9 +76,9 @@ const TUBE_SEGMENTS = 8;
 /**
  * An arc with an arrowhead: a partial torus (three.js core: no line shader in the first scene's
  * chunk), turned so that it starts along `start` and winds by the right-hand rule about `axis`.
- * Its triangles are ordered along the arc, so `reveal(t)` draws the first share t of it by the draw
- * range alone (no allocation while the body turns); the tube is rebuilt only when the angle (to
- * 0.1°) or the thickness changes, never during an animation.
+ * The whole arc is drawn; `reveal(t)` moves the arrowhead along it as the body turns (no
+ * allocation); the tube is rebuilt only when the angle (to 0.1°) or the thickness changes, never
+ * during an animation.
  */
 export class Arc {
   readonly group = new THREE.Group();
@@ -106,8 +106,12 @@ export class Arc {
       this.radius = radius;
       this.thickness = thickness;
       this.tube.geometry.dispose();
-      this.tube.geometry = alongArc(
-        new THREE.TorusGeometry(radius, thickness, TUBE_SEGMENTS, ARC_SEGMENTS, Math.max(a, 1e-3)),
+      this.tube.geometry = new THREE.TorusGeometry(
+        radius,
+        thickness,
+        TUBE_SEGMENTS,
+        ARC_SEGMENTS,
+        Math.max(a, 1e-3),
       );
     }
     // Frame: x along start, z along the axis, y = z × x; the torus winds from x towards y.
@@ -120,10 +124,9 @@ export class Arc {
     this.reveal(1);
   }
 
-  /** Draws the first share t of the arc, with the arrowhead at its end. */
+  /** Puts the arrowhead at the share t of the arc (where the body's turn has reached). */
   reveal(t: number): void {
     const k = Math.max(1, Math.round(Math.min(1, Math.max(0, t)) * ARC_SEGMENTS));
-    this.tube.geometry.setDrawRange(0, k * TUBE_SEGMENTS * 6);
     const phi = (this.keyAngle * k) / ARC_SEGMENTS;
     this.head.position.set(this.radius * Math.cos(phi), this.radius * Math.sin(phi), 0);
     this.head.rotation.set(0, 0, phi);
@@ -134,22 +137,6 @@ export class Arc {
     this.tube.geometry.dispose();
     this.material.dispose();
   }
-}
-
-/**
- * TorusGeometry lists its triangles ring by ring around the tube; this reorders them segment by
- * segment along the arc, so that a draw range is a prefix of the arc.
- */
-function alongArc(geo: THREE.BufferGeometry): THREE.BufferGeometry {
-  const index = geo.getIndex();
-  if (!index) return geo;
-  const src = index.array;
-  const out = new Uint32Array(src.length);
-  for (let j = 0; j < TUBE_SEGMENTS; j++)
-    for (let i = 0; i < ARC_SEGMENTS; i++)
-      for (let c = 0; c < 6; c++) out[(i * TUBE_SEGMENTS + j) * 6 + c] = src[(j * ARC_SEGMENTS + i) * 6 + c];
-  geo.setIndex(new THREE.BufferAttribute(out, 1));
-  return geo;
 }
 
 /** A thin rod between two points (the edges of the sum's parallelogram). */

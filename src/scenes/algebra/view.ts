@@ -29,8 +29,8 @@ const MIN_AXIS = 1.6;
 const AXIS_BUILT = 2.2;
 /** The axis n is drawn this long; the angle arc has this radius and sits this far along n. */
 const N_LENGTH = 1.9;
-const ARC_RADIUS = 0.7;
-const ARC_LIFT = 1.2;
+const ARC_RADIUS = 1;
+const ARC_LIFT = 0.9;
 /** The half-size of the body (the F is 1.4 tall), for framing. */
 const BODY_RADIUS = 0.8;
 
@@ -212,7 +212,7 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
     body.quaternion.copy(toThreeQuaternion(_q, _tq));
   }
 
-  /** The angle θ of q/|q|: the arc, drawn as far as the body has turned, and its label. */
+  /** The angle θ of q/|q|: the arc, its arrowhead where the body's turn has reached, and its label. */
   function placeArc(tube: number, withText: boolean): void {
     const on = shows(current.step).rotation && frame.turn.angleRad > 1e-9;
     angleArc.group.visible = on;
@@ -225,7 +225,7 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
     // The label beside the middle of the arc: its start turned by θ/2 about n, a little outside.
     fromAxisAngle(n, frame.turn.angleRad / 2, _q);
     rotate(_q, _v, _w);
-    const out = ARC_RADIUS + 0.35;
+    const out = ARC_RADIUS + 0.6;
     angleLabel.position.set(
       _w[0] * out + n[0] * ARC_LIFT,
       _w[1] * out + n[1] * ARC_LIFT,
@@ -240,7 +240,7 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
     const lang = current.lang;
     const projector = current.theme === 'projector';
     const r = projector ? 0.045 : 0.026;
-    const tube = projector ? 0.03 : 0.016;
+    const tube = projector ? 0.05 : 0.03;
     const f = frame;
 
     // The axes reach just past the step's objects, so that the arrows fill the view.
