@@ -187,6 +187,23 @@ export function createChrome(root: HTMLElement, store: Store, opts: { defaultThe
     if (copy) caption.replaceChildren(copy);
     else caption.replaceChildren();
   };
+  // A display formula that scrolls sideways is a keyboard stop too (arrow keys scroll it).
+  let overflowQueued = false;
+  const markScrollers = (): void => {
+    overflowQueued = false;
+    for (const el of side.querySelectorAll<HTMLElement>('.katex-display')) {
+      const scrolls = el.scrollWidth > el.clientWidth + 1;
+      if (scrolls && el.tabIndex !== 0) el.tabIndex = 0;
+      else if (!scrolls && el.hasAttribute('tabindex')) el.removeAttribute('tabindex');
+    }
+  };
+  const queueScrollers = (): void => {
+    if (overflowQueued) return;
+    overflowQueued = true;
+    requestAnimationFrame(markScrollers);
+  };
+  window.addEventListener('resize', queueScrollers);
+  new MutationObserver(queueScrollers).observe(side, { subtree: true, childList: true });
   new MutationObserver(() => {
     if (stage && !captionQueued) {
       captionQueued = true;
