@@ -1,9 +1,9 @@
 /**
  * Scene `gimbal`, issue 12 in a real Chromium: each step opened by a URL with only `step=N` shows
  * its figure (the state says so: step 3 near the lock, step 4 at it), its labels do not pile up, its
- * objects fill the view and are not cut by the canvas edge; while "Go to the lock" plays, the panel
- * and the derivation show the frame's middle angle and `qlab:state` ends at the lock; no slider is
- * narrower than 96 px and the order menu stays inside the side panel.
+ * objects fill the view and are not cut by the canvas edge; while "Go to the lock" plays, the panel,
+ * the derivation and `qlab:state` show the frame's middle angle; no slider is narrower than 96 px
+ * and the order menu stays inside the side panel.
  */
 import { expect, test, type Page } from '@playwright/test';
 import { getState, watchConsole } from './helpers';
@@ -139,7 +139,7 @@ for (const step of [1, 2, 3, 4, 5]) {
   });
 }
 
-test('while "Go to the lock" plays, the panel and the derivation show the frame; qlab:state gets the end', async ({
+test('while "Go to the lock" plays, the panel, the derivation and qlab:state show the frame', async ({
   page,
 }) => {
   test.setTimeout(300_000);
@@ -172,14 +172,16 @@ test('while "Go to the lock" plays, the panel and the derivation show the frame;
   );
   const mid = await read();
   // The glide's top speed is 1.5 × 90° / 1.6 s ≈ 85°/s: one throttle period (at most 150 ms) of it,
-  // plus one slow frame (the view's dt is capped at 100 ms) between the panel and the derivation.
-  // (qlab:get-state answers with the stored state; the frame's values reach qlab:state as the
-  // shell's live notification to an embedding host, which this page, not embedded, has not.)
+  // plus one slow frame (the view's dt is capped at 100 ms) between the reads.
   const slack = 0.25 * 85;
   expect(mid.panelDeg).toBeGreaterThan(0);
   expect(mid.panelDeg).toBeLessThan(90);
   expect(mid.derivationDeg).toBeGreaterThan(0);
   expect(Math.abs(mid.derivationDeg - mid.panelDeg)).toBeLessThanOrEqual(slack);
+  // qlab:get-state answers with the frame's values too (the shell's live values).
+  const stateDeg = ((await getState(page)).derived.anglesDeg as number[])[1];
+  expect(stateDeg).toBeGreaterThan(0);
+  expect(Math.abs(stateDeg - mid.panelDeg)).toBeLessThanOrEqual(2 * slack + 90 * 0.1);
   // At the end all three say 90° and the lock.
   await expect.poll(async () => (await getState(page)).derived.gimbalLock, { timeout: 120_000 }).toBe(true);
   await expect.poll(async () => (await read()).panelDeg, { timeout: 30_000 }).toBe(90);
