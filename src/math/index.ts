@@ -17,6 +17,7 @@ export * from './types';
 export * from './tolerances';
 export * from './vec3';
 export * from './quat';
+export * from './quat-matrix';
 export * from './mat';
 export * from './slerp';
 export * from './isometry';

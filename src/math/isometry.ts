@@ -7,7 +7,7 @@
  * first, row-major), T(x) = A x + v; compositions read right to left, so S2∘S1 applies plane 1 first.
  */
 import { mat3Det, mat4Mul } from './mat';
-import { fromRotationMatrix3, rotationMatrix3 } from './quat';
+import { fromRotationMatrix3, rotationMatrix3 } from './quat-matrix';
 import { hypot3 } from './vec3';
 import { ISOMETRY_EPS, ISOMETRY_ORTHO_EPS } from './tolerances';
 import type {
