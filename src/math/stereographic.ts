@@ -1,6 +1,6 @@
 /**
  * Stereographic projection S³ → ℝ³ from the pole −1 onto the hyperplane a0 = 0 (Lecture 2.1's
- * "stereographic projection(s)", notes.md §3.11, 4.10): p(q) = x/(1 + a0) = tan(θ/4) u for
+ * "stereographic projection(s)", docs/lecture-notes.md §3.11, §4.10): p(q) = x/(1 + a0) = tan(θ/4) u for
  * q = (cos θ/2, sin θ/2 u), the modified Rodrigues parameters. p(−q) = −p(q)/|p(q)|².
  */
 import type { Complex, MutComplex } from './complex';
@@ -11,8 +11,8 @@ import { hypot3 } from './vec3';
  * p(q) = x/(1 + a0) for q/|q| = (a0, x) on S³ (a non-unit q is first normalised: the point of S³ on
  * its ray), projected from the pole −1. Accurate near the pole: for a0 < 0 it uses the equal
  * x(1 − a0)/|x|² (since 1 − a0² = |x|² on S³), whose relative error stays ~1e-16 where x/(1 + a0)
- * loses digits (notes.md 4.10). Returns `null` exactly at the pole (x = 0, a0 < 0: the point at
- * infinity). Lecture 2.1; notes.md §3.11.
+ * loses digits (docs/lecture-notes.md §4.10). Returns `null` exactly at the pole (x = 0, a0 < 0: the point at
+ * infinity). Lecture 2.1; docs/lecture-notes.md §3.11.
  * @throws RangeError for the zero quaternion or a non-finite one.
  */
 export function stereographic(q: Quat, out: MutVec3 = [0, 0, 0]): MutVec3 | null {
@@ -51,7 +51,7 @@ export function stereographic(q: Quat, out: MutVec3 = [0, 0, 0]): MutVec3 | null
  * quaternion; computed without overflow for huge |p| (divided by max|p_i| first). `null` (the point
  * at infinity, what `stereographic` returns at the pole) maps to the pole −1 = (−1, 0, 0, 0), so
  * inverseStereographic(stereographic(q)) = q/|q| everywhere. A non-finite component also counts
- * as the point at infinity. Lecture 2.1; notes.md §3.11.
+ * as the point at infinity. Lecture 2.1; docs/lecture-notes.md §3.11.
  */
 export function inverseStereographic(p: Vec3 | null, out: MutQuat = [0, 0, 0, 0]): MutQuat {
   if (p === null || !(Math.abs(p[0]) < Infinity && Math.abs(p[1]) < Infinity && Math.abs(p[2]) < Infinity)) {

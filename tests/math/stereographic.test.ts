@@ -1,4 +1,4 @@
-/** Stereographic projection S³ → ℝ³ from −1 (notes.md §3.11, 4.10). */
+/** Stereographic projection S³ → ℝ³ from −1 (docs/lecture-notes.md §3.11, §4.10). */
 import { describe, expect, it } from 'vitest';
 import * as M from '../../src/math';
 import type { Quat } from '../../src/math';

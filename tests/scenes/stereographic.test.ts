@@ -16,7 +16,7 @@ import def from '../../src/scenes/stereographic/index';
 import { circlePlane, type StereoSnapshot } from '../../src/scenes/stereographic/model';
 import { PARAMS, STEPS, type Params } from '../../src/scenes/stereographic/params';
 import * as scene from '../../src/scenes/stereographic/scene';
-import { placeFor } from '../../src/scenes/stereographic/scene';
+import { placeFor } from '../../src/scenes/stereographic/model';
 import { PANEL, SAY, VIEW } from '../../src/scenes/stereographic/strings';
 import { defaultsOf, sceneState, snapshotOf } from './helpers';
 

@@ -20,6 +20,7 @@ import {
   type MutVec3,
   type PlaneCurve,
   type SpaceCurve,
+  type Vec3,
 } from '../../math';
 import type { Params } from './params';
 
@@ -166,4 +167,27 @@ export function derive(snap: StereoSnapshot): Record<string, unknown> {
     base: m.base.map((b) => [...b]),
     fibres: m.fibres.map(curveJson),
   };
+}
+
+/** x rounded to `digits` decimals (the values the scene commits to the URL). */
+export function round(x: number, digits: number): number {
+  const k = 10 ** digits;
+  return Math.round(x * k) / k;
+}
+
+/** The `place` of the circle of the given kind that passes through the point x of S² (degrees, clamped). */
+export function placeFor(kind: Params['circle'], x: Vec3): number {
+  let deg: number;
+  if (kind === 'latitude') deg = (Math.asin(Math.max(-1, Math.min(1, x[2]))) * 180) / Math.PI;
+  else if (kind === 'great') {
+    // n = (sin t, 0, cos t) with n·x = 0.
+    deg = (Math.atan2(-x[2], x[0]) * 180) / Math.PI;
+    if (deg > 90) deg -= 180;
+    if (deg < -90) deg += 180;
+  } else {
+    // The image is the line Re z = s with s = Re p(x); t is the angle of p⁻¹(s) on the meridian.
+    const s = x[2] < 1 ? x[0] / (1 - x[2]) : 1e9;
+    deg = (Math.atan2(s * s - 1, 2 * s) * 180) / Math.PI;
+  }
+  return round(Math.max(-80, Math.min(80, deg)), 1);
 }
