@@ -203,6 +203,9 @@ export function createChrome(root: HTMLElement, store: Store, opts: { defaultThe
     requestAnimationFrame(markScrollers);
   };
   window.addEventListener('resize', queueScrollers);
+  // KaTeX's fonts arriving widen the formulas without a DOM change.
+  void document.fonts?.ready.then(queueScrollers);
+  document.fonts?.addEventListener?.('loadingdone', queueScrollers);
   new MutationObserver(queueScrollers).observe(side, { subtree: true, childList: true });
   new MutationObserver(() => {
     if (stage && !captionQueued) {
