@@ -21,6 +21,7 @@ export * from './quat-matrix';
 export * from './mat';
 export * from './slerp';
 export * from './isometry';
+export * from './reflection';
 export * from './euler';
 export * from './stereographic';
 
