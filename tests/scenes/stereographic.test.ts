@@ -222,3 +222,20 @@ describe('stereographic scene: text in both languages', () => {
     expect(l.erratum!.es).toMatch(/llevar el polo al eje/);
   });
 });
+
+describe('stereographic: the picture step 3 moves', () => {
+  it('is the grid (7 lines each way) and the three strokes of the F, sampled end to end', async () => {
+    const { samplePicture, PICTURE_MAX_SAMPLES } = await import('../../src/scenes/stereographic/picture');
+    const pieces = samplePicture();
+    expect(pieces).toHaveLength(17);
+    expect(pieces.filter((p) => p.accent)).toHaveLength(3);
+    for (const p of pieces) {
+      expect(p.zeta).toHaveLength(2 * p.count);
+      expect(p.count).toBeLessThanOrEqual(PICTURE_MAX_SAMPLES);
+    }
+    // The F's stem runs from (−0.3, −0.6) to (−0.3, 0.6).
+    const stem = pieces.find((p) => p.accent)!;
+    expect([stem.zeta[0], stem.zeta[1]]).toEqual([-0.3, -0.6]);
+    expect([stem.zeta[2 * stem.count - 2], stem.zeta[2 * stem.count - 1]]).toEqual([-0.3, 0.6]);
+  });
+});

@@ -26,20 +26,10 @@ import { LABEL_PRIORITY, type LabelLayer } from '../../render/labels';
 import { createPolyline, type Polyline } from '../../render/polyline';
 import { disposeObject } from '../../render/viewport';
 import { createBrokenCurve, type BrokenCurve } from './curves';
+import { PICTURE_MAX_SAMPLES, samplePicture } from './picture';
 
 /** Radius of the drawn part of the plane; the picture is clipped there. */
 export const PLANE_R = 2.4;
-/** The grid: lines Re ζ = k·GRID_STEP and Im ζ = k·GRID_STEP, |k| ≤ GRID_HALF, over |ζ| ≤ GRID_EXTENT. */
-const GRID_STEP = 0.5;
-const GRID_HALF = 3;
-const GRID_SAMPLES = 81;
-const F_SAMPLES = 41;
-/** The letter F: three strokes in the plane (a chiral picture: its mirror image is visibly another). */
-const F_STROKES: readonly (readonly [number, number, number, number])[] = [
-  [-0.3, -0.6, -0.3, 0.6],
-  [-0.3, 0.6, 0.35, 0.6],
-  [-0.3, 0.1, 0.2, 0.1],
-];
 const CIRCLE_SAMPLES = 181;
 const RAYS = 10;
 
@@ -49,6 +39,8 @@ interface Source {
   /** The same points lifted onto the sphere by this rig's projection (flat xyz). */
   lifted: Float64Array;
   count: number;
+  /** A stroke of the letter (drawn thicker) rather than a grid line. */
+  accent: boolean;
   plane: BrokenCurve;
   ghost: Polyline;
   sphere: Polyline;
@@ -148,18 +140,13 @@ export function createRig(
 
   // ---- The picture -------------------------------------------------------------------------
   const sources: Source[] = [];
-  function addSource(count: number, fill: (i: number, out: MutComplex) => void, accent: boolean): void {
-    const zeta = new Float64Array(2 * count);
-    for (let i = 0; i < count; i++) {
-      fill(i, _z);
-      zeta[2 * i] = _z[0];
-      zeta[2 * i + 1] = _z[1];
-    }
+  function addSource(zeta: Float64Array, count: number, accent: boolean): void {
     const color = accent ? COLORS.bodyAccent : COLORS.body;
     const s: Source = {
       zeta,
       lifted: new Float64Array(3 * count),
       count,
+      accent,
       plane: createBrokenCurve({ maxPoints: count, color, widthPx: accent ? 3 : 1.5 }),
       ghost: createPolyline({ color, maxPoints: count, widthPx: 1, opacity: 0.35 }),
       sphere: createPolyline({ color, maxPoints: count, widthPx: accent ? 2.5 : 1.2 }),
@@ -167,37 +154,8 @@ export function createRig(
     group.add(s.plane.group, s.ghost.object, s.sphere.object);
     sources.push(s);
   }
-  const ext = GRID_HALF * GRID_STEP;
-  for (let k = -GRID_HALF; k <= GRID_HALF; k++) {
-    const c = k * GRID_STEP;
-    addSource(
-      GRID_SAMPLES,
-      (i, o) => {
-        o[0] = c;
-        o[1] = -ext + (2 * ext * i) / (GRID_SAMPLES - 1);
-      },
-      false,
-    );
-    addSource(
-      GRID_SAMPLES,
-      (i, o) => {
-        o[0] = -ext + (2 * ext * i) / (GRID_SAMPLES - 1);
-        o[1] = c;
-      },
-      false,
-    );
-  }
-  for (const [x0, y0, x1, y1] of F_STROKES)
-    addSource(
-      F_SAMPLES,
-      (i, o) => {
-        const t = i / (F_SAMPLES - 1);
-        o[0] = x0 + (x1 - x0) * t;
-        o[1] = y0 + (y1 - y0) * t;
-      },
-      true,
-    );
-  const maxCount = Math.max(GRID_SAMPLES, F_SAMPLES, CIRCLE_SAMPLES);
+  for (const piece of samplePicture()) addSource(piece.zeta, piece.count, piece.accent);
+  const maxCount = Math.max(PICTURE_MAX_SAMPLES, CIRCLE_SAMPLES);
   const xyz = new Float64Array(3 * maxCount);
   const ok = new Uint8Array(maxCount);
   const flat = new Float32Array(3 * maxCount);
@@ -419,7 +377,7 @@ export function createRig(
       rim.setColor(c.ghost);
       unitCircle.setColor(c.ghost);
       for (const s of sources) {
-        const accent = s.count === F_SAMPLES;
+        const accent = s.accent;
         if (!accent) {
           s.plane.setColor(c.grid);
           s.sphere.setColor(c.grid);
