@@ -206,7 +206,8 @@ export function createChrome(root: HTMLElement, store: Store, opts: { defaultThe
   // KaTeX's fonts arriving widen the formulas without a DOM change.
   void document.fonts?.ready.then(queueScrollers);
   document.fonts?.addEventListener?.('loadingdone', queueScrollers);
-  new MutationObserver(queueScrollers).observe(side, { subtree: true, childList: true });
+  // At once after a change (a test or a tool reading the page right after it sees the stops).
+  new MutationObserver(markScrollers).observe(side, { subtree: true, childList: true });
   new MutationObserver(() => {
     if (stage && !captionQueued) {
       captionQueued = true;
