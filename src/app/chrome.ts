@@ -189,9 +189,14 @@ export function createChrome(root: HTMLElement, store: Store, opts: { defaultThe
   };
   // A display formula that scrolls sideways is a keyboard stop too (arrow keys scroll it).
   let overflowQueued = false;
+  // A formula's width also changes without any DOM change (fonts arriving, the projector theme's
+  // larger type, the panel's width): each display and its formula are watched for their size.
+  const sizes = new ResizeObserver(() => markScrollers());
   const markScrollers = (): void => {
     overflowQueued = false;
     for (const el of side.querySelectorAll<HTMLElement>('.katex-display')) {
+      sizes.observe(el);
+      if (el.firstElementChild) sizes.observe(el.firstElementChild);
       const scrolls = el.scrollWidth > el.clientWidth + 1;
       if (scrolls && el.tabIndex !== 0) el.tabIndex = 0;
       else if (!scrolls && el.hasAttribute('tabindex')) el.removeAttribute('tabindex');

@@ -198,6 +198,8 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
       options.infinityText ?? '−1 (at infinity)',
       neutralCss,
       new THREE.Vector3(0, 0, bound + 0.62),
+      // The longest label of the frame, and the least needed: it gives way to every other.
+      { priority: LABEL_PRIORITY.axis - 10 },
     );
     labels.push(oneLabel, infinityLabel);
   }
