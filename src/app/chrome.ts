@@ -197,9 +197,10 @@ export function createChrome(root: HTMLElement, store: Store, opts: { defaultThe
     for (const el of side.querySelectorAll<HTMLElement>('.katex-display')) {
       sizes.observe(el);
       if (el.firstElementChild) sizes.observe(el.firstElementChild);
-      const scrolls = el.scrollWidth > el.clientWidth + 1;
-      if (scrolls && el.tabIndex !== 0) el.tabIndex = 0;
-      else if (!scrolls && el.hasAttribute('tabindex')) el.removeAttribute('tabindex');
+      // Every display formula is a keyboard stop: one that scrolls needs it (arrow keys scroll it),
+      // and whether it scrolls changes with fonts, theme and panel width after this runs (a closed
+      // drawer, for one, has no width at all): a stop on each is the robust answer.
+      if (el.tabIndex !== 0) el.tabIndex = 0;
     }
   };
   const queueScrollers = (): void => {

@@ -193,15 +193,18 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
   const neutralCss = `#${neutral.getHexString()}`;
   if (layer) {
     oneLabel = layer.add(group, '1', neutralCss, new THREE.Vector3(0.12, -0.12, -0.16));
-    infinityLabel = layer.add(
-      group,
-      options.infinityText ?? '−1 (at infinity)',
-      neutralCss,
-      new THREE.Vector3(0, 0, bound + 0.62),
-      // The longest label of the frame, and the least needed: it gives way to every other.
-      { priority: LABEL_PRIORITY.axis - 10 },
-    );
-    labels.push(oneLabel, infinityLabel);
+    // An empty `infinityText` leaves the label out (a figure that has no room for it).
+    if (options.infinityText !== '')
+      infinityLabel = layer.add(
+        group,
+        options.infinityText ?? '−1 (at infinity)',
+        neutralCss,
+        new THREE.Vector3(0, 0, bound + 0.62),
+        // The longest label of the frame, and the least needed: it gives way to every other.
+        { priority: LABEL_PRIORITY.axis - 10 },
+      );
+    labels.push(oneLabel);
+    if (infinityLabel) labels.push(infinityLabel);
   }
 
   return {

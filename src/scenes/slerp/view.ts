@@ -152,7 +152,9 @@ export function createView(viewport: Viewport): View {
   labels.avoid([bodies.slerp, bodies.nlerp, bodies.euler]);
 
   // The projected S³ in the second panel: the SLERP arc, the arc not taken, the ends and q_t.
-  const s3 = createS3Frame({ bound: S3_BOUND, labels: split.labels, infinityText: TEXT.infinity.en });
+  // The S³ panel leaves out "−1 (at infinity)": SLERP's arcs never go there, and on a phone the
+  // label fell over the bodies' labels. The double-cover scene is where −1 at infinity is explained.
+  const s3 = createS3Frame({ bound: S3_BOUND, labels: split.labels, infinityText: '' });
   split.scene.add(s3.group);
   const trace = createS3Trace(s3, { color: COLORS.slerp, maxPoints: SAMPLES, widthPx: 4 });
   const otherTrace = createS3Trace(s3, {
