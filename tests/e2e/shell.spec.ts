@@ -106,8 +106,8 @@ test('presenter keys move the step and the URL follows; keys in a text field sta
   await page.keyboard.press('ArrowLeft');
   await expect.poll(step).toBe('2');
   await page.keyboard.press('End');
-  await expect.poll(step).toBe('8');
-  await expect(page.locator('.step-indicator')).toContainText('Step 8 of 8');
+  await expect.poll(step).toBe('9');
+  await expect(page.locator('.step-indicator')).toContainText('Step 9 of 9');
   await page.keyboard.press('Home');
   await expect.poll(step).toBe('1');
   expect((await getState(page)).params.step).toBe(1);
@@ -170,12 +170,12 @@ test('lang=es switches the text and <html lang>; the language menu switches back
   const consoleWatch = watchConsole(page);
   await openScene(page, 'scene=algebra&lang=es', 'algebra');
   await expect(page.locator('html')).toHaveAttribute('lang', 'es');
-  await expect(page.locator('.step-indicator')).toContainText('Paso 1 de 8');
+  await expect(page.locator('.step-indicator')).toContainText('Paso 1 de 9');
   await expect(page.locator('.deriv-title').first()).toContainText('Los cuaterniones de Hamilton');
   await expect(page.locator('[data-tool="conventions"]')).toHaveText('Convenciones');
   await page.locator('select[data-tool="lang"]').selectOption('en');
   await expect(page.locator('html')).toHaveAttribute('lang', 'en');
-  await expect(page.locator('.step-indicator')).toContainText('Step 1 of 8');
+  await expect(page.locator('.step-indicator')).toContainText('Step 1 of 9');
   await expect.poll(() => new URL(page.url()).searchParams.get('lang')).toBe('en');
   consoleWatch.expectNone();
 });
@@ -401,6 +401,9 @@ test('a burst of 2,000 messages from a host page is absorbed: every id answered,
     const lastStep = 1 + (1998 % 8);
     await done;
     const elapsedMs = performance.now() - start;
+    // Absorbed within a frame or two on a quiet machine: the draw that shows the final state comes
+    // in the frame after the answers, so wait for it before counting what was drawn.
+    await new Promise<void>((r) => f.requestAnimationFrame(() => f.requestAnimationFrame(() => r())));
     ticking = false;
     return {
       expected: expected.size,
