@@ -184,6 +184,9 @@ export function createChrome(root: HTMLElement, store: Store, opts: { defaultThe
       derivList.querySelector('.katex-display');
     const copy = src?.cloneNode(true) as HTMLElement | undefined;
     copy?.querySelectorAll('.katex-mathml').forEach((m) => m.remove());
+    // The caption is a copy for the eyes (aria-hidden): no keyboard stop of the original comes with it.
+    copy?.removeAttribute('tabindex');
+    copy?.querySelectorAll('[tabindex]').forEach((m) => m.removeAttribute('tabindex'));
     if (copy) caption.replaceChildren(copy);
     else caption.replaceChildren();
   };
