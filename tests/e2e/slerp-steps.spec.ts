@@ -108,8 +108,9 @@ for (const [i, spec] of STEPS.entries()) {
         const body = await page.evaluate(() => parseFloat(getComputedStyle(document.body).fontSize));
         expect(legend).toBeLessThanOrEqual(body);
       } else {
-        // The S³'s labels are in the panel of the S³.
-        await expect(region.locator('.qlab-label', { hasText: '−1' })).toBeVisible();
+        // The S³'s labels are in the panel of the S³ (its point 1; the panel leaves out "−1 at
+        // infinity", which SLERP never reaches).
+        await expect(region.locator('.qlab-label', { hasText: /^1$/ })).toBeVisible();
       }
       // The bodies' part of the view: the rest.
       bodies =
