@@ -16,12 +16,12 @@
 //
 //   node scripts/bench-frames.mjs [--seconds 4] [--only slerp] [--json out.json] [--check] [--dist built-app]
 import { spawnSync } from 'node:child_process';
-import { createServer } from 'node:http';
-import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { extname, join, normalize } from 'node:path';
+import { join } from 'node:path';
 import { chromium } from '@playwright/test';
 import { CHROMIUM_ARGS, chromiumPath } from './chromium.mjs';
+import { serveStatic } from './static-server.mjs';
 
 const args = process.argv.slice(2);
 const opt = (name, fallback) => {
@@ -87,40 +87,6 @@ function build(extra) {
 }
 if (!opt('dist', '')) build(['--outDir', appDist]);
 build(['--config', 'bench/frames/vite.config.ts', '--outDir', refDist]);
-
-const TYPES = {
-  '.html': 'text/html',
-  '.js': 'text/javascript',
-  '.css': 'text/css',
-  '.svg': 'image/svg+xml',
-  '.woff2': 'font/woff2',
-  '.woff': 'font/woff',
-  '.ttf': 'font/ttf',
-  '.json': 'application/json',
-  '.webmanifest': 'application/manifest+json',
-};
-function serve(root) {
-  const server = createServer((req, res) => {
-    const path = normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)).replace(
-      /^(\.\.[/\\])+/,
-      '',
-    );
-    const file = join(root, path.endsWith('/') ? `${path}index.html` : path);
-    try {
-      const body = readFileSync(file);
-      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
-      res.end(body);
-    } catch {
-      res.writeHead(404);
-      res.end();
-    }
-  });
-  return new Promise((resolve) =>
-    server.listen(0, '127.0.0.1', () =>
-      resolve({ server, base: `http://127.0.0.1:${server.address().port}/` }),
-    ),
-  );
-}
 
 // Runs in every page before its own scripts: counts draw calls, triangles and the frames that drew.
 const COUNTERS = `(() => {
@@ -221,8 +187,8 @@ async function measure(browser, url, { ready, start }) {
   };
 }
 
-const app = await serve(appDist);
-const ref = await serve(refDist);
+const app = await serveStatic(appDist);
+const ref = await serveStatic(refDist);
 const browser = await chromium.launch({ executablePath: exe, args: CHROMIUM_ARGS });
 const appReady = (id) => ({ fn: (want) => document.documentElement.dataset.qlabReady === want, arg: id });
 const refCase = { name: 'reference three.js page', url: `${ref.base}reference.html` };

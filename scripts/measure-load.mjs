@@ -8,13 +8,13 @@
 //
 // Exit code 1 when the first load of the first scene (shell + scene, JS gzipped) exceeds the budget.
 import { spawnSync } from 'node:child_process';
-import { createServer } from 'node:http';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { extname, join, normalize } from 'node:path';
+import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { chromium } from '@playwright/test';
 import { CHROMIUM_ARGS, chromiumPath } from './chromium.mjs';
+import { serveStatic } from './static-server.mjs';
 
 const args = process.argv.slice(2);
 const opt = (name, fallback) => {
@@ -43,15 +43,6 @@ if (!dist) {
   if (r.status !== 0) process.exit(r.status ?? 1);
 }
 
-const TYPES = {
-  '.html': 'text/html',
-  '.js': 'text/javascript',
-  '.css': 'text/css',
-  '.svg': 'image/svg+xml',
-  '.woff2': 'font/woff2',
-  '.woff': 'font/woff',
-  '.ttf': 'font/ttf',
-};
 const gzCache = new Map();
 /** gzip -9 size of a built file, in bytes. */
 function gzSize(rel) {
@@ -59,23 +50,7 @@ function gzSize(rel) {
   return gzCache.get(rel);
 }
 
-const server = createServer((req, res) => {
-  const path = normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)).replace(
-    /^(\.\.[/\\])+/,
-    '',
-  );
-  const file = join(dist, path.endsWith('/') ? `${path}index.html` : path);
-  try {
-    const body = readFileSync(file);
-    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
-    res.end(body);
-  } catch {
-    res.writeHead(404);
-    res.end();
-  }
-});
-await new Promise((r) => server.listen(0, '127.0.0.1', r));
-const base = `http://127.0.0.1:${server.address().port}/`;
+const { server, base } = await serveStatic(dist);
 
 const browser = await chromium.launch({ executablePath: exe, args: CHROMIUM_ARGS });
 
