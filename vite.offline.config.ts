@@ -2,7 +2,7 @@
 import { readFileSync } from 'node:fs';
 import { defineConfig, mergeConfig, type Plugin } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
-import base from './vite.config';
+import { shared as base } from './vite.config';
 
 // `npm run build:offline`: the whole lab as ONE self-contained file, dist-offline/quaternion-lab.html,
 // that runs from file:// with no network (a USB stick, the classroom PC, a Moodle file resource).

@@ -5,3 +5,4 @@ import { startShell } from './app/shell';
 
 const root = document.getElementById('app');
 if (root) startShell(root);
+addEventListener('load', () => void import('./app/pwa').then((m) => m.startPwa()), { once: true });

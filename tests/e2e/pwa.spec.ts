@@ -1,0 +1,101 @@
+/**
+ * The hosted build as a PWA (issue 14, item 2): the page registers the generated service worker
+ * once its first scene is on screen; with the network gone, a reload is served from the precache
+ * and draws its scene and typesets its formulas with KaTeX's fonts, a scene never opened before
+ * loads too (every scene's chunks are precached), and so does an embed. An embed (`embed=1`)
+ * registers nothing and refuses the browser's install prompt.
+ *
+ * The app's CSP refuses string evaluation: every wait here passes a function.
+ */
+import { expect, test, type Page } from '@playwright/test';
+import { expectDrawn, watchConsole } from './helpers';
+
+/** The first formula's rendered width, and whether KaTeX's main font was loaded (offline: from the cache). */
+async function formulas(page: Page): Promise<{ width: number; errors: number; katexFont: boolean }> {
+  await page.evaluate(() => document.fonts.ready.then(() => undefined));
+  return page.evaluate(() => ({
+    width: document.querySelector('.katex')?.getBoundingClientRect().width ?? 0,
+    errors: document.querySelectorAll('.katex-error').length,
+    katexFont: [...document.fonts].some((f) => f.family.includes('KaTeX_Main') && f.status === 'loaded'),
+  }));
+}
+
+async function openOffline(page: Page, query: string, scene: string): Promise<void> {
+  await page.goto(`./?${query}`);
+  await expect(page.locator('html')).toHaveAttribute('data-qlab-ready', scene, { timeout: 30_000 });
+}
+
+test('the hosted page installs a service worker; offline, a reload, another scene and an embed still work', async ({
+  page,
+  context,
+}) => {
+  const con = watchConsole(page);
+  await page.goto('./?scene=slerp&lang=en');
+  await expect(page.locator('html')).toHaveAttribute('data-qlab-ready', 'slerp', { timeout: 30_000 });
+  await expect(page.locator('html')).toHaveAttribute('data-qlab-pwa', 'registered', { timeout: 30_000 });
+  // ready: the worker is active, so its install (the whole precache) has completed.
+  const sw = await page.evaluate(() =>
+    navigator.serviceWorker.ready.then((r) => ({ script: r.active?.scriptURL ?? '', scope: r.scope })),
+  );
+  expect(new URL(sw.script).pathname).toBe('/sw.js');
+  expect(new URL(sw.scope).pathname).toBe('/');
+  // The manifest the page links to: installable (name, icons, standalone).
+  const manifest = await page.evaluate(async () => {
+    const href = document.querySelector<HTMLLinkElement>('link[rel="manifest"]')?.href ?? '';
+    return (await fetch(href)).json() as Promise<{
+      name: string;
+      display: string;
+      icons: { sizes: string }[];
+    }>;
+  });
+  expect(manifest.name).toBe('Quaternion Lab');
+  expect(manifest.display).toBe('standalone');
+  expect(manifest.icons.map((i) => i.sizes)).toEqual(expect.arrayContaining(['192x192', '512x512']));
+
+  await context.setOffline(true);
+  await page.reload();
+  await expect(page.locator('html')).toHaveAttribute('data-qlab-ready', 'slerp', { timeout: 30_000 });
+  expect(await page.evaluate(() => navigator.onLine)).toBe(false);
+  await expectDrawn(page);
+  const f = await formulas(page);
+  expect(f.width).toBeGreaterThan(10);
+  expect(f.errors).toBe(0);
+  expect(f.katexFont, 'KaTeX_Main served from the cache').toBe(true);
+
+  // A scene this browser never opened: its chunks came with the precache.
+  await openOffline(page, 'scene=stereographic&lang=en', 'stereographic');
+  await expectDrawn(page);
+  expect((await formulas(page)).width).toBeGreaterThan(10);
+
+  // An embed of the same site, offline: it draws too, and registers nothing of its own.
+  await openOffline(page, 'scene=gimbal&embed=1', 'gimbal');
+  await expectDrawn(page);
+  await expect(page.locator('html')).toHaveAttribute('data-qlab-pwa', 'embed');
+
+  // embedding.html, the recipes page, is in the precache as well.
+  const recipes = await page.evaluate(async () => {
+    const r = await fetch('embedding.html');
+    return { ok: r.ok, text: await r.text() };
+  });
+  expect(recipes.ok).toBe(true);
+  expect(recipes.text).toContain('Quaternion Lab in your course notes');
+  await context.setOffline(false);
+  con.expectNone();
+});
+
+test('an embed (embed=1) registers no service worker and refuses the install prompt', async ({ page }) => {
+  const con = watchConsole(page);
+  await page.goto('./?scene=algebra&embed=1');
+  await expect(page.locator('html')).toHaveAttribute('data-qlab-ready', 'algebra', { timeout: 30_000 });
+  await expect(page.locator('html')).toHaveAttribute('data-qlab-pwa', 'embed', { timeout: 30_000 });
+  const after = await page.evaluate(() => {
+    // The browser's install prompt, as Chromium announces it: the embed cancels it.
+    const e = new Event('beforeinstallprompt', { cancelable: true });
+    window.dispatchEvent(e);
+    return navigator.serviceWorker
+      .getRegistrations()
+      .then((regs) => ({ registrations: regs.length, refused: e.defaultPrevented }));
+  });
+  expect(after).toEqual({ registrations: 0, refused: true });
+  con.expectNone();
+});
