@@ -17,6 +17,9 @@ export default defineConfig({
   use: {
     baseURL: `http://127.0.0.1:${port}/`,
     viewport: { width: 1280, height: 720 },
+    // The built site is a PWA: no test but pwa.spec.ts needs its service worker, and each fresh
+    // context would otherwise download the whole precache in the background.
+    serviceWorkers: 'block',
     launchOptions: { executablePath: chromiumPath() ?? undefined, args: CHROMIUM_ARGS },
   },
   webServer: {

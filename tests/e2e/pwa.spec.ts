@@ -10,6 +10,9 @@
 import { expect, test, type Page } from '@playwright/test';
 import { expectDrawn, watchConsole } from './helpers';
 
+// playwright.config.ts blocks service workers for every other test.
+test.use({ serviceWorkers: 'allow' });
+
 /** The first formula's rendered width, and whether KaTeX's main font was loaded (offline: from the cache). */
 async function formulas(page: Page): Promise<{ width: number; errors: number; katexFont: boolean }> {
   await page.evaluate(() => document.fonts.ready.then(() => undefined));
