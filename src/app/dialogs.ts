@@ -3,7 +3,7 @@
  * code and prose stay out of the first load. Text only (`textContent`); the share fields are form
  * values, never HTML.
  */
-import { COLOR_ROLES } from '../render/colors';
+import type { ColorToken } from '../render/colors';
 import { h } from './dom';
 import type { Lang, Text } from './types';
 
@@ -70,9 +70,42 @@ export const DIALOG_TEXT = {
     en: 'Colours (Okabe–Ito and Paul Tol’s muted set, safe for colour blindness): one meaning per colour in every scene, the same in formulas and in the view, always with a label too:',
     es: 'Colores (Okabe–Ito y la serie atenuada de Paul Tol, aptos para daltonismo): un significado por color en todas las escenas, el mismo en las fórmulas y en la vista, siempre con etiqueta:',
   },
+  legendLabel: { en: 'Colour legend', es: 'Leyenda de colores' },
 } as const satisfies Record<string, Text>;
 
 type Key = keyof typeof DIALOG_TEXT;
+
+/**
+ * The colour legend of the Conventions dialog: what each token means, in the legend's order (every
+ * token but `bodyAccent`, a shade of the body; a unit test checks the list is complete). Here, in the
+ * dialogs' chunk, not in colors.ts, so the first load does not carry it.
+ */
+export const COLOR_LEGEND = {
+  i: { en: 'x axis, i', es: 'eje x, i' },
+  j: { en: 'y axis, j', es: 'eje y, j' },
+  k: { en: 'z axis, k', es: 'eje z, k' },
+  q: { en: 'q (q_s, q_f), its vector part y', es: 'q (q_s, q_f), su parte vectorial y' },
+  minusQ: { en: '−q', es: '−q' },
+  p: { en: 'p, its vector part x, and q x q⁻¹', es: 'p, su parte vectorial x, y q x q⁻¹' },
+  pq: { en: 'the products pq and qp', es: 'los productos pq y qp' },
+  cross: { en: 'the cross product x × y', es: 'el producto vectorial x × y' },
+  slerp: { en: 'SLERP', es: 'SLERP' },
+  nlerp: { en: 'NLERP', es: 'NLERP' },
+  euler: { en: 'Euler angles', es: 'ángulos de Euler' },
+  lock: {
+    en: 'the gimbal lock: aligned axes, the lost axis',
+    es: 'el bloqueo de cardán: ejes alineados, el eje perdido',
+  },
+  plane1: { en: 'plane 1, n₁', es: 'plano 1, n₁' },
+  plane2: { en: 'plane 2, n₂', es: 'plano 2, n₂' },
+  plane3: { en: 'plane 3, n₃', es: 'plano 3, n₃' },
+  plane4: { en: 'plane 4, n₄', es: 'plano 4, n₄' },
+  translation: { en: 'a translation v', es: 'una traslación v' },
+  body: { en: 'the body', es: 'el cuerpo' },
+  mirrored: { en: 'a mirror image (det −1)', es: 'una imagen especular (det −1)' },
+  axis: { en: 'a rotation axis u (dashed)', es: 'un eje de giro u (a trazos)' },
+  circle: { en: 'a circle and its stereographic image', es: 'una circunferencia y su imagen estereográfica' },
+} as const satisfies Record<Exclude<ColorToken, 'bodyAccent'>, Text>;
 export type DialogKind = 'help' | 'conventions' | 'share';
 
 export interface ShareInfo {
@@ -145,16 +178,16 @@ export function createDialogs(root: HTMLElement, initialLang: Lang): Dialogs {
   const conv = makeDialog('conventions-dialog', 'convTitle');
   const convList = h('ul', { class: 'conv-list' });
   for (const key of CONVENTIONS) convList.append(tx(h('li', {}), key));
-  // The colour legend: a swatch (the line colour) and the meaning (in the text colour) per token.
-  const legend = h('ul', { class: 'color-legend' });
-  const legendItems = COLOR_ROLES.map((role) => {
+  // The colour legend: a list of the meanings (text in the panel's ink, so it reads on the dialog's
+  // ground in every theme), each after a swatch of the token's line colour (aria-hidden: the text
+  // says it all). The swatches are var(--c-<token>-line), so they follow the theme.
+  const legend = tx(h('ul', { class: 'color-legend' }), 'legendLabel', 'aria-label');
+  const legendItems = (Object.keys(COLOR_LEGEND) as (keyof typeof COLOR_LEGEND)[]).map((token) => {
     const swatch = h('span', { class: 'color-swatch', 'aria-hidden': 'true' });
-    swatch.style.setProperty('--swatch', `var(--c-${role.token}-line)`);
+    swatch.style.setProperty('--swatch', `var(--c-${token}-line)`);
     const name = h('span', { class: 'color-name' });
-    name.style.setProperty('--swatch-text', `var(--c-${role.token})`);
-    const li = h('li', { 'data-token': role.token }, swatch, name);
-    legend.append(li);
-    return { role, name };
+    legend.append(h('li', { 'data-token': token }, swatch, name));
+    return { role: COLOR_LEGEND[token], name };
   });
   conv.body.append(convList, legend);
 

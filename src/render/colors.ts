@@ -4,8 +4,10 @@
  * of its own, and every colour is used with a second cue (a label, a dash, a shape).
  *
  * Okabe–Ito's seven hues (safe for the common colour-vision deficiencies; they survive a washed-out
- * projector) name the axes, q and −q, and SLERP / NLERP; the planes and the Euler path take Paul Tol's
- * muted set (made for the same readers), the body and its images neutrals. The hues are the lines'
+ * projector) name the axes, q and −q, and SLERP / NLERP; the planes take Paul Tol's muted set (made
+ * for the same readers), the body and its images neutrals; the other roles (Euler, p, pq, x × y, the
+ * lock, a translation, a circle) hues chosen to keep every two tokens apart (CIEDE2000, each theme's
+ * shade; tests/render/colors-distinct.test.ts). The hues are the lines'
  * colours on the dark and projector backgrounds; `colorFor(token, theme, use)` gives each theme its
  * shade: lines at least 3:1 against the view's background, text (labels, coloured formula letters)
  * 4.5:1 (the unit test computes every ratio). The CSS variables `--c-<token>` follow the theme.
@@ -47,8 +49,20 @@ export const COLORS = {
   slerp: OKABE_ITO.skyBlue,
   /** The NLERP path and body. */
   nlerp: OKABE_ITO.yellow,
-  /** Euler-angle interpolation (and Euler angles' own readouts). */
-  euler: TOL_MUTED.olive,
+  /** Euler angles: their interpolation (path and body) and the gimbal's ghost of the other order. */
+  euler: '#D14747',
+  /** The quaternion p (algebra), its vector part x, and that vector turned, q x q⁻¹. */
+  p: '#71A112',
+  /** The product pq (and qp, drawn thinner beside it). */
+  pq: '#994455',
+  /** The cross product x × y (and the right-hand rule's arc about it). */
+  cross: '#D147D1',
+  /** The gimbal lock: the aligned axes and the lost axis. */
+  lock: '#C51B7D',
+  /** A translation vector v (reflections in parallel planes, the screw's slide). */
+  translation: '#A112A1',
+  /** A circle and its image under the stereographic projection. */
+  circle: '#117733',
   /** The reflection planes 1–4 and their normals n₁…n₄. */
   plane1: TOL_MUTED.rose,
   plane2: TOL_MUTED.cyan,
@@ -71,8 +85,10 @@ export const MATERIAL_COLORS = {
   metal: '#6b6f76',
   darkMetal: '#4a4d52',
   glass: '#1d3557',
-  /** A highlight (aligned gimbal axes): the palette's yellow, with a thicker solid line as second cue. */
-  highlight: OKABE_ITO.yellow,
+  /** Dirac's belt: its front face in two bands (the twist is easy to count) and its back face. */
+  beltFront: '#e4e0d6',
+  beltBand: '#9b958a',
+  beltBack: '#6b4f3a',
 } as const;
 
 export type ThemeName = 'light' | 'dark' | 'projector';
@@ -159,25 +175,6 @@ export function colorFor(token: ColorToken, theme: ThemeName, use: 'line' | 'tex
 export function textColor(color: string, theme: ThemeName): string {
   return /^#[0-9a-f]{6}$/i.test(color) ? shadeFor(color, THEME_VIEW[theme].background, CONTRAST.text) : color;
 }
-
-/** The legend of the Conventions dialog: every token with what it means. */
-export const COLOR_ROLES: readonly { token: ColorToken; en: string; es: string }[] = [
-  { token: 'i', en: 'x axis, i', es: 'eje x, i' },
-  { token: 'j', en: 'y axis, j', es: 'eje y, j' },
-  { token: 'k', en: 'z axis, k', es: 'eje z, k' },
-  { token: 'q', en: 'q (q_s, q_f)', es: 'q (q_s, q_f)' },
-  { token: 'minusQ', en: '−q', es: '−q' },
-  { token: 'slerp', en: 'SLERP', es: 'SLERP' },
-  { token: 'nlerp', en: 'NLERP', es: 'NLERP' },
-  { token: 'euler', en: 'Euler angles', es: 'ángulos de Euler' },
-  { token: 'plane1', en: 'plane 1, n₁', es: 'plano 1, n₁' },
-  { token: 'plane2', en: 'plane 2, n₂', es: 'plano 2, n₂' },
-  { token: 'plane3', en: 'plane 3, n₃', es: 'plano 3, n₃' },
-  { token: 'plane4', en: 'plane 4, n₄', es: 'plano 4, n₄' },
-  { token: 'body', en: 'the body', es: 'el cuerpo' },
-  { token: 'mirrored', en: 'a mirror image (det −1)', es: 'una imagen especular (det −1)' },
-  { token: 'axis', en: 'a rotation axis u', es: 'un eje de giro u' },
-];
 
 function themeOf(el: HTMLElement): ThemeName {
   const t = el.dataset.theme;

@@ -10,7 +10,7 @@ import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
-import { MATERIAL_COLORS } from './colors';
+import { COLORS, MATERIAL_COLORS } from './colors';
 
 export interface GimbalRingOptions {
   /** Centre-line radius of the torus. */
@@ -127,7 +127,7 @@ export function createGimbalRing(options: GimbalRingOptions): GimbalRing {
   const apply = (): void => {
     ax.material.dashed = !highlighted;
     ax.material.linewidth = highlighted ? axisWidth * 2 : axisWidth;
-    ax.material.color.set(highlighted ? MATERIAL_COLORS.highlight : color);
+    ax.material.color.set(highlighted ? COLORS.lock : color);
     if (highlighted) ringMaterial.emissive.copy(color);
     else ringMaterial.emissive.setScalar(0);
     ringMaterial.emissiveIntensity = highlighted ? 0.45 : 0;

@@ -99,7 +99,7 @@ function circleSegments(r: number, a: readonly number[], b: readonly number[], n
 /** Creates the projected S³ frame (see the file's comment). */
 export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
   const bound = options.bound ?? 3;
-  const neutral = new THREE.Color(options.neutralColor ?? '#8a8f98');
+  const neutral = new THREE.Color(options.neutralColor ?? COLORS.body);
   const group = new THREE.Group();
   group.name = 's3-frame';
   const lines: LineSegments2[] = [];

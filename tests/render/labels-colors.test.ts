@@ -5,9 +5,9 @@
  * theme's own text and grid too. Contrast ratios as WCAG 2 defines them.
  */
 import { describe, expect, it } from 'vitest';
+import { COLOR_LEGEND } from '../../src/app/dialogs';
 import {
   COLORS,
-  COLOR_ROLES,
   colorFor,
   contrastRatio,
   shadeFor,
@@ -37,7 +37,11 @@ describe('colour tokens', () => {
       const lines = TOKENS.map((t) => colorFor(t, theme, 'line'));
       expect(new Set(lines).size, theme).toBe(lines.length);
     }
-    expect(COLOR_ROLES.map((r) => r.token).sort()).toEqual(TOKENS.filter((t) => t !== 'bodyAccent').sort());
+    expect(Object.keys(COLOR_LEGEND).sort()).toEqual(TOKENS.filter((t) => t !== 'bodyAccent').sort());
+    for (const [token, text] of Object.entries(COLOR_LEGEND)) {
+      expect(text.en.trim().length, token).toBeGreaterThan(0);
+      expect(text.es.trim().length, token).toBeGreaterThan(0);
+    }
   });
 
   for (const theme of THEMES) {

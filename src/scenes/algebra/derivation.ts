@@ -14,9 +14,9 @@ import { D_SYMBOLIC, L_SYMBOLIC, R_SYMBOLIC, symbolicTex } from './symbolic';
 const I = colored('i', '\\mathbf{i}');
 const J = colored('j', '\\mathbf{j}');
 const K = colored('k', '\\mathbf{k}');
-const X = colored('plane1', '\\mathbf{x}');
-const Y = colored('plane2', '\\mathbf{y}');
-const XY = colored('plane3', '\\mathbf{x}\\times\\mathbf{y}');
+const X = colored('p', '\\mathbf{x}');
+const Y = colored('q', '\\mathbf{y}');
+const XY = colored('cross', '\\mathbf{x}\\times\\mathbf{y}');
 
 interface Extra {
   note?: Text;
@@ -66,7 +66,7 @@ function quatMarked(a: ArrayLike<number>, b: ArrayLike<number>): string {
   const parts: string[] = [];
   for (let c = 0; c < 4; c++) {
     const s = num(a[c]);
-    parts.push(Math.abs(a[c] - b[c]) > 1e-12 ? `\\boxed{${colored('plane3', s)}}` : s);
+    parts.push(Math.abs(a[c] - b[c]) > 1e-12 ? `\\boxed{${colored('cross', s)}}` : s);
   }
   return `\\left(${parts[0]},\\,(${parts[1]},\\,${parts[2]},\\,${parts[3]})\\right)`;
 }

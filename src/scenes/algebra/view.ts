@@ -158,16 +158,16 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
     (s: string, color: string, priority: number = LABEL_PRIORITY.key) =>
     (parent: THREE.Object3D) =>
       labels.add(parent, s, color, undefined, { priority });
-  const arrowX = new MeshArrow(shaftGeo, headGeo, COLORS.plane1, labelled('x', COLORS.plane1));
-  const arrowY = new MeshArrow(shaftGeo, headGeo, COLORS.plane2, labelled('y', COLORS.plane2));
-  const arrowCross = new MeshArrow(shaftGeo, headGeo, COLORS.plane3, labelled('x×y', COLORS.plane3));
+  const arrowX = new MeshArrow(shaftGeo, headGeo, COLORS.p, labelled('x', COLORS.p));
+  const arrowY = new MeshArrow(shaftGeo, headGeo, COLORS.q, labelled('y', COLORS.q));
+  const arrowCross = new MeshArrow(shaftGeo, headGeo, COLORS.cross, labelled('x×y', COLORS.cross));
   const arrowSum = new MeshArrow(shaftGeo, headGeo, text(), labelled('x + y', text()));
-  const arrowPQ = new MeshArrow(shaftGeo, headGeo, text(), labelled('pq', text()));
+  const arrowPQ = new MeshArrow(shaftGeo, headGeo, COLORS.pq, labelled('pq', COLORS.pq));
   const arrowQP = new MeshArrow(
     shaftGeo,
     headGeo,
-    text(),
-    labelled('qp', text(), LABEL_PRIORITY.normal),
+    COLORS.pq,
+    labelled('qp', COLORS.pq, LABEL_PRIORITY.normal),
     0.45,
   );
   const arrowAxis = new MeshArrow(
@@ -176,7 +176,7 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
     COLORS.axis,
     labelled('n', COLORS.axis, LABEL_PRIORITY.normal),
   );
-  const arrowRx = new MeshArrow(shaftGeo, headGeo, COLORS.plane1, labelled('q x q⁻¹', COLORS.plane1));
+  const arrowRx = new MeshArrow(shaftGeo, headGeo, COLORS.p, labelled('q x q⁻¹', COLORS.p));
   const arrowU1 = new MeshArrow(shaftGeo, headGeo, COLORS.i, labelled('', COLORS.i));
   const arrowU2 = new MeshArrow(shaftGeo, headGeo, COLORS.j, labelled('', COLORS.j));
   const arrowUP = new MeshArrow(shaftGeo, headGeo, COLORS.k, labelled('', COLORS.k));
@@ -195,7 +195,7 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
   ])
     root.add(a.group);
   const angleArc = new Arc(COLORS.axis, headGeo);
-  const handArc = new Arc(COLORS.plane3, headGeo);
+  const handArc = new Arc(COLORS.cross, headGeo);
   root.add(angleArc.group, handArc.group);
   const angleLabel = labels.add(root, '', COLORS.axis, undefined, { priority: LABEL_PRIORITY.normal });
   const edgeX = new Rod(shaftGeo, text());
@@ -268,8 +268,6 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
     _v[1] = f.qp[2];
     _v[2] = f.qp[3];
     arrowQP.set(_v, r * 0.8, s.products);
-    arrowPQ.paint(text());
-    arrowQP.paint(text());
     arrowSum.paint(text());
     arrowRx.set(f.rx, r, s.rx);
 

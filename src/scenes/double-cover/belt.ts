@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import type { Vec3 } from '../../math';
 import { BELT_SAMPLE_STRIDE, beltCurve, type BeltBasis } from '../../math/double-cover';
-import { OKABE_ITO } from '../../render/colors';
+import { MATERIAL_COLORS } from '../../render/colors';
 import { fillBeltStrip } from './paths';
 
 const BELT_WIDTH = 0.55;
@@ -17,7 +17,7 @@ const BELT_BEND = 1.6;
 const BELT_BASIS: BeltBasis = { along: [0, 0, -1], across: [1, 0, 0] };
 
 export interface Belt {
-  /** The front (banded) and back (yellow) faces. */
+  /** The front (banded) and back (brown) faces. */
   readonly object: THREE.Group;
   /** The belt of the rotation by angleRad about u, the belt trick at progress tau (w ⊥ u its tilt). */
   update(u: Vec3, w: Vec3, angleRad: number, tau: number): void;
@@ -35,8 +35,8 @@ export function createBelt(length: number): Belt {
     index.push(a, a + 2, a + 1, a + 1, a + 2, a + 3);
   }
   // Bands across the front face (a second cue beside its colour): the twist is easy to count.
-  const bandA = new THREE.Color(OKABE_ITO.skyBlue);
-  const bandB = new THREE.Color(OKABE_ITO.blue);
+  const bandA = new THREE.Color(MATERIAL_COLORS.beltFront);
+  const bandB = new THREE.Color(MATERIAL_COLORS.beltBand);
   for (let i = 0; i <= BELT_SAMPLES; i++) {
     const c = Math.floor(i / 8) % 2 === 0 ? bandA : bandB;
     for (let e = 0; e < 2; e++) c.toArray(colors, 3 * (2 * i + e));
@@ -56,7 +56,7 @@ export function createBelt(length: number): Belt {
   );
   const back = new THREE.Mesh(
     geometry,
-    new THREE.MeshStandardMaterial({ color: OKABE_ITO.yellow, side: THREE.BackSide, roughness: 0.6 }),
+    new THREE.MeshStandardMaterial({ color: MATERIAL_COLORS.beltBack, side: THREE.BackSide, roughness: 0.6 }),
   );
   // The strip is rewritten in place, so a stale bounding sphere would cull it: never cull.
   front.frustumCulled = false;

@@ -138,7 +138,7 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
   // The lost axis (at the lock) and the "aligned" marker.
   const lostArrow = new THREE.Group();
   {
-    const mat = new THREE.MeshStandardMaterial({ color: COLORS.minusQ, roughness: 0.4 });
+    const mat = new THREE.MeshStandardMaterial({ color: COLORS.lock, roughness: 0.4 });
     const shaft = new THREE.Mesh(new THREE.CylinderGeometry(0.035, 0.035, 2.6, 12), mat);
     shaft.position.y = 1.3;
     const head = new THREE.Mesh(new THREE.ConeGeometry(0.11, 0.3, 16), mat);
@@ -146,8 +146,8 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
     lostArrow.add(shaft, head);
   }
   world.add(lostArrow);
-  const lostLabel = labels.add(world, '', COLORS.minusQ, undefined, { priority: LABEL_PRIORITY.key });
-  const alignedLabel = labels.add(world, '', COLORS.euler, undefined, { priority: LABEL_PRIORITY.key });
+  const lostLabel = labels.add(world, '', COLORS.lock, undefined, { priority: LABEL_PRIORITY.key });
+  const alignedLabel = labels.add(world, '', COLORS.lock, undefined, { priority: LABEL_PRIORITY.key });
 
   // Scratch (pose allocates nothing).
   const rad: MutVec3 = [0, 0, 0];

@@ -68,7 +68,7 @@ export class ReflectionsView {
   private readonly startSolid = bodyRoot({});
   private readonly startGhost = bodyRoot({ opacity: 0.4 });
   private readonly moving = bodyRoot({});
-  private readonly mirrorImage = bodyRoot({ color: COLORS.mirrored, accent: COLORS.plane2 });
+  private readonly mirrorImage = bodyRoot({ color: COLORS.mirrored, accent: COLORS.body });
   private readonly s1Ghost = bodyRoot({ color: COLORS.mirrored, opacity: 0.35 });
   private readonly endGhost = bodyRoot({ opacity: 0.2 });
   private readonly bodies: THREE.Group[];
@@ -133,18 +133,18 @@ export class ReflectionsView {
     this.phiArc = createPolyline({ color: COLORS.plane2, maxPoints: ARC_SAMPLES, widthPx: w + 1 });
     this.turnArc = createPolyline({ color: COLORS.axis, maxPoints: ARC_SAMPLES, widthPx: w + 1 });
     this.traceFull = createPolyline({
-      color: COLORS.q,
+      color: COLORS.bodyAccent,
       maxPoints: TRACE_SAMPLES,
       widthPx: Math.max(1, w - 1),
       dashed: true,
       dashSize: 0.08,
       opacity: 0.6,
     });
-    this.traceDone = createPolyline({ color: COLORS.q, maxPoints: TRACE_SAMPLES, widthPx: w + 1 });
-    this.arrowLine = createPolyline({ color: COLORS.k, maxPoints: 2, widthPx: w + 1 });
+    this.traceDone = createPolyline({ color: COLORS.bodyAccent, maxPoints: TRACE_SAMPLES, widthPx: w + 1 });
+    this.arrowLine = createPolyline({ color: COLORS.translation, maxPoints: 2, widthPx: w + 1 });
     this.arrowHead = new THREE.Mesh(
       new THREE.ConeGeometry(0.09, 0.26, 16),
-      new THREE.MeshStandardMaterial({ color: COLORS.k }),
+      new THREE.MeshStandardMaterial({ color: COLORS.translation }),
     );
     for (const l of this.lines()) this.root.add(l.object);
     this.root.add(this.arrowHead);
@@ -155,7 +155,7 @@ export class ReflectionsView {
     this.axisLabel = this.tag(this.root, COLORS.axis);
     this.phiLabel = this.tag(this.root, COLORS.plane2);
     this.turnLabel = this.tag(this.root, COLORS.axis);
-    this.arrowLabel = this.tag(this.root, COLORS.k);
+    this.arrowLabel = this.tag(this.root, COLORS.translation);
     this.setTheme(theme);
   }
 

@@ -177,7 +177,7 @@ export function createView(viewport: Viewport): View {
     }
     return m;
   };
-  const dotQs = mkDot(COLORS.body, 'q_s');
+  const dotQs = mkDot(COLORS.q, 'q_s');
   const dotQf = mkDot(COLORS.q, 'q_f');
   const dotMinusQf = mkDot(COLORS.minusQ, '−q_f');
   const dotQt = mkDot(COLORS.slerp, 'q_t');

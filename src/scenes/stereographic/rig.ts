@@ -134,8 +134,8 @@ export function createRig(
   const uLabel = layer.add(group, text.u, COLORS.axis);
   const fixALabel = layer.add(group, text.pu, COLORS.axis, undefined, { priority: LABEL_PRIORITY.key });
   const fixBLabel = layer.add(group, text.pmu, COLORS.axis, undefined, { priority: LABEL_PRIORITY.key });
-  const cLabel = layer.add(group, text.c, COLORS.plane2, undefined, { priority: LABEL_PRIORITY.key });
-  const pcLabel = layer.add(group, text.pc, COLORS.plane2, undefined, { priority: LABEL_PRIORITY.key });
+  const cLabel = layer.add(group, text.c, COLORS.circle, undefined, { priority: LABEL_PRIORITY.key });
+  const pcLabel = layer.add(group, text.pc, COLORS.circle, undefined, { priority: LABEL_PRIORITY.key });
   const all = [poleLabel, planeLabel, uLabel, fixALabel, fixBLabel, cLabel, pcLabel];
 
   // ---- The picture -------------------------------------------------------------------------
@@ -161,11 +161,11 @@ export function createRig(
   const flat = new Float32Array(3 * maxCount);
 
   // ---- Step 2: the circle C, its image and rays from N ---------------------------------------
-  const circle = createPolyline({ color: COLORS.plane2, maxPoints: CIRCLE_SAMPLES, widthPx: 3 });
-  const image = createBrokenCurve({ maxPoints: CIRCLE_SAMPLES, color: COLORS.plane2, widthPx: 3 });
+  const circle = createPolyline({ color: COLORS.circle, maxPoints: CIRCLE_SAMPLES, widthPx: 3 });
+  const image = createBrokenCurve({ maxPoints: CIRCLE_SAMPLES, color: COLORS.circle, widthPx: 3 });
   const rays: Polyline[] = [];
   for (let i = 0; i < RAYS; i++) {
-    const r = createPolyline({ color: COLORS.plane2, maxPoints: 2, widthPx: 1, opacity: 0.6 });
+    const r = createPolyline({ color: COLORS.circle, maxPoints: 2, widthPx: 1, opacity: 0.6 });
     rays.push(r);
     group.add(r.object);
   }
