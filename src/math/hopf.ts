@@ -7,7 +7,11 @@
  */
 import { stereographic } from './stereographic';
 import type { MutQuat, MutVec3, Quat, Vec3 } from './types';
+import { scaleByMax, unit3 } from './quat-internal';
 import { hypot3 } from './vec3';
+
+const _s: MutQuat = [0, 0, 0, 0];
+const _v: MutVec3 = [0, 0, 0];
 
 /** A circle of ℝ³ (centre, unit normal, radius) or a line (a point and a unit direction). */
 export type SpaceCurve =
@@ -23,13 +27,11 @@ export const FIBRE_LINE_EPS = 1e-12;
  * @throws RangeError for the zero quaternion or a non-finite one.
  */
 export function hopf(q: Quat, out: MutVec3 = [0, 0, 0]): MutVec3 {
-  const m = Math.max(Math.abs(q[0]), Math.abs(q[1]), Math.abs(q[2]), Math.abs(q[3]));
-  if (!(m < Infinity)) throw new RangeError('hopf: the quaternion has a non-finite component');
-  if (m === 0) throw new RangeError('hopf: the zero quaternion is not a point of S³');
-  const a0 = q[0] / m;
-  const a1 = q[1] / m;
-  const a2 = q[2] / m;
-  const a3 = q[3] / m;
+  scaleByMax('hopf', q, 'is not a point of S³', _s);
+  const a0 = _s[0];
+  const a1 = _s[1];
+  const a2 = _s[2];
+  const a3 = _s[3];
   const n2 = a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3;
   out[0] = (a0 * a0 + a1 * a1 - a2 * a2 - a3 * a3) / n2;
   out[1] = (2 * (a1 * a2 + a0 * a3)) / n2;
@@ -44,13 +46,10 @@ export function hopf(q: Quat, out: MutVec3 = [0, 0, 0]): MutVec3 {
  * @throws RangeError for a zero or non-finite b.
  */
 export function hopfLift(b: Vec3, out: MutQuat = [0, 0, 0, 0]): MutQuat {
-  const m = Math.max(Math.abs(b[0]), Math.abs(b[1]), Math.abs(b[2]));
-  if (!(m < Infinity)) throw new RangeError('hopfLift: the point has a non-finite component');
-  if (m === 0) throw new RangeError('hopfLift: the zero vector is not a point of S²');
-  const l = hypot3(b[0], b[1], b[2]);
-  const x = b[0] / l;
-  const y = b[1] / l;
-  const z = b[2] / l;
+  const u3 = unit3('hopfLift', b, 'point', 'the zero vector is not a point of S²', _v);
+  const x = u3[0];
+  const y = u3[1];
+  const z = u3[2];
   let a0: number;
   let a1: number;
   let a2: number;

@@ -13,7 +13,8 @@
  * Every function here is pure. Those with an `out` write and return it and allocate nothing, so a
  * frame loop may call them.
  */
-import { assertUnitish, wantsFlip } from './precision';
+import { assertUnitish } from './precision';
+import { wantsFlip } from './slerp';
 import { SLERP_ANTIPODAL_SIN, SLERP_TAYLOR_THETA } from './tolerances';
 import type { EulerAngles, EulerOrder, MutQuat, Quat, SlerpOptions } from './types';
 
@@ -147,44 +148,6 @@ export function slerpAngularSpeed(qs: Quat, qf: Quat, t: number, options?: Slerp
 }
 
 /**
- * nlerp that never throws: like src/math `nlerp` (same flip and end rules), except where the chord
- * (1 − t) qs + t qf passes through 0 (qf = −qs without the flip, t = ½), where it returns qs: on both
- * sides of that instant the path is ±qs, one rotation, so the body does not move. Allocation-free.
- */
-export function nlerpSafe(
-  qs: Quat,
-  qf: Quat,
-  t: number,
-  options?: SlerpOptions,
-  out: MutQuat = [0, 0, 0, 0],
-): MutQuat {
-  const sg = wantsFlip(qs, qf, options) ? -1 : 1;
-  if (t === 0) return copyScaled(qs, out, 1);
-  if (t === 1) return copyScaled(qf, out, sg);
-  const u = 1 - t;
-  const r0 = u * qs[0] + t * sg * qf[0];
-  const r1 = u * qs[1] + t * sg * qf[1];
-  const r2 = u * qs[2] + t * sg * qf[2];
-  const r3 = u * qs[3] + t * sg * qf[3];
-  const n2 = r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3;
-  if (!(n2 > 1e-24)) return copyScaled(qs, out, 1);
-  const k = 1 / Math.sqrt(n2);
-  out[0] = r0 * k;
-  out[1] = r1 * k;
-  out[2] = r2 * k;
-  out[3] = r3 * k;
-  return out;
-}
-
-function copyScaled(q: Quat, out: MutQuat, s: number): MutQuat {
-  out[0] = s * q[0];
-  out[1] = s * q[1];
-  out[2] = s * q[2];
-  out[3] = s * q[3];
-  return out;
-}
-
-/**
  * |ω(t)| of nlerp, by differentiating the normalised path q = p/|p|, p(t) = (1 − t) qs + t qf:
  * q′ = (p′ − q (q·p′))/|p| with p′ = qf − qs, and |ω| = 2|q′|. Not constant unless θ = 0: fastest
  * in the middle of the arc (Lecture 2.2 compares SLERP with it implicitly; docs/lecture-notes.md §4.2). At the
@@ -230,6 +193,27 @@ const _w = [0, 0, 0];
 const _e = [0, 0, 0];
 
 /**
+ * _w += rate · R_outer R_inner e_axis: the unit vector along coordinate axis `axis`, turned first by
+ * angle `innerRad` about `inner` (skipped when inner is −1), then by `outerRad` about `outer`.
+ */
+function addRate(
+  rate: number,
+  axis: number,
+  inner: number,
+  innerRad: number,
+  outer: number,
+  outerRad: number,
+): void {
+  _e[0] = 0;
+  _e[1] = 0;
+  _e[2] = 0;
+  _e[axis] = 1;
+  if (inner >= 0) rotAbout(inner, innerRad, _e);
+  rotAbout(outer, outerRad, _e);
+  for (let i = 0; i < 3; i++) _w[i] += rate * _e[i];
+}
+
+/**
  * |ω(t)| of Euler-angle LERP: the angles go linearly from `start` to `end` (as given: no unwrapping,
  * which is what interpolating Euler angles does), and ω is the sum of the three angle rates along
  * their axes (the Euler-rate Jacobian). For extrinsic 'abc' (M = R_c(γ) R_b(β) R_a(α), the lecture's
@@ -261,38 +245,15 @@ export function eulerAngularSpeed(
   _w[1] = 0;
   _w[2] = 0;
   if (extrinsic) {
-    // γ′ e_c
+    // γ′ e_c + β′ R_c e_b + α′ R_c R_b e_a
     _w[ax2] += r2;
-    // β′ R_c e_b
-    _e[0] = 0;
-    _e[1] = 0;
-    _e[2] = 0;
-    _e[ax1] = 1;
-    rotAbout(ax2, a2, _e);
-    for (let i = 0; i < 3; i++) _w[i] += r1 * _e[i];
-    // α′ R_c R_b e_a
-    _e[0] = 0;
-    _e[1] = 0;
-    _e[2] = 0;
-    _e[ax0] = 1;
-    rotAbout(ax1, a1, _e);
-    rotAbout(ax2, a2, _e);
-    for (let i = 0; i < 3; i++) _w[i] += r0 * _e[i];
+    addRate(r1, ax1, -1, 0, ax2, a2);
+    addRate(r0, ax0, ax1, a1, ax2, a2);
   } else {
+    // α′ e_A + β′ R_A e_B + γ′ R_A R_B e_C
     _w[ax0] += r0;
-    _e[0] = 0;
-    _e[1] = 0;
-    _e[2] = 0;
-    _e[ax1] = 1;
-    rotAbout(ax0, a0, _e);
-    for (let i = 0; i < 3; i++) _w[i] += r1 * _e[i];
-    _e[0] = 0;
-    _e[1] = 0;
-    _e[2] = 0;
-    _e[ax2] = 1;
-    rotAbout(ax1, a1, _e);
-    rotAbout(ax0, a0, _e);
-    for (let i = 0; i < 3; i++) _w[i] += r2 * _e[i];
+    addRate(r1, ax1, -1, 0, ax0, a0);
+    addRate(r2, ax2, ax1, a1, ax0, a0);
   }
   return Math.sqrt(_w[0] * _w[0] + _w[1] * _w[1] + _w[2] * _w[2]);
 }
@@ -364,12 +325,7 @@ export function planeCoordinates(
   return out;
 }
 
-// The float32 emulation (mulF32, slerpRounded, slerpF32, precisionDrift) is in precision.ts.
-export {
-  mulF32,
-  precisionDrift,
-  slerpF32,
-  slerpRounded,
-  type PrecisionDrift,
-  type Rounding,
-} from './precision';
+// The float32 emulation (mulF32, slerpF32, precisionDrift) is in precision.ts; slerp's kernel
+// (slerpRounded) and nlerpSafe are in slerp.ts.
+export { mulF32, precisionDrift, slerpF32, type PrecisionDrift } from './precision';
+export { nlerpSafe, slerpRounded, type Rounding } from './slerp';

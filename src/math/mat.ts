@@ -17,34 +17,26 @@ function newMat(n: number): number[] {
 export function mat3Mul(a: MatLike, b: MatLike): number[];
 export function mat3Mul<T extends MutMat>(a: MatLike, b: MatLike, out: T): T;
 export function mat3Mul<T extends MutMat>(a: MatLike, b: MatLike, out?: T): T {
-  const o = (out ?? newMat(9)) as T;
-  const a00 = a[0],
-    a01 = a[1],
-    a02 = a[2],
-    a10 = a[3],
-    a11 = a[4],
-    a12 = a[5],
-    a20 = a[6],
-    a21 = a[7],
-    a22 = a[8];
-  const b00 = b[0],
-    b01 = b[1],
-    b02 = b[2],
-    b10 = b[3],
-    b11 = b[4],
-    b12 = b[5],
-    b20 = b[6],
-    b21 = b[7],
-    b22 = b[8];
-  o[0] = a00 * b00 + a01 * b10 + a02 * b20;
-  o[1] = a00 * b01 + a01 * b11 + a02 * b21;
-  o[2] = a00 * b02 + a01 * b12 + a02 * b22;
-  o[3] = a10 * b00 + a11 * b10 + a12 * b20;
-  o[4] = a10 * b01 + a11 * b11 + a12 * b21;
-  o[5] = a10 * b02 + a11 * b12 + a12 * b22;
-  o[6] = a20 * b00 + a21 * b10 + a22 * b20;
-  o[7] = a20 * b01 + a21 * b11 + a22 * b21;
-  o[8] = a20 * b02 + a21 * b12 + a22 * b22;
+  return matMul(3, a, b, (out ?? newMat(9)) as T);
+}
+
+const _prod = new Float64Array(16);
+
+/**
+ * The n×n product a·b (n = 3 or 4) into o: (ab)_rc = Σ_k a_rk b_kc, summed from k = 0 up. Written
+ * through a scratch, so that o may alias a or b; allocation-free.
+ */
+function matMul<T extends MutMat>(n: number, a: MatLike, b: MatLike, o: T): T {
+  const p = _prod;
+  for (let r = 0; r < n; r++) {
+    const row = r * n;
+    for (let c = 0; c < n; c++) {
+      let s = a[row] * b[c];
+      for (let k = 1; k < n; k++) s += a[row + k] * b[k * n + c];
+      p[row + c] = s;
+    }
+  }
+  for (let i = 0; i < n * n; i++) o[i] = p[i];
   return o;
 }
 
@@ -98,56 +90,7 @@ export function mat3MulVec(a: MatLike, x: Vec3, out: MutVec3 = [0, 0, 0]): MutVe
 export function mat4Mul(a: MatLike, b: MatLike): number[];
 export function mat4Mul<T extends MutMat>(a: MatLike, b: MatLike, out: T): T;
 export function mat4Mul<T extends MutMat>(a: MatLike, b: MatLike, out?: T): T {
-  const o = (out ?? newMat(16)) as T;
-  const a00 = a[0],
-    a01 = a[1],
-    a02 = a[2],
-    a03 = a[3];
-  const a10 = a[4],
-    a11 = a[5],
-    a12 = a[6],
-    a13 = a[7];
-  const a20 = a[8],
-    a21 = a[9],
-    a22 = a[10],
-    a23 = a[11];
-  const a30 = a[12],
-    a31 = a[13],
-    a32 = a[14],
-    a33 = a[15];
-  const b00 = b[0],
-    b01 = b[1],
-    b02 = b[2],
-    b03 = b[3];
-  const b10 = b[4],
-    b11 = b[5],
-    b12 = b[6],
-    b13 = b[7];
-  const b20 = b[8],
-    b21 = b[9],
-    b22 = b[10],
-    b23 = b[11];
-  const b30 = b[12],
-    b31 = b[13],
-    b32 = b[14],
-    b33 = b[15];
-  o[0] = a00 * b00 + a01 * b10 + a02 * b20 + a03 * b30;
-  o[1] = a00 * b01 + a01 * b11 + a02 * b21 + a03 * b31;
-  o[2] = a00 * b02 + a01 * b12 + a02 * b22 + a03 * b32;
-  o[3] = a00 * b03 + a01 * b13 + a02 * b23 + a03 * b33;
-  o[4] = a10 * b00 + a11 * b10 + a12 * b20 + a13 * b30;
-  o[5] = a10 * b01 + a11 * b11 + a12 * b21 + a13 * b31;
-  o[6] = a10 * b02 + a11 * b12 + a12 * b22 + a13 * b32;
-  o[7] = a10 * b03 + a11 * b13 + a12 * b23 + a13 * b33;
-  o[8] = a20 * b00 + a21 * b10 + a22 * b20 + a23 * b30;
-  o[9] = a20 * b01 + a21 * b11 + a22 * b21 + a23 * b31;
-  o[10] = a20 * b02 + a21 * b12 + a22 * b22 + a23 * b32;
-  o[11] = a20 * b03 + a21 * b13 + a22 * b23 + a23 * b33;
-  o[12] = a30 * b00 + a31 * b10 + a32 * b20 + a33 * b30;
-  o[13] = a30 * b01 + a31 * b11 + a32 * b21 + a33 * b31;
-  o[14] = a30 * b02 + a31 * b12 + a32 * b22 + a33 * b32;
-  o[15] = a30 * b03 + a31 * b13 + a32 * b23 + a33 * b33;
-  return o;
+  return matMul(4, a, b, (out ?? newMat(16)) as T);
 }
 
 /**
@@ -169,28 +112,9 @@ export function mat4MulPoint(m: MatLike, x: Vec3, out: MutVec3 = [0, 0, 0]): Mut
 export function translationMatrix(v: Vec3): number[];
 export function translationMatrix<T extends MutMat>(v: Vec3, out: T): T;
 export function translationMatrix<T extends MutMat>(v: Vec3, out?: T): T {
-  const o = (out ?? newMat(16)) as T;
-  const v0 = v[0];
-  const v1 = v[1];
-  const v2 = v[2];
-  o[0] = 1;
-  o[1] = 0;
-  o[2] = 0;
-  o[3] = 0;
-  o[4] = v0;
-  o[5] = 1;
-  o[6] = 0;
-  o[7] = 0;
-  o[8] = v1;
-  o[9] = 0;
-  o[10] = 1;
-  o[11] = 0;
-  o[12] = v2;
-  o[13] = 0;
-  o[14] = 0;
-  o[15] = 1;
-  return o;
+  return isometryMatrix(IDENTITY3, v, (out ?? newMat(16)) as T);
 }
+const IDENTITY3: readonly number[] = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 
 /**
  * The isometry T(x) = A x + v as the 4x4 [[1, 0], [v, A]] (Lecture 2.1 b), for a 3x3 row-major A
@@ -200,33 +124,14 @@ export function isometryMatrix(a3: MatLike, v: Vec3): number[];
 export function isometryMatrix<T extends MutMat>(a3: MatLike, v: Vec3, out: T): T;
 export function isometryMatrix<T extends MutMat>(a3: MatLike, v: Vec3, out?: T): T {
   const o = (out ?? newMat(16)) as T;
-  const v0 = v[0];
-  const v1 = v[1];
-  const v2 = v[2];
-  const a00 = a3[0],
-    a01 = a3[1],
-    a02 = a3[2],
-    a10 = a3[3],
-    a11 = a3[4],
-    a12 = a3[5],
-    a20 = a3[6],
-    a21 = a3[7],
-    a22 = a3[8];
   o[0] = 1;
   o[1] = 0;
   o[2] = 0;
   o[3] = 0;
-  o[4] = v0;
-  o[5] = a00;
-  o[6] = a01;
-  o[7] = a02;
-  o[8] = v1;
-  o[9] = a10;
-  o[10] = a11;
-  o[11] = a12;
-  o[12] = v2;
-  o[13] = a20;
-  o[14] = a21;
-  o[15] = a22;
+  // row r + 1 = (v_r, A_r0, A_r1, A_r2)
+  for (let r = 0; r < 3; r++) {
+    o[4 + 4 * r] = v[r];
+    for (let c = 0; c < 3; c++) o[5 + 4 * r + c] = a3[3 * r + c];
+  }
   return o;
 }

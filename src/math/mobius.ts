@@ -15,6 +15,8 @@
  * fresh value or writes and returns an optional `out`, its last argument, which may alias an input.
  */
 import { cDiv, cSqrt, type Complex, type MutComplex } from './complex';
+import { conj, mul } from './quat';
+import { unitByMax } from './quat-internal';
 import type { MutQuat, Quat, Vec3 } from './types';
 import { poleFrame } from './stereographic';
 
@@ -38,18 +40,11 @@ function newMobius(): number[] {
  * @throws RangeError for the zero quaternion or a non-finite one.
  */
 export function mobiusOfQuat(q: Quat, out: MutMobius = newMobius()): MutMobius {
-  const m = Math.max(Math.abs(q[0]), Math.abs(q[1]), Math.abs(q[2]), Math.abs(q[3]));
-  if (!(m < Infinity)) throw new RangeError('mobiusOfQuat: the quaternion has a non-finite component');
-  if (m === 0) throw new RangeError('mobiusOfQuat: the zero quaternion is not a rotation');
-  let a0 = q[0] / m;
-  let a1 = q[1] / m;
-  let a2 = q[2] / m;
-  let a3 = q[3] / m;
-  const k = 1 / Math.sqrt(a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3);
-  a0 *= k;
-  a1 *= k;
-  a2 *= k;
-  a3 *= k;
+  const u = unitByMax('mobiusOfQuat', q, 'is not a rotation', _u);
+  const a0 = u[0];
+  const a1 = u[1];
+  const a2 = u[2];
+  const a3 = u[3];
   out[0] = a0;
   out[1] = a3;
   out[2] = -a2;
@@ -61,6 +56,7 @@ export function mobiusOfQuat(q: Quat, out: MutMobius = newMobius()): MutMobius {
   return out;
 }
 
+const _u: MutQuat = [1, 0, 0, 0];
 const _qr: MutQuat = [1, 0, 0, 0];
 const _qt: MutQuat = [1, 0, 0, 0];
 
@@ -72,29 +68,8 @@ const _qt: MutQuat = [1, 0, 0, 0];
  */
 export function mobiusOfQuatFromPole(q: Quat, pole: Vec3, out: MutMobius = newMobius()): MutMobius {
   const r = poleFrame(pole, _qr);
-  // t = r̄ q r, written out (r̄ = conj r for a unit r).
-  const r0 = r[0];
-  const r1 = -r[1];
-  const r2 = -r[2];
-  const r3 = -r[3];
-  const q0 = q[0];
-  const q1 = q[1];
-  const q2 = q[2];
-  const q3 = q[3];
-  // s = r̄ q
-  const s0 = r0 * q0 - r1 * q1 - r2 * q2 - r3 * q3;
-  const s1 = r0 * q1 + r1 * q0 + r2 * q3 - r3 * q2;
-  const s2 = r0 * q2 - r1 * q3 + r2 * q0 + r3 * q1;
-  const s3 = r0 * q3 + r1 * q2 - r2 * q1 + r3 * q0;
-  // t = s r
-  const p0 = r[0];
-  const p1 = r[1];
-  const p2 = r[2];
-  const p3 = r[3];
-  _qt[0] = s0 * p0 - s1 * p1 - s2 * p2 - s3 * p3;
-  _qt[1] = s0 * p1 + s1 * p0 + s2 * p3 - s3 * p2;
-  _qt[2] = s0 * p2 - s1 * p3 + s2 * p0 + s3 * p1;
-  _qt[3] = s0 * p3 + s1 * p2 - s2 * p1 + s3 * p0;
+  // t = r̄ q r (r̄ = conj r for a unit r)
+  mul(mul(conj(r, _qt), q, _qt), r, _qt);
   return mobiusOfQuat(_qt, out);
 }
 
@@ -121,53 +96,40 @@ export function mobiusApply(m: Mobius, z: Complex | null, out: MutComplex = [0, 
     di = m[4] * y + m[5] * x + m[7];
   }
   if (dr === 0 && di === 0) return null;
-  // Smith's division.
-  let re: number;
-  let im: number;
-  if (Math.abs(dr) >= Math.abs(di)) {
-    const r = di / dr;
-    const t = 1 / (dr + di * r);
-    re = (nr + ni * r) * t;
-    im = (ni - nr * r) * t;
-  } else {
-    const r = dr / di;
-    const t = 1 / (dr * r + di);
-    re = (nr * r + ni) * t;
-    im = (ni * r - nr) * t;
-  }
-  out[0] = re;
-  out[1] = im;
-  return out;
+  _num[0] = nr;
+  _num[1] = ni;
+  _den[0] = dr;
+  _den[1] = di;
+  return cDiv(_num, _den, out);
 }
+const _num: MutComplex = [0, 0];
+const _den: MutComplex = [0, 0];
 
 /** The composition M₁ ∘ M₂ (M₂ first): the product of their matrices [[a, b], [c, d]]. */
 export function mobiusCompose(m1: Mobius, m2: Mobius, out: MutMobius = newMobius()): MutMobius {
-  const a1r = m1[0],
-    a1i = m1[1],
-    b1r = m1[2],
-    b1i = m1[3];
-  const c1r = m1[4],
-    c1i = m1[5],
-    d1r = m1[6],
-    d1i = m1[7];
-  const a2r = m2[0],
-    a2i = m2[1],
-    b2r = m2[2],
-    b2i = m2[3];
-  const c2r = m2[4],
-    c2i = m2[5],
-    d2r = m2[6],
-    d2i = m2[7];
-  out[0] = a1r * a2r - a1i * a2i + (b1r * c2r - b1i * c2i);
-  out[1] = a1r * a2i + a1i * a2r + (b1r * c2i + b1i * c2r);
-  out[2] = a1r * b2r - a1i * b2i + (b1r * d2r - b1i * d2i);
-  out[3] = a1r * b2i + a1i * b2r + (b1r * d2i + b1i * d2r);
-  out[4] = c1r * a2r - c1i * a2i + (d1r * c2r - d1i * c2i);
-  out[5] = c1r * a2i + c1i * a2r + (d1r * c2i + d1i * c2r);
-  out[6] = c1r * b2r - c1i * b2i + (d1r * d2r - d1i * d2i);
-  out[7] = c1r * b2i + c1i * b2r + (d1r * d2i + d1i * d2r);
+  // Entry (r, c) of the product, at 4r + 2c: m1's row r (entries at 4r and 4r + 2) times m2's
+  // column c (entries at 2c and 4 + 2c), in complex arithmetic; through a scratch, so that out may
+  // alias m1 or m2.
+  for (let r = 0; r < 2; r++) {
+    for (let c = 0; c < 2; c++) {
+      const x = 4 * r;
+      const y = 2 * c;
+      const pr = m1[x];
+      const pi = m1[x + 1];
+      const qr = m1[x + 2];
+      const qi = m1[x + 3];
+      const ur = m2[y];
+      const ui = m2[y + 1];
+      const wr = m2[y + 4];
+      const wi = m2[y + 5];
+      _prod[x + y] = pr * ur - pi * ui + (qr * wr - qi * wi);
+      _prod[x + y + 1] = pr * ui + pi * ur + (qr * wi + qi * wr);
+    }
+  }
+  for (let i = 0; i < 8; i++) out[i] = _prod[i];
   return out;
 }
+const _prod = new Float64Array(8);
 
 /** ad − bc (1 for the map of a unit quaternion). */
 export function mobiusDeterminant(m: Mobius, out: MutComplex = [0, 0]): MutComplex {

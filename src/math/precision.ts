@@ -6,17 +6,8 @@
  * Conventions as in interpolation.ts.
  */
 import { angleBetween, conj, mul } from './quat';
-import { slerp } from './slerp';
-import { SLERP_ACOS_SAFE_DOT, SLERP_ANTIPODAL_SIN, SLERP_RENORMALIZE_SIN } from './tolerances';
+import { slerp, slerpRounded, wantsFlip } from './slerp';
 import type { MutQuat, Quat, SlerpOptions } from './types';
-
-/** Whether SLERP flips qf to −qf: the short arc asked for and qs·qf < 0 (not on the tie). */
-export function wantsFlip(qs: Quat, qf: Quat, options?: SlerpOptions): boolean {
-  return (
-    (options === undefined || options.shortestArc !== false) &&
-    qs[0] * qf[0] + qs[1] * qf[1] + qs[2] * qf[2] + qs[3] * qf[3] < 0
-  );
-}
 
 /** Throws unless q is a unit quaternion to about 1e-6 (the ends of an interpolation). */
 export function assertUnitish(fn: string, q: Quat): void {
@@ -55,121 +46,13 @@ export function mulF32(p: Quat, q: Quat, out: MutQuat = [0, 0, 0, 0]): MutQuat {
   return out;
 }
 
-/** A rounding applied after every operation: `Math.fround` (float32) or the identity (float64). */
-export type Rounding = (x: number) => number;
-
 /**
- * src/math `slerp`'s algorithm, step for step (the same short-arc flip, exact ends, branches and
- * cut-offs: arccos where |cos θ| < SLERP_ACOS_SAFE_DOT, the half-angle form elsewhere, the circle
- * through qs·i below SLERP_ANTIPODAL_SIN, the renormalisation below SLERP_RENORMALIZE_SIN), with
- * `round` applied to the inputs, to every constant and after every operation. With the identity it
- * returns exactly what `slerp` returns, bit for bit (the tests hold this); with `Math.fround` it is
- * `slerpF32`. Allocation-free.
- */
-export function slerpRounded(
-  round: Rounding,
-  qs: Quat,
-  qf: Quat,
-  t: number,
-  options?: SlerpOptions,
-  out: MutQuat = [0, 0, 0, 0],
-): MutQuat {
-  const r = round;
-  const s0 = r(qs[0]);
-  const s1 = r(qs[1]);
-  const s2 = r(qs[2]);
-  const s3 = r(qs[3]);
-  let f0 = r(qf[0]);
-  let f1 = r(qf[1]);
-  let f2 = r(qf[2]);
-  let f3 = r(qf[3]);
-  const tt = r(t);
-  const flipDot = r(r(r(r(s0 * f0) + r(s1 * f1)) + r(s2 * f2)) + r(s3 * f3));
-  if ((options === undefined || options.shortestArc !== false) && flipDot < 0) {
-    f0 = -f0;
-    f1 = -f1;
-    f2 = -f2;
-    f3 = -f3;
-  }
-  if (tt === 0) return copy4(s0, s1, s2, s3, out);
-  if (tt === 1) return copy4(f0, f1, f2, f3, out);
-  const cosTheta = r(r(r(r(s0 * f0) + r(s1 * f1)) + r(s2 * f2)) + r(s3 * f3));
-  const acosSafe = r(SLERP_ACOS_SAFE_DOT);
-  if (cosTheta > -acosSafe && cosTheta < acosSafe) {
-    const theta = r(Math.acos(cosTheta));
-    const inv = r(1 / r(Math.sqrt(r(1 - r(cosTheta * cosTheta)))));
-    const a = r(r(Math.sin(r(r(1 - tt) * theta))) * inv);
-    const b = r(r(Math.sin(r(tt * theta))) * inv);
-    return copy4(
-      r(r(a * s0) + r(b * f0)),
-      r(r(a * s1) + r(b * f1)),
-      r(r(a * s2) + r(b * f2)),
-      r(r(a * s3) + r(b * f3)),
-      out,
-    );
-  }
-  const d0 = r(s0 - f0);
-  const d1 = r(s1 - f1);
-  const d2 = r(s2 - f2);
-  const d3 = r(s3 - f3);
-  const e0 = r(s0 + f0);
-  const e1 = r(s1 + f1);
-  const e2 = r(s2 + f2);
-  const e3 = r(s3 + f3);
-  const dd = r(r(r(r(d0 * d0) + r(d1 * d1)) + r(d2 * d2)) + r(d3 * d3));
-  const ee = r(r(r(r(e0 * e0) + r(e1 * e1)) + r(e2 * e2)) + r(e3 * e3));
-  if (dd === 0) return copy4(s0, s1, s2, s3, out);
-  const dl = r(Math.sqrt(dd));
-  const el = r(Math.sqrt(ee));
-  const den = r(dd + ee);
-  const sn = r(r(2 * dl) * el);
-  const far = !(el >= dl);
-  if (far && !(sn >= r(r(SLERP_ANTIPODAL_SIN) * den))) {
-    const pt = r(r(Math.PI) * tt);
-    const c = r(Math.cos(pt));
-    const s = r(Math.sin(pt));
-    return copy4(
-      r(r(c * s0) - r(s * s1)),
-      r(r(c * s1) + r(s * s0)),
-      r(r(c * s2) + r(s * s3)),
-      r(r(c * s3) - r(s * s2)),
-      out,
-    );
-  }
-  const ir = r(1 / r(Math.sqrt(den)));
-  const phi = r(r(1 - r(2 * tt)) * (dl < el ? r(Math.asin(r(dl * ir))) : r(Math.acos(r(el * ir)))));
-  const c = r(Math.cos(phi));
-  const s = r(Math.sin(phi));
-  const a = r(c / el);
-  const b = r(s / dl);
-  let r0 = r(r(a * e0) + r(b * d0));
-  let r1 = r(r(a * e1) + r(b * d1));
-  let r2 = r(r(a * e2) + r(b * d2));
-  let r3 = r(r(a * e3) + r(b * d3));
-  if (far && sn < r(r(SLERP_RENORMALIZE_SIN) * den)) {
-    const k = r(1 / r(Math.sqrt(r(r(r(r(r0 * r0) + r(r1 * r1)) + r(r2 * r2)) + r(r3 * r3)))));
-    r0 = r(r0 * k);
-    r1 = r(r1 * k);
-    r2 = r(r2 * k);
-    r3 = r(r3 * k);
-  }
-  return copy4(r0, r1, r2, r3, out);
-}
-
-function copy4(a: number, b: number, c: number, d: number, out: MutQuat): MutQuat {
-  out[0] = a;
-  out[1] = b;
-  out[2] = c;
-  out[3] = d;
-  return out;
-}
-
-/**
- * SLERP in float32: exactly src/math `slerp`'s algorithm (`slerpRounded` with `Math.fround`), every
- * input, constant and operation rounded to float32 (the transcendental functions correctly rounded),
- * as a float32 renderer would compute it. So the precision figure compares two precisions of one
- * algorithm. Direct evaluation from the keyframes: its error stays at the float32 resolution, a few
- * 1e-7 rad (docs/lecture-notes.md §4.4). Allocation-free.
+ * SLERP in float32: exactly src/math `slerp`'s algorithm (its step-for-step twin `slerpRounded` in
+ * slerp.ts, with `Math.fround`), every input, constant and operation rounded to float32 (the
+ * transcendental functions correctly rounded), as a float32 renderer would compute it. So the
+ * precision figure compares two precisions of one algorithm. Direct evaluation from the keyframes:
+ * its error stays at the float32 resolution, a few 1e-7 rad (docs/lecture-notes.md §4.4).
+ * Allocation-free.
  */
 export function slerpF32(
   qs: Quat,

@@ -4,8 +4,15 @@
  * matrix (Shepperd's method). Conventions as in quat.ts: scalar first, Hamilton's product, row-major
  * matrices (m[r * n + c]) acting on columns; `out` last, and it may alias an input.
  */
-import { badQuat, HUGE_SQ_, maxAbs4, newMat, TINY_SQ_ } from './quat-internal';
+import { HUGE_SQ_, newMat, rescaled, TINY_SQ_ } from './quat-internal';
 import type { MatLike, MutMat, MutQuat, Quat } from './types';
+
+// Module-local copies of the thresholds: the hot paths read a local constant, not an imported
+// binding (which a dev-server or test transform may turn into a getter call on every use).
+const HUGE_SQ__ = HUGE_SQ_;
+const TINY_SQ__ = TINY_SQ_;
+/** Scratch for q/max|a_i| (allocation-free). */
+const _s: MutQuat = [0, 0, 0, 0];
 
 /**
  * L_q, the 4x4 matrix of p ↦ q p (property (8)), row-major, acting on columns (p0, p1, p2, p3):
@@ -14,28 +21,7 @@ import type { MatLike, MutMat, MutQuat, Quat } from './types';
 export function leftMatrix(q: Quat): number[];
 export function leftMatrix<T extends MutMat>(q: Quat, out: T): T;
 export function leftMatrix<T extends MutMat>(q: Quat, out?: T): T {
-  const o = (out ?? newMat(16)) as T;
-  const a0 = q[0];
-  const a1 = q[1];
-  const a2 = q[2];
-  const a3 = q[3];
-  o[0] = a0;
-  o[1] = -a1;
-  o[2] = -a2;
-  o[3] = -a3;
-  o[4] = a1;
-  o[5] = a0;
-  o[6] = -a3;
-  o[7] = a2;
-  o[8] = a2;
-  o[9] = a3;
-  o[10] = a0;
-  o[11] = -a1;
-  o[12] = a3;
-  o[13] = -a2;
-  o[14] = a1;
-  o[15] = a0;
-  return o;
+  return productMatrix(q, 1, (out ?? newMat(16)) as T);
 }
 
 /**
@@ -45,26 +31,37 @@ export function leftMatrix<T extends MutMat>(q: Quat, out?: T): T {
 export function rightMatrix(q: Quat): number[];
 export function rightMatrix<T extends MutMat>(q: Quat, out: T): T;
 export function rightMatrix<T extends MutMat>(q: Quat, out?: T): T {
-  const o = (out ?? newMat(16)) as T;
+  return productMatrix(q, -1, (out ?? newMat(16)) as T);
+}
+
+/**
+ * L_q (side = 1) or D_q (side = −1): [[a0, −xᵀ], [x, a0 I + side·[x]×]] for q = (a0, x), where
+ * [x]× is the matrix of y ↦ x × y. The two differ only in the sign of the cross-product block, since
+ * qp and pq differ only in the sign of x × y (Lecture 1.1).
+ */
+function productMatrix<T extends MutMat>(q: Quat, side: 1 | -1, o: T): T {
   const a0 = q[0];
   const a1 = q[1];
   const a2 = q[2];
   const a3 = q[3];
+  const c1 = side * a1;
+  const c2 = side * a2;
+  const c3 = side * a3;
   o[0] = a0;
   o[1] = -a1;
   o[2] = -a2;
   o[3] = -a3;
   o[4] = a1;
   o[5] = a0;
-  o[6] = a3;
-  o[7] = -a2;
+  o[6] = -c3;
+  o[7] = c2;
   o[8] = a2;
-  o[9] = -a3;
+  o[9] = c3;
   o[10] = a0;
-  o[11] = a1;
+  o[11] = -c1;
   o[12] = a3;
-  o[13] = a2;
-  o[14] = -a1;
+  o[13] = -c2;
+  o[14] = c1;
   o[15] = a0;
   return o;
 }
@@ -80,20 +77,13 @@ export function rotationMatrix3(q: Quat): number[];
 export function rotationMatrix3<T extends MutMat>(q: Quat, out: T): T;
 export function rotationMatrix3<T extends MutMat>(q: Quat, out?: T): T {
   const o = (out ?? newMat(9)) as T;
-  let a0 = q[0];
-  let a1 = q[1];
-  let a2 = q[2];
-  let a3 = q[3];
-  let n2 = a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3;
-  if (!(n2 >= TINY_SQ_ && n2 <= HUGE_SQ_)) {
-    const m = maxAbs4(a0, a1, a2, a3);
-    if (!(m > 0 && m < Infinity)) badQuat('rotationMatrix3', m);
-    a0 /= m;
-    a1 /= m;
-    a2 /= m;
-    a3 /= m;
-    n2 = a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3;
-  }
+  const a0 = q[0];
+  const a1 = q[1];
+  const a2 = q[2];
+  const a3 = q[3];
+  const n2 = a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3;
+  // Off the fast path: the same matrix from q/max|a_i|, whose |q|² lies in [1, 4].
+  if (!(n2 >= TINY_SQ__ && n2 <= HUGE_SQ__)) return rotationMatrix3(rescaled('rotationMatrix3', q, _s), o);
   const s = 2 / n2;
   const x = a1 * s;
   const y = a2 * s;

@@ -8,11 +8,28 @@
  * (notes: validation belongs where values enter); they throw a RangeError only where a division by
  * zero would otherwise produce garbage.
  */
-import { badQuat, HUGE_SQ_, maxAbs4, TINY_SQ_ } from './quat-internal';
+import {
+  badQuat,
+  checkedMax,
+  HUGE_SQ_,
+  maxAbs3,
+  maxAbs4,
+  rescaled,
+  scaleByMax,
+  TINY_SQ_,
+  unitByMax,
+} from './quat-internal';
 import { rotationMatrix3 } from './quat-matrix';
 import { EPS_ANGLE } from './tolerances';
 import type { AxisAngle, MutQuat, MutVec3, Quat, Vec3 } from './types';
 import { hypot3 } from './vec3';
+
+// Module-local copies of the thresholds: the hot paths read a local constant, not an imported
+// binding (which a dev-server or test transform may turn into a getter call on every use).
+const HUGE_SQ__ = HUGE_SQ_;
+const TINY_SQ__ = TINY_SQ_;
+/** Scratch for q/max|a_i| (allocation-free). */
+const _s: MutQuat = [0, 0, 0, 0];
 
 // ---------------------------------------------------------------------------------------------
 // ℍ as the vector space ℝ⁴
@@ -111,17 +128,11 @@ export function norm(q: Quat): number {
  * @throws RangeError for the zero quaternion or a non-finite one.
  */
 export function inverse(q: Quat, out: MutQuat = [0, 0, 0, 0]): MutQuat {
-  let a0 = q[0];
-  let a1 = q[1];
-  let a2 = q[2];
-  let a3 = q[3];
-  const m = maxAbs4(a0, a1, a2, a3);
-  if (!(m < Infinity)) throw new RangeError('inverse: the quaternion has a non-finite component');
-  if (m === 0) throw new RangeError('inverse: the zero quaternion has no inverse');
-  a0 /= m;
-  a1 /= m;
-  a2 /= m;
-  a3 /= m;
+  const m = scaleByMax('inverse', q, 'has no inverse', _s);
+  const a0 = _s[0];
+  const a1 = _s[1];
+  const a2 = _s[2];
+  const a3 = _s[3];
   // q⁻¹ = (q/m)‾ / (m |q/m|²)
   const k = 1 / ((a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3) * m);
   out[0] = a0 * k;
@@ -136,23 +147,7 @@ export function inverse(q: Quat, out: MutQuat = [0, 0, 0, 0]): MutQuat {
  * @throws RangeError for the zero quaternion or a non-finite one.
  */
 export function normalize(q: Quat, out: MutQuat = [0, 0, 0, 0]): MutQuat {
-  let a0 = q[0];
-  let a1 = q[1];
-  let a2 = q[2];
-  let a3 = q[3];
-  const m = maxAbs4(a0, a1, a2, a3);
-  if (!(m < Infinity)) throw new RangeError('normalize: the quaternion has a non-finite component');
-  if (m === 0) throw new RangeError('normalize: the zero quaternion has no direction');
-  a0 /= m;
-  a1 /= m;
-  a2 /= m;
-  a3 /= m;
-  const k = 1 / Math.sqrt(a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3);
-  out[0] = a0 * k;
-  out[1] = a1 * k;
-  out[2] = a2 * k;
-  out[3] = a3 * k;
-  return out;
+  return unitByMax('normalize', q, 'has no direction', out);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -171,9 +166,7 @@ export function fromAxisAngle(axis: Vec3, angleRad: number, out: MutQuat = [0, 0
   const x = axis[0];
   const y = axis[1];
   const z = axis[2];
-  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-  if (!(m < Infinity)) throw new RangeError('fromAxisAngle: the axis has a non-finite component');
-  if (m === 0) throw new RangeError('fromAxisAngle: the zero vector is not an axis');
+  const m = checkedMax('fromAxisAngle', maxAbs3(x, y, z), 'axis', 'the zero vector is not an axis');
   const ux = x / m;
   const uy = y / m;
   const uz = z / m;
@@ -193,13 +186,11 @@ export function fromAxisAngle(axis: Vec3, angleRad: number, out: MutQuat = [0, 0
  * @throws RangeError for the zero quaternion or a non-finite one.
  */
 export function toAxisAngle(q: Quat, out: AxisAngle = { axis: [0, 0, 0], angleRad: 0 }): AxisAngle {
-  const m = maxAbs4(q[0], q[1], q[2], q[3]);
-  if (!(m < Infinity)) throw new RangeError('toAxisAngle: the quaternion has a non-finite component');
-  if (m === 0) throw new RangeError('toAxisAngle: the zero quaternion is not a rotation');
-  const a0 = q[0] / m;
-  const x = q[1] / m;
-  const y = q[2] / m;
-  const z = q[3] / m;
+  scaleByMax('toAxisAngle', q, 'is not a rotation', _s);
+  const a0 = _s[0];
+  const x = _s[1];
+  const y = _s[2];
+  const z = _s[3];
   const s = Math.sqrt(x * x + y * y + z * z);
   out.angleRad = 2 * Math.atan2(s, a0);
   const axis = out.axis;
@@ -226,20 +217,13 @@ export function toAxisAngle(q: Quat, out: AxisAngle = { axis: [0, 0, 0], angleRa
  * @throws RangeError for the zero quaternion or a non-finite one (only checked off the fast path).
  */
 export function rotate(q: Quat, v: Vec3, out: MutVec3 = [0, 0, 0]): MutVec3 {
-  let a0 = q[0];
-  let a1 = q[1];
-  let a2 = q[2];
-  let a3 = q[3];
-  let n2 = a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3;
-  if (!(n2 >= TINY_SQ_ && n2 <= HUGE_SQ_)) {
-    const m = maxAbs4(a0, a1, a2, a3);
-    if (!(m > 0 && m < Infinity)) badQuat('rotate', m);
-    a0 /= m;
-    a1 /= m;
-    a2 /= m;
-    a3 /= m;
-    n2 = a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3;
-  }
+  const a0 = q[0];
+  const a1 = q[1];
+  const a2 = q[2];
+  const a3 = q[3];
+  const n2 = a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3;
+  // Off the fast path: the same rotation of q/max|a_i|, whose |q|² lies in [1, 4].
+  if (!(n2 >= TINY_SQ__ && n2 <= HUGE_SQ__)) return rotate(rescaled('rotate', q, _s), v, out);
   const s = 2 / n2;
   const v0 = v[0];
   const v1 = v[1];

@@ -8,6 +8,7 @@
  * coordinate first, row-major); compositions read right to left, so S2∘S1 applies plane 1 first.
  */
 import { mat4Mul } from './mat';
+import { mul } from './quat';
 import { newMat } from './quat-internal';
 import type { MutMat, MutQuat, MutVec3, Plane, Quat, Vec3 } from './types';
 
@@ -15,6 +16,7 @@ import type { MutMat, MutQuat, MutVec3, Plane, Quat, Vec3 } from './types';
 const _n: MutVec3 = [0, 0, 0];
 const _s = new Float64Array(16);
 const _acc = new Float64Array(16);
+const _t: MutQuat = [0, 0, 0, 0];
 
 /** Writes the unit normal of `plane` into _n and returns the matching offset d/|n|. */
 function unitPlane(fn: string, plane: Plane): number {
@@ -118,21 +120,13 @@ export function reflectPure(n: Quat, x: Quat, out: MutQuat = [0, 0, 0, 0]): MutQ
       n2 === 0 ? 'reflectPure: the zero quaternion is not a plane normal' : 'reflectPure: n is not finite',
     );
   }
-  const b0 = x[0];
-  const b1 = x[1];
-  const b2 = x[2];
-  const b3 = x[3];
-  // t = n x
-  const t0 = a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3;
-  const t1 = a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2;
-  const t2 = a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1;
-  const t3 = a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0;
-  // (t n)/|n|²
+  // t = n x, then (t n)/|n|²
+  mul(mul(n, x, _t), n, out);
   const k = 1 / n2;
-  out[0] = (t0 * a0 - t1 * a1 - t2 * a2 - t3 * a3) * k;
-  out[1] = (t0 * a1 + t1 * a0 + t2 * a3 - t3 * a2) * k;
-  out[2] = (t0 * a2 - t1 * a3 + t2 * a0 + t3 * a1) * k;
-  out[3] = (t0 * a3 + t1 * a2 - t2 * a1 + t3 * a0) * k;
+  out[0] *= k;
+  out[1] *= k;
+  out[2] *= k;
+  out[3] *= k;
   return out;
 }
 

@@ -5,7 +5,11 @@
  */
 import type { Complex, MutComplex } from './complex';
 import type { MutQuat, MutVec3, Quat, Vec3 } from './types';
+import { checkedMax, unit3, unitByMax } from './quat-internal';
 import { hypot3 } from './vec3';
+
+const _u: MutQuat = [0, 0, 0, 0];
+const _v: MutVec3 = [0, 0, 0];
 
 /**
  * p(q) = x/(1 + a0) for q/|q| = (a0, x) on S³ (a non-unit q is first normalised: the point of S³ on
@@ -16,18 +20,11 @@ import { hypot3 } from './vec3';
  * @throws RangeError for the zero quaternion or a non-finite one.
  */
 export function stereographic(q: Quat, out: MutVec3 = [0, 0, 0]): MutVec3 | null {
-  const m = Math.max(Math.abs(q[0]), Math.abs(q[1]), Math.abs(q[2]), Math.abs(q[3]));
-  if (!(m < Infinity)) throw new RangeError('stereographic: the quaternion has a non-finite component');
-  if (m === 0) throw new RangeError('stereographic: the zero quaternion is not a point of S³');
-  let a0 = q[0] / m;
-  let x = q[1] / m;
-  let y = q[2] / m;
-  let z = q[3] / m;
-  const k = 1 / Math.sqrt(a0 * a0 + x * x + y * y + z * z);
-  a0 *= k;
-  x *= k;
-  y *= k;
-  z *= k;
+  const u = unitByMax('stereographic', q, 'is not a point of S³', _u);
+  const a0 = u[0];
+  let x = u[1];
+  let y = u[2];
+  let z = u[3];
   let f: number;
   if (a0 >= 0) {
     f = 1 / (1 + a0);
@@ -114,9 +111,12 @@ export const THROUGH_POLE_EPS = 1e-14;
  * @throws RangeError for the zero vector or a non-finite component.
  */
 export function stereographicS1(x1: number, x2: number): number | null {
-  const m = Math.max(Math.abs(x1), Math.abs(x2));
-  if (!(m < Infinity)) throw new RangeError('stereographicS1: the point has a non-finite component');
-  if (m === 0) throw new RangeError('stereographicS1: the zero vector is not a point of S¹');
+  checkedMax(
+    'stereographicS1',
+    Math.max(Math.abs(x1), Math.abs(x2)),
+    'point',
+    'the zero vector is not a point of S¹',
+  );
   const l = Math.hypot(x1, x2);
   const a = x1 / l;
   const b = x2 / l;
@@ -158,13 +158,10 @@ export function inverseStereographicS1(t: number | null, out: [number, number] =
  * @throws RangeError for the zero vector or a non-finite component.
  */
 export function stereographicS2(x: Vec3, out: MutComplex = [0, 0]): MutComplex | null {
-  const m = Math.max(Math.abs(x[0]), Math.abs(x[1]), Math.abs(x[2]));
-  if (!(m < Infinity)) throw new RangeError('stereographicS2: the point has a non-finite component');
-  if (m === 0) throw new RangeError('stereographicS2: the zero vector is not a point of S²');
-  const l = hypot3(x[0], x[1], x[2]);
-  const a = x[0] / l;
-  const b = x[1] / l;
-  const c = x[2] / l;
+  const u3 = unit3('stereographicS2', x, 'point', 'the zero vector is not a point of S²', _v);
+  const a = u3[0];
+  const b = u3[1];
+  const c = u3[2];
   if (c <= 0) {
     const k = 1 / (1 - c);
     out[0] = a * k;
@@ -223,13 +220,10 @@ export function inverseStereographicS2(z: Complex | null, out: MutVec3 = [0, 0, 
  * @throws RangeError for a zero or non-finite pole.
  */
 export function poleFrame(pole: Vec3, out: MutQuat = [0, 0, 0, 0]): MutQuat {
-  const m = Math.max(Math.abs(pole[0]), Math.abs(pole[1]), Math.abs(pole[2]));
-  if (!(m < Infinity)) throw new RangeError('poleFrame: the pole has a non-finite component');
-  if (m === 0) throw new RangeError('poleFrame: the zero vector is not a pole');
-  const l = hypot3(pole[0], pole[1], pole[2]);
-  const x = pole[0] / l;
-  const y = pole[1] / l;
-  const z = pole[2] / l;
+  const u3 = unit3('poleFrame', pole, 'pole', 'the zero vector is not a pole', _v);
+  const x = u3[0];
+  const y = u3[1];
+  const z = u3[2];
   // q = (1 + N·P, N × P) normalised, N × P = (−y, x, 0); for z < 0 the same rotation is written
   // through |N × P|² = (1 − z)(1 + z) to stay accurate near P = −N.
   let a0: number;
