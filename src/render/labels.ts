@@ -6,7 +6,8 @@
  * The layer places them itself (no CSS2DRenderer): each frame it projects every label's anchor,
  * declutters (a label that would overlap a more important one, or a body the scene asked it to keep
  * clear of, moves to a free spot beside its anchor or hides), and writes a label's transform only
- * when its position changed. Nothing allocates per frame: records and boxes are preallocated, sizes
+ * when its position changed. A label moved further than a spot beside its anchor gets a thin leader
+ * line back to it (src/render/labels-leader.ts). Nothing allocates per frame: records and boxes are preallocated, sizes
  * come from a ResizeObserver (read only when a label's content or font changed).
  *
  * A scene gives a label a `priority` (higher wins; equal priorities: the earlier label wins) and
@@ -15,6 +16,7 @@
 import * as THREE from 'three';
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { textColor, type ThemeName } from './colors';
+import { createLeader, createLeaderSvg, leaderFor, writeLeader, type Leader } from './labels-leader';
 import type { Viewport } from './viewport';
 
 /** Conventional priorities: coordinate-axis names give way to everything else. */
@@ -217,10 +219,13 @@ interface Rec {
   tx: number;
   ty: number;
   shown: boolean;
+  /** Its leader line (hidden while the label sits at or beside its anchor). */
+  leader: Leader;
 }
 
 const _v = new THREE.Vector3();
 const _box = new THREE.Box3();
+const _leader = new Float64Array(4);
 
 /** Whether an object and all its ancestors are visible. */
 function reallyVisible(o: THREE.Object3D | null): boolean {
@@ -241,6 +246,8 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
   const layer = document.createElement('div');
   layer.className = 'qlab-labels';
   host.appendChild(layer);
+  const leaders = createLeaderSvg();
+  layer.appendChild(leaders);
   const recs: Rec[] = [];
   const byObj = new Map<CSS2DObject, Rec>();
   let order = 0;
@@ -327,7 +334,10 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
         r.el.style.visibility = show ? '' : 'hidden';
         r.shown = show;
       }
-      if (!show) continue;
+      if (!show) {
+        writeLeader(r.leader, false, _leader);
+        continue;
+      }
       const x = Math.round((place.cx[i] + place.dx[i] - r.w / 2) * 10) / 10;
       const y = Math.round((place.cy[i] + place.dy[i] - r.h / 2) * 10) / 10;
       if (x !== r.tx || y !== r.ty) {
@@ -335,6 +345,8 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
         r.tx = x;
         r.ty = y;
       }
+      const lead = leaderFor(place.cx[i], place.cy[i], place.dx[i], place.dy[i], r.w, r.h, _leader);
+      writeLeader(r.leader, lead, _leader);
     }
   };
   const stop = viewport.onAfterRender(frame);
@@ -343,7 +355,9 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
     return t === 'dark' || t === 'projector' ? t : 'light';
   };
   const recolor = new MutationObserver(() => {
-    for (const r of recs) if (r.el.dataset.color) r.el.style.color = textColor(r.el.dataset.color, theme());
+    for (const r of recs)
+      if (r.el.dataset.color)
+        r.leader.line.style.color = r.el.style.color = textColor(r.el.dataset.color, theme());
   });
   recolor.observe(document.documentElement, { attributes: true, attributeFilter: ['data-theme'] });
 
@@ -351,6 +365,7 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
     sizes.unobserve(r.el);
     r.obj.removeFromParent();
     r.el.remove();
+    r.leader.line.remove();
     byObj.delete(r.obj);
   }
 
@@ -380,7 +395,9 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
         tx: NaN,
         ty: NaN,
         shown: true,
+        leader: createLeader(leaders),
       };
+      rec.leader.line.style.color = div.style.color;
       recs.push(rec);
       byObj.set(label, rec);
       sizes.observe(div);
