@@ -37,11 +37,18 @@ export function watchConsole(page: Page): { errors: string[]; expectNone(): void
   };
 }
 
-/** Opens `./?query` and waits until the scene is mounted and drawn. */
-export async function openScene(page: Page, query: string, sceneId?: string): Promise<void> {
+/**
+ * Opens `./?query` and waits until the scene is mounted and drawn; `timeout` (ms) for a spec that
+ * must be patient (a loaded machine is slow), else the configured expect timeout.
+ */
+export async function openScene(
+  page: Page,
+  query: string,
+  sceneId?: string,
+  { timeout }: { timeout?: number } = {},
+): Promise<void> {
   await page.goto(`./?${query.replace(/^\?/, '')}`);
-  if (sceneId) await expect(page.locator('html')).toHaveAttribute('data-qlab-ready', sceneId);
-  else await expect(page.locator('html')).toHaveAttribute('data-qlab-ready', /.+/);
+  await expect(page.locator('html')).toHaveAttribute('data-qlab-ready', sceneId ?? /.+/, { timeout });
 }
 
 let nextRequestId = 1;
@@ -80,10 +87,22 @@ export function setState(page: Page, params: Record<string, unknown>): Promise<Q
 }
 
 /**
- * Screenshots the 3D canvas and counts the pixels that differ from its most common colour (the
- * background): a blank or failed WebGL view has none.
+ * What a screenshot of the 3D canvas shows, against its background (its most common colour): how
+ * many pixels differ from it by more than 30 (the sum over R, G, B), and the bounding box of those
+ * pixels, scanned inside a frame of EDGE = 4 pixels (the view's rounded border); w and h are the
+ * screenshot's size. A blank or failed WebGL view draws nothing (drawn = 0, x1 = y1 = −1).
  */
-export async function countDrawnPixels(page: Page, selector = 'canvas.qlab-canvas'): Promise<number> {
+export interface DrawnPixels {
+  drawn: number;
+  x0: number;
+  y0: number;
+  x1: number;
+  y1: number;
+  w: number;
+  h: number;
+}
+
+export async function drawnPixels(page: Page, selector = 'canvas.qlab-canvas'): Promise<DrawnPixels> {
   const png = await page.locator(selector).first().screenshot();
   return page.evaluate(async (b64) => {
     const img = new Image();
@@ -100,18 +119,104 @@ export async function countDrawnPixels(page: Page, selector = 'canvas.qlab-canva
       const key = (d[i] << 16) | (d[i + 1] << 8) | d[i + 2];
       counts.set(key, (counts.get(key) ?? 0) + 1);
     }
-    let bg = 0;
+    let bgKey = 0;
     let best = -1;
-    for (const [k, n] of counts) if (n > best) [bg, best] = [k, n];
+    for (const [k, n] of counts) if (n > best) [bgKey, best] = [k, n];
+    const bg = [(bgKey >> 16) & 255, (bgKey >> 8) & 255, bgKey & 255];
+    const EDGE = 4;
     let drawn = 0;
-    for (let i = 0; i < d.length; i += 4) {
-      const dr = Math.abs(d[i] - ((bg >> 16) & 255));
-      const dg = Math.abs(d[i + 1] - ((bg >> 8) & 255));
-      const db = Math.abs(d[i + 2] - (bg & 255));
-      if (dr + dg + db > 30) drawn++;
-    }
-    return drawn;
+    let x0 = c.width;
+    let y0 = c.height;
+    let x1 = -1;
+    let y1 = -1;
+    for (let y = 0; y < c.height; y++)
+      for (let x = 0; x < c.width; x++) {
+        const i = 4 * (y * c.width + x);
+        if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) <= 30) continue;
+        drawn++;
+        if (x < EDGE || y < EDGE || x >= c.width - EDGE || y >= c.height - EDGE) continue;
+        if (x < x0) x0 = x;
+        if (x > x1) x1 = x;
+        if (y < y0) y0 = y;
+        if (y > y1) y1 = y;
+      }
+    return { drawn, x0, y0, x1, y1, w: c.width, h: c.height };
   }, png.toString('base64'));
+}
+
+/** How many pixels of the 3D canvas differ from its background (`drawnPixels`): a blank view has none. */
+export async function countDrawnPixels(page: Page, selector = 'canvas.qlab-canvas'): Promise<number> {
+  return (await drawnPixels(page, selector)).drawn;
+}
+
+/**
+ * The step's objects fill at least half of the view's shorter side, and nothing touches the edge
+ * (the drawn box keeps 5 pixels from every side of the canvas).
+ */
+export function expectFramed(box: DrawnPixels): void {
+  const shorter = Math.min(box.w, box.h);
+  expect(Math.max(box.x1 - box.x0, box.y1 - box.y0)).toBeGreaterThanOrEqual(0.5 * shorter);
+  expect(box.x0, 'cut at the left edge').toBeGreaterThan(4);
+  expect(box.y0, 'cut at the top edge').toBeGreaterThan(4);
+  expect(box.x1, 'cut at the right edge').toBeLessThan(box.w - 5);
+  expect(box.y1, 'cut at the bottom edge').toBeLessThan(box.h - 5);
+}
+
+/** A label's box on the page. */
+export interface LabelBox {
+  text: string;
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+
+/** The boxes of the labels (`.qlab-label`) one can see over the 3D view: shown, not empty, over the canvas. */
+export async function visibleLabelBoxes(page: Page): Promise<LabelBox[]> {
+  return page.evaluate(() => {
+    const canvas = document.querySelector('canvas.qlab-canvas')!.getBoundingClientRect();
+    return [...document.querySelectorAll<HTMLElement>('.qlab-label')]
+      .filter((el) => {
+        const s = getComputedStyle(el);
+        const r = el.getBoundingClientRect();
+        return (
+          el.textContent!.trim() !== '' &&
+          s.display !== 'none' &&
+          s.visibility !== 'hidden' &&
+          r.width > 0 &&
+          r.right > canvas.left &&
+          r.left < canvas.right &&
+          r.bottom > canvas.top &&
+          r.top < canvas.bottom
+        );
+      })
+      .map((el) => {
+        const r = el.getBoundingClientRect();
+        return { text: el.textContent!, x: r.left, y: r.top, w: r.width, h: r.height };
+      });
+  });
+}
+
+/** No two labels overlap by more than 20 % of the smaller one's area; `where` names the case ("step 3"). */
+export function expectLabelsApart(boxes: readonly LabelBox[], where: string): void {
+  for (let i = 0; i < boxes.length; i++)
+    for (let j = i + 1; j < boxes.length; j++) {
+      const a = boxes[i];
+      const b = boxes[j];
+      const ox = Math.max(0, Math.min(a.x + a.w, b.x + b.w) - Math.max(a.x, b.x));
+      const oy = Math.max(0, Math.min(a.y + a.h, b.y + b.h) - Math.max(a.y, b.y));
+      const smaller = Math.min(a.w * a.h, b.w * b.h);
+      expect(ox * oy, `“${a.text}” over “${b.text}” at ${where}`).toBeLessThanOrEqual(0.2 * smaller);
+    }
+}
+
+/** The widths (px) of the page's visible range sliders. */
+export function sliderWidths(page: Page): Promise<number[]> {
+  return page
+    .locator('input[type="range"]')
+    .evaluateAll((els) =>
+      els.filter((e) => (e as HTMLElement).offsetParent).map((e) => e.getBoundingClientRect().width),
+    );
 }
 
 /** Asserts that the 3D view shows something: at least `minPixels` pixels away from the background. */
