@@ -32,6 +32,8 @@ const seconds = Math.max(1, Number(opt('seconds', 4)));
 const only = opt('only', '');
 const jsonOut = opt('json', '');
 const check = args.includes('--check');
+/** `--top N`: also print each case's N largest allocators (function, script:line), bytes per frame. */
+const top = Math.max(0, Number(opt('top', 0)));
 const ALLOC_GOAL = 1.25;
 const FRAME_GOAL = 1.5;
 
@@ -120,6 +122,20 @@ function sumSelf(node) {
   return s;
 }
 
+/** Self sizes summed by allocating function (name, script, line), largest first. */
+function allocators(head) {
+  const by = new Map();
+  const walk = (node) => {
+    const cf = node.callFrame;
+    const file = (cf.url || '').split('/').pop() || '(native)';
+    const key = `${cf.functionName || '(anonymous)'} ${file}:${cf.lineNumber + 1}:${cf.columnNumber + 1}`;
+    by.set(key, (by.get(key) ?? 0) + node.selfSize);
+    for (const c of node.children) walk(c);
+  };
+  walk(head);
+  return [...by.entries()].sort((a, b) => b[1] - a[1]);
+}
+
 function quantile(sorted, q) {
   if (sorted.length === 0) return NaN;
   const i = Math.min(sorted.length - 1, Math.max(0, Math.round(q * (sorted.length - 1))));
@@ -183,6 +199,7 @@ async function measure(browser, url, { ready, start }) {
     p95Ms: quantile(gaps, 0.95),
     drawCalls: counters.calls / f,
     triangles: counters.tris / f,
+    top: top > 0 ? allocators(profile.head).slice(0, top).map(([k, b]) => [k, b / f]) : [],
     errors,
   };
 }
@@ -246,6 +263,13 @@ try {
       `| ${r.name} | ${fmt(r.frames)} | ${fmt(r.bytesPerFrame)} | ${fmt(ra, 2)} | ${fmt(r.medianMs, 1)} | ${fmt(r.p95Ms, 1)} | ${fmt(rf, 2)} | ${fmt(r.drawCalls)} | ${fmt(r.triangles)} |`,
     );
     for (const e of r.errors) lines.push(`  page error in ${r.name}: ${e}`);
+  }
+  if (top > 0) {
+    for (const r of [{ ...refA, name: reference.name }, ...rows]) {
+      if (!r.top?.length) continue;
+      lines.push('', `Largest allocators, ${r.name} (bytes per frame):`);
+      for (const [where, b] of r.top) lines.push(`  ${fmt(b).padStart(9)}  ${where}`);
+    }
   }
   lines.push(
     '',

@@ -4,11 +4,13 @@
  * which the browser tests look for, instead of breaking the page); its CSS and fonts are bundled by
  * Vite from the katex package, so they come from the build, never from a CDN. Prose is plain text
  * (`textContent`). A line whose TeX did not change is not typeset again, so dragging a slider costs
- * only the lines whose numbers moved.
+ * only the lines whose numbers moved; during an animation (`live`) a line whose numbers alone moved
+ * gets its new digits written in place (tex-live.ts), in its HTML, its MathML and its TeX annotation.
  */
 import 'katex/dist/katex.min.css';
 import { h } from './dom';
 import { t } from './i18n';
+import { numberSlots, patchNumbers, type NumberSlots } from './tex-live';
 import { tr, type DerivationLine, type Lang } from './types';
 
 const KATEX_OPTIONS = {
@@ -20,6 +22,8 @@ const KATEX_OPTIONS = {
   maxSize: 50,
   maxExpand: 1000,
 } as const;
+const KATEX_DISPLAY = KATEX_OPTIONS;
+const KATEX_INLINE = { ...KATEX_OPTIONS, displayMode: false } as const;
 
 type Katex = typeof import('katex').default;
 let katex: Katex | null = null;
@@ -29,12 +33,20 @@ let katex: Katex | null = null;
  */
 export const katexReady: Promise<Katex> = import('katex').then((m) => (katex = m.default));
 
-/** Typesets TeX into an element (the only place the shell calls KaTeX); false until KaTeX is in. */
+/**
+ * Typesets TeX into an element (the only place the shell calls KaTeX); false until KaTeX is in.
+ * KaTeX writes its markup as a string and the browser parses it: building the same tree node by node
+ * from script (`katex.render`) makes a JS wrapper for every span, about four times the garbage per
+ * formula, which during an animation's live numbers is most of what a frame allocates. The markup
+ * is KaTeX's own, from our templates, with `trust: false` (no \href, no \htmlData, no raw HTML).
+ */
 export function renderTex(el: HTMLElement, tex: string, displayMode = true): boolean {
   if (!katex) return false;
-  katex.render(tex, el, { ...KATEX_OPTIONS, displayMode });
+  el.innerHTML = katex.renderToString(tex, displayMode ? KATEX_DISPLAY : KATEX_INLINE);
   return true;
 }
+
+const typesetInto = (el: HTMLElement, tex: string): void => void renderTex(el, tex);
 
 interface LineView {
   root: HTMLElement;
@@ -45,11 +57,17 @@ interface LineView {
   erratumText: HTMLElement;
   erratumLabel: HTMLElement;
   tex: string | null;
+  /** Where the typeset `tex` shows its numbers (found on the first live frame; null: cannot patch). */
+  slots: NumberSlots | null | undefined;
 }
 
 export interface DerivationPanel {
   readonly element: HTMLElement;
-  render(lines: readonly DerivationLine[], lang: Lang): void;
+  /**
+   * Shows the lines; only those whose TeX changed are typeset again. `live` (an animation's frame
+   * values): the highlighted line is not scrolled into view (that reads layout, at the live rate).
+   */
+  render(lines: readonly DerivationLine[], lang: Lang, live?: boolean): void;
   clear(): void;
 }
 
@@ -70,7 +88,7 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
     const erratum = h('p', { class: 'deriv-erratum' }, erratumLabel, ' ', erratumText);
     const root = h('li', { class: 'deriv-line' }, title, math, note, erratum);
     list.appendChild(root);
-    return { root, title, math, note, erratum, erratumText, erratumLabel, tex: null };
+    return { root, title, math, note, erratum, erratumText, erratumLabel, tex: null, slots: undefined };
   }
 
   function setText(el: HTMLElement, text: string | undefined): void {
@@ -80,7 +98,7 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
 
   const panel: DerivationPanel = {
     element: list,
-    render(lines, lang) {
+    render(lines, lang, live = false) {
       pending = null;
       while (views.length < lines.length) views.push(makeLine());
       while (views.length > lines.length) views.pop()!.root.remove();
@@ -89,8 +107,19 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
         const v = views[i];
         setText(v.title, line.title ? tr(line.title, lang) : undefined);
         if (v.tex !== line.tex) {
-          if (renderTex(v.math, line.tex)) v.tex = line.tex;
-          else pending = { lines, lang };
+          // An animation's frame: write the new digits into the typeset line if only numbers moved.
+          if (live && v.tex !== null) {
+            if (v.slots === undefined) v.slots = numberSlots(v.math, v.tex, typesetInto);
+            if (v.slots && patchNumbers(v.slots, line.tex)) v.tex = line.tex;
+          }
+          if (v.tex !== line.tex) {
+            if (renderTex(v.math, line.tex)) {
+              v.tex = line.tex;
+              // New nodes: find them again on the next live frame (a line whose numbers could not
+              // be told apart is not tried again until the motion ends).
+              if (v.slots !== null || !live) v.slots = undefined;
+            } else pending = { lines, lang };
+          }
         }
         setText(v.note, line.note ? tr(line.note, lang) : undefined);
         if (line.erratum) {
@@ -106,7 +135,7 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
       });
       // Bring the highlighted line into the panel's view without scrolling the page itself.
       // (The panel scrolls as a whole; its sticky head covers the top, hence the margin.)
-      const scroller = list.closest<HTMLElement>('.side');
+      const scroller = live ? null : list.closest<HTMLElement>('.side');
       if (current && scroller && scroller.scrollHeight > scroller.clientHeight) {
         const c = current as HTMLElement;
         const box = c.getBoundingClientRect();

@@ -119,10 +119,10 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
   }
 
   // ---------- Derivation, readout, live values ----------
-  function renderDerivation(snap: Snapshot): void {
+  function renderDerivation(snap: Snapshot, live = false): void {
     if (!module) return;
     try {
-      chrome.derivation.render(module.derivation(snap), snap.lang);
+      chrome.derivation.render(module.derivation(snap), snap.lang, live);
     } catch (err) {
       console.error(err);
     }
@@ -153,7 +153,7 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
     if (!module) return;
     liveSnap = liveParams ? withModel(stateOf(liveParams)) : null;
     const shown = liveSnap ?? snapshot();
-    renderDerivation(shown);
+    renderDerivation(shown, liveSnap !== null);
     describe(shown);
     opts.onLive(shown);
   }, LIVE_THROTTLE_MS);

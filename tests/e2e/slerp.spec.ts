@@ -4,6 +4,7 @@
  * for stopping when paused.
  */
 import { expect, test } from '@playwright/test';
+import katex from 'katex';
 import { fromAxisAngle, normalize, sameRotation, slerp, type Quat } from '../../src/math';
 import { PARAMS as SLERP_PARAMS } from '../../src/scenes/slerp/params';
 import {
@@ -157,6 +158,59 @@ test('while playing the frame loop keeps the heap flat (600 frames); pausing sto
   await page.locator('.slerp-play').click();
   await expect.poll(async () => (await getState(page)).params.t).toBe(1);
   expect((await getState(page)).params.play).toBe(false);
+  con.expectNone();
+});
+
+test('while playing, the derivation’s numbers are written in place, and read as KaTeX would typeset them', async ({
+  page,
+}) => {
+  const con = watchConsole(page);
+  await openScene(page, 'scene=slerp&step=2&play=1&lang=en', 'slerp');
+  await expect(page.locator('.slerp-play')).toHaveAttribute('aria-pressed', 'true');
+  // Mark each typeset formula: a line whose digits are written in place keeps its marked nodes.
+  const read = () =>
+    page.evaluate(() =>
+      [...document.querySelectorAll<HTMLElement>('.deriv-math')].map((el) => {
+        const k = el.querySelector('.katex') as (Element & { __mark?: boolean }) | null;
+        const marked = !!k?.__mark;
+        if (k) k.__mark = true;
+        return {
+          marked,
+          tex: el.querySelector('annotation')?.textContent ?? '',
+          html: el.querySelector('.katex-html')?.textContent ?? '',
+          mathml: [...el.querySelectorAll('.katex-mathml mn')].map((n) => n.textContent).join(' '),
+        };
+      }),
+    );
+  const first = await read();
+  let kept = 0;
+  let moved = 0;
+  // Until some lines have moved (a slow machine draws few frames a second), at most 20 s.
+  for (let i = 0; i < 50 && kept < 3; i++) {
+    await page.waitForTimeout(400);
+    const now = await read();
+    for (const [j, line] of now.entries()) {
+      // What KaTeX makes of the line's TeX (its annotation) is what the page shows, digit for digit.
+      const fresh = katex.renderToString(line.tex, { displayMode: true, output: 'htmlAndMathml' });
+      const [mml, html] = fresh.split('<span class="katex-html"');
+      const text = (s: string) =>
+        s
+          .replace(/<[^>]*>/g, '')
+          .replace(/&amp;/g, '&')
+          .replace(/&lt;/g, '<')
+          .replace(/&gt;/g, '>')
+          .replace(/&quot;/g, '"')
+          .replace(/&#x27;/g, "'");
+      expect(line.html, line.tex).toBe(text(`<x${html}`));
+      expect(line.mathml, line.tex).toBe([...mml.matchAll(/<mn>([^<]*)<\/mn>/g)].map((m) => m[1]).join(' '));
+      if (line.tex !== first[j].tex) {
+        moved++;
+        if (line.marked) kept++;
+      }
+    }
+  }
+  expect(moved, 'lines whose numbers moved while playing').toBeGreaterThan(0);
+  expect(kept, 'of them, lines whose digits were written in place').toBeGreaterThan(0);
   con.expectNone();
 });
 

@@ -1,0 +1,88 @@
+import fc from 'fast-check';
+import katex from 'katex';
+import { describe, expect, it } from 'vitest';
+import { distribute, groupRuns, probeNumbers, splitNumbers } from '../../src/app/tex-live';
+import { matTex, num, quatIjkTex } from '../../src/app/tex';
+
+describe('splitNumbers', () => {
+  it('finds the shown numbers, not colours or lengths', () => {
+    const { skeleton, numbers } = splitNumbers(
+      '\\textcolor{#D55E00}{\\theta} = 589.3^\\circ \\\\[4pt] \\hspace{0.5em} x_1 + 10^{3}',
+    );
+    expect(numbers).toEqual(['589.3', '1', '10', '3']);
+    expect(skeleton).toBe('\\textcolor{#D55E00}{\\theta} = #^\\circ \\\\[4pt] \\hspace{0.5em} x_# + #^{#}');
+  });
+  it('two lines of one template differ only in their numbers', () => {
+    fc.assert(
+      fc.property(
+        fc.array(fc.double({ min: -5, max: 5, noNaN: true }), { minLength: 9, maxLength: 9 }),
+        (m) => {
+          const a = splitNumbers(matTex(m, 3, 3));
+          const b = splitNumbers(
+            matTex(
+              m.map((x) => -x),
+              3,
+              3,
+            ),
+          );
+          // The sign is part of the skeleton: equal skeletons mean the same signs.
+          const sameSigns = m.every(
+            (x) =>
+              (num(x) === '0') === (num(-x) === '0') && num(x).startsWith('-') === num(-x).startsWith('-'),
+          );
+          expect(a.skeleton === b.skeleton).toBe(sameSigns);
+          expect(a.numbers.length).toBe(9);
+        },
+      ),
+    );
+  });
+});
+
+describe('probeNumbers', () => {
+  it('replaces each number by a probe no other number of the line spells', () => {
+    const { tex, probes } = probeNumbers('q = ' + quatIjkTex([0.5, 0.5, 0.5, 0.5]));
+    expect(new Set(probes).size).toBe(probes.length);
+    expect(splitNumbers(tex).numbers).toEqual(probes);
+  });
+});
+
+describe('groupRuns', () => {
+  it('cuts pieces into the wanted strings', () => {
+    expect(groupRuns(['589.', '3', '10'], ['589.3', '10'])).toEqual([[0, 1], [2]]);
+    // In any order along the texts (a denominator before its numerator).
+    expect(groupRuns(['70017', '7000', '7'], ['70007', '70017'])).toEqual([[1, 2], [0]]);
+    expect(groupRuns(['2', '1'], ['12'])).toBeNull();
+    expect(groupRuns(['1', '2', '3'], ['12'])).toBeNull();
+    expect(groupRuns(['12'], ['1', '2'])).toBeNull();
+    expect(groupRuns(['1', '1'], ['1', '1'])).toBeNull();
+    // Every wanted string must be found.
+    expect(groupRuns(['70007'], ['70007', '70017'])).toBeNull();
+  });
+  it('finds every number of KaTeX output, whatever order KaTeX lays them out in', () => {
+    // A fraction sets its denominator first, a matrix goes by columns: probes still tell them apart.
+    for (const tex of [
+      '\\frac{1.5}{2.25} + \\theta = 589.3^\\circ',
+      matTex([1, 2, 3, 4, 5, 6, 7, 8, 9], 3, 3),
+      `q = ${quatIjkTex([0.1, -0.2, 0.3, -0.4])}`,
+    ]) {
+      const { tex: probed, probes } = probeNumbers(tex);
+      const html = katex.renderToString(probed, { output: 'html' });
+      const texts = [...html.matchAll(/>([\d.]+)</g)].map((m) => m[1]);
+      expect(groupRuns(texts, probes), tex).not.toBeNull();
+      // The real line's digits in the same places spell its numbers in source order.
+      const real = [...katex.renderToString(tex, { output: 'html' }).matchAll(/>([\d.]+)</g)].map(
+        (m) => m[1],
+      );
+      const runs = groupRuns(texts, probes)!;
+      expect(runs.map((run) => run.map((i) => real[i]).join(''))).toEqual(splitNumbers(tex).numbers);
+    }
+  });
+});
+
+describe('distribute', () => {
+  it('keeps the trailing pieces their length', () => {
+    expect(distribute('600.1', ['589.', '3'])).toEqual(['600.', '1']);
+    expect(distribute('7', ['12'])).toEqual(['7']);
+    expect(distribute('5', ['1', '2'])).toBeNull();
+  });
+});
