@@ -35,6 +35,22 @@ export interface Polyline {
   dispose(): void;
 }
 
+/**
+ * The material of a thick line (also the S³ traces' in s3-frame.ts): the colour, the width in CSS
+ * pixels (default 3), dashes of `dashSize` world units (default 0.12) and gaps as long, opacity.
+ */
+export function lineMaterial(options: Omit<PolylineOptions, 'maxPoints'>): LineMaterial {
+  return new LineMaterial({
+    color: new THREE.Color(options.color).getHex(),
+    linewidth: options.widthPx ?? 3,
+    dashed: options.dashed ?? false,
+    dashSize: options.dashSize ?? 0.12,
+    gapSize: options.dashSize ?? 0.12,
+    transparent: (options.opacity ?? 1) < 1,
+    opacity: options.opacity ?? 1,
+  });
+}
+
 export function createPolyline(options: PolylineOptions): Polyline {
   const maxSegments = Math.max(1, options.maxPoints - 1);
   const segments = new Float32Array(maxSegments * 6);
@@ -43,15 +59,7 @@ export function createPolyline(options: PolylineOptions): Polyline {
   const start = geometry.getAttribute('instanceStart') as THREE.InterleavedBufferAttribute;
   const buffer = start.data as THREE.InstancedInterleavedBuffer;
   const dashed = options.dashed ?? false;
-  const material = new LineMaterial({
-    color: new THREE.Color(options.color).getHex(),
-    linewidth: options.widthPx ?? 3,
-    dashed,
-    dashSize: options.dashSize ?? 0.12,
-    gapSize: options.dashSize ?? 0.12,
-    transparent: (options.opacity ?? 1) < 1,
-    opacity: options.opacity ?? 1,
-  });
+  const material = lineMaterial(options);
   const object = new LineSegments2(geometry, material);
   // The buffer is rewritten in place, so a stale bounding sphere would cull it: never cull.
   object.frustumCulled = false;

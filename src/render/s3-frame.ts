@@ -32,6 +32,7 @@ import { stereographic } from '../math';
 import type { MutVec3, Quat } from '../math/types';
 import { COLORS } from './colors';
 import { LABEL_PRIORITY, type LabelLayer } from './labels';
+import { lineMaterial } from './polyline';
 import { disposeObject } from './viewport';
 
 /** Where `project` put a point: inside the ball, clamped onto its surface, or at −1 (infinity). */
@@ -295,17 +296,10 @@ export function createS3Trace(frame: S3Frame, options: S3TraceOptions): S3Trace 
   geometry.setPositions(segments);
   const start = geometry.getAttribute('instanceStart') as THREE.InterleavedBufferAttribute;
   const buffer = start.data as THREE.InstancedInterleavedBuffer;
-  const dashed = options.dashed ?? false;
   const distanceBuffer = new THREE.InstancedInterleavedBuffer(distances, 2, 1);
   geometry.setAttribute('instanceDistanceStart', new THREE.InterleavedBufferAttribute(distanceBuffer, 1, 0));
   geometry.setAttribute('instanceDistanceEnd', new THREE.InterleavedBufferAttribute(distanceBuffer, 1, 1));
-  const material = new LineMaterial({
-    color: new THREE.Color(options.color).getHex(),
-    linewidth: options.widthPx ?? 3,
-    dashed,
-    dashSize: options.dashSize ?? 0.12,
-    gapSize: options.dashSize ?? 0.12,
-  });
+  const material = lineMaterial(options);
   const object = new LineSegments2(geometry, material);
   object.frustumCulled = false;
   geometry.instanceCount = 0;
