@@ -12,43 +12,23 @@
  * shade: lines at least 3:1 against the view's background, text (labels, coloured formula letters)
  * 4.5:1 (the unit test computes every ratio). The CSS variables `--c-<token>` follow the theme.
  */
-export const OKABE_ITO = {
-  orange: '#E69F00',
-  skyBlue: '#56B4E9',
-  bluishGreen: '#009E73',
-  yellow: '#F0E442',
-  blue: '#0072B2',
-  vermillion: '#D55E00',
-  reddishPurple: '#CC79A7',
-  black: '#000000',
-} as const;
-
-/** Paul Tol's muted scheme (the hues Okabe–Ito has no room for). */
-export const TOL_MUTED = {
-  rose: '#CC6677',
-  cyan: '#88CCEE',
-  indigo: '#332288',
-  sand: '#DDCC77',
-  olive: '#999933',
-  wine: '#882255',
-} as const;
 
 /** The tokens: what each colour means, everywhere. */
 export const COLORS = {
   /** The x axis and the unit i (and whatever turns about x: the gimbal's x ring). */
-  i: OKABE_ITO.vermillion,
+  i: '#D55E00', // Okabe–Ito vermillion
   /** The y axis and the unit j. */
-  j: OKABE_ITO.bluishGreen,
+  j: '#009E73', // Okabe–Ito bluish green
   /** The z axis and the unit k. */
-  k: OKABE_ITO.blue,
+  k: '#0072B2', // Okabe–Ito blue
   /** The quaternion q (its point on S³, its arrow, q_s and q_f). */
-  q: OKABE_ITO.orange,
+  q: '#E69F00', // Okabe–Ito orange
   /** Its antipode −q (−q_f). */
-  minusQ: OKABE_ITO.reddishPurple,
+  minusQ: '#CC79A7', // Okabe–Ito reddish purple
   /** The SLERP path and body. */
-  slerp: OKABE_ITO.skyBlue,
+  slerp: '#56B4E9', // Okabe–Ito sky blue
   /** The NLERP path and body. */
-  nlerp: OKABE_ITO.yellow,
+  nlerp: '#F0E442', // Okabe–Ito yellow
   /** Euler angles: their interpolation (path and body) and the gimbal's ghost of the other order. */
   euler: '#D14747',
   /** The quaternion p (algebra), its vector part x, and that vector turned, q x q⁻¹. */
@@ -64,10 +44,10 @@ export const COLORS = {
   /** A circle and its image under the stereographic projection. */
   circle: '#117733',
   /** The reflection planes 1–4 and their normals n₁…n₄. */
-  plane1: TOL_MUTED.rose,
-  plane2: TOL_MUTED.cyan,
-  plane3: '#7B6FD0',
-  plane4: TOL_MUTED.sand,
+  plane1: '#CC6677', // Tol muted rose
+  plane2: '#88CCEE', // Tol muted cyan
+  plane3: '#7B6FD0', // Tol muted indigo, lightened to 3:1 on black
+  plane4: '#DDCC77', // Tol muted sand
   /** The body (the chiral F, the aircraft). */
   body: '#8A8F98',
   /** The body's nose and marks: a darker neutral, no hue of its own. */

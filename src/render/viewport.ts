@@ -8,6 +8,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { THEME_VIEW, type ThemeName } from './colors';
+import { applyThemeShades } from './theme-shades';
 import { boundingSphere, fitDistance, FRAME_FILL, type Box3Like } from './framing';
 
 /** Called once per animation frame with the time since the previous frame; return true to go on. */
@@ -125,6 +126,7 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
   const afterRender = new Set<() => void>();
 
   function draw(): void {
+    applyThemeShades(scene, theme);
     renderer.render(scene, camera);
     frameCount++;
     for (const cb of afterRender) cb();
@@ -247,8 +249,11 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
   // The reader's own orbit ends a glide.
   controls.addEventListener('start', cancelGlide);
 
-  function setTheme(theme: ThemeName): void {
-    scene.background = new THREE.Color(THEME_VIEW[theme].background);
+  // The theme the token-coloured materials are shaded for (render/theme-shades.ts), before each draw.
+  let theme: ThemeName = options.theme ?? 'light';
+  function setTheme(next: ThemeName): void {
+    theme = next;
+    scene.background = new THREE.Color(THEME_VIEW[next].background);
     requestRender();
   }
   setTheme(options.theme ?? 'light');

@@ -170,13 +170,6 @@ describe('no literal colour outside src/render/colors.ts', () => {
     expect(SCANNED.some((p) => rel(p) === 'src/scenes/algebra/view.ts')).toBe(true);
   });
 
-  it('no file reaches past the tokens to the raw palettes (OKABE_ITO, TOL_MUTED)', () => {
-    const raw = SCANNED.filter(
-      (p) => p.endsWith('.ts') && /\b(OKABE_ITO|TOL_MUTED)\b/.test(readFileSync(p, 'utf8')),
-    );
-    expect(raw.map(rel)).toEqual([]);
-  });
-
   for (const path of SCANNED) {
     it(rel(path), () => {
       const source = readFileSync(path, 'utf8');

@@ -91,8 +91,13 @@ const _hits: THREE.Intersection[] = [];
 const _two = new Float64Array(6);
 const Y_UP = new THREE.Vector3(0, 1, 0);
 
-/** The box of the objects a step is about, in the layout. */
-function stepBox(layout: Layout, step: number): Box3Like {
+/**
+ * The box of the objects a step is about, in the layout, as framed in a view of `aspect` (width /
+ * height). The view fits the box's bounding sphere to its shorter side; on a wide view (stage mode's
+ * 1920x1080 above all) the box's width, which runs across the screen (x), has room to spare, so it
+ * counts 1/aspect of it, and the figure fills the height of the view rather than a sphere around it.
+ */
+function stepBox(layout: Layout, step: number, aspect: number = 1): Box3Like {
   const what = STEP_FRAMES[Math.min(STEP_FRAMES.length, Math.max(1, step)) - 1];
   const min: [number, number, number] = [0, 0, 0];
   const max: [number, number, number] = [0, 0, 0];
@@ -103,6 +108,12 @@ function stepBox(layout: Layout, step: number): Box3Like {
       min[i] = Math.min(min[i], layout.wall[i] + BENCH_MIN[i]);
       max[i] = Math.max(max[i], layout.wall[i] + BENCH_MAX[i]);
     }
+  }
+  if (aspect > 1) {
+    const mid = (min[0] + max[0]) / 2;
+    const half = (max[0] - min[0]) / 2 / aspect;
+    min[0] = mid - half;
+    max[0] = mid + half;
   }
   return { min, max };
 }
@@ -245,7 +256,8 @@ export function createDoubleCoverView(
     userMoved = false;
     bench.visible = STEP_FRAMES[Math.min(STEP_FRAMES.length, Math.max(1, step)) - 1] === 'both';
     const l = layout ?? WIDE;
-    viewport.frameBox(stepBox(l, step), { fill: FILL, animate, direction: l.cameraDir });
+    const aspect = viewport.host.clientWidth / Math.max(1, viewport.host.clientHeight);
+    viewport.frameBox(stepBox(l, step, aspect), { fill: FILL, animate, direction: l.cameraDir });
   }
   const resizeObserver = new ResizeObserver(() => {
     const changed = applyLayout();

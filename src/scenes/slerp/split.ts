@@ -10,6 +10,7 @@
  */
 import * as THREE from 'three';
 import { THEME_VIEW, type ThemeName } from '../../render/colors';
+import { applyThemeShades } from '../../render/theme-shades';
 import { fitDistance } from '../../render/framing';
 import { createLabelLayer, type LabelLayer } from '../../render/labels';
 import type { Viewport } from '../../render/viewport';
@@ -119,6 +120,7 @@ export function createSplit(viewport: Viewport, s3Radius: number): Split {
 
   // Before the frame is drawn (first in the frame, via a frame callback) the layout must be right;
   // after it, the S³ panel is drawn into its region.
+  let shadeTheme: ThemeName = 'light';
   const stopAfter = viewport.onAfterRender(() => {
     layout();
     if (mode !== 's3') return;
@@ -128,6 +130,7 @@ export function createSplit(viewport: Viewport, s3Radius: number): Split {
     r.setScissorTest(true);
     r.setScissor(region.x, y, region.w, region.h);
     r.setViewport(region.x, y, region.w, region.h);
+    applyThemeShades(scene, shadeTheme);
     r.render(scene, camera);
     r.setScissorTest(false);
     r.setViewport(0, 0, size.x, size.y);
@@ -149,6 +152,7 @@ export function createSplit(viewport: Viewport, s3Radius: number): Split {
       viewport.requestRender();
     },
     setTheme(theme) {
+      shadeTheme = theme;
       scene.background = new THREE.Color(THEME_VIEW[theme].background);
       viewport.requestRender();
     },
