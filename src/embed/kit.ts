@@ -6,6 +6,9 @@
  * Declarative: every `<div data-qlab="scene=slerp&qs=0.8,0.6,0,0&step=2">` on the page becomes a lazy
  * iframe (created when it nears the viewport), at a 16:10 aspect ratio, at `data-qlab-height` CSS
  * pixels, or at the content's own height (`data-qlab-height="auto"`, followed through `qlab:resize`).
+ * A page of many figures stays light: a declarative frame scrolled far out of view is unloaded (its
+ * last state kept, from its `qlab:state` messages) and made again, in that state, when it comes
+ * near. A lab that a script holds (from `embed()`) is never unloaded.
  *
  * Programmatic: `const lab = await QuaternionLab.embed(element, { scene, params, height })`, then
  * `await lab.get()`, `await lab.set(params)`, `await lab.step(n)`, `lab.on('state', fn)` (returns an
@@ -70,6 +73,8 @@ export interface QuaternionLabApi {
 const VERSION = '1';
 const DEFAULT_TIMEOUT_MS = 10_000;
 const LAZY_MARGIN = '300px';
+/** A declarative frame further than this from the viewport (two screens) is unloaded. */
+const UNLOAD_MARGIN = '200%';
 
 /** Where this script came from, read while it runs (document.currentScript is null later). */
 const scriptSrc = (document.currentScript as HTMLScriptElement | null)?.src ?? '';
@@ -129,8 +134,11 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
   let destroyed = false;
   let isReady = false;
   let markReady!: () => void;
-  const ready = new Promise<void>((r) => (markReady = r));
+  let ready = new Promise<void>((r) => (markReady = r));
   let observer: IntersectionObserver | null = null;
+  let keeper: IntersectionObserver | null = null;
+  /** The frame's parameters as it last told them: a frame made again starts from them. */
+  let lastParams: Record<string, unknown> | null = null;
 
   function build(): void {
     if (iframe || destroyed) return;
@@ -148,6 +156,39 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
     else iframe.style.height = '100%';
     el.replaceChildren(iframe);
     el.dataset.qlabEmbedded = 'true';
+  }
+
+  /** Unloads a frame far out of view (its box kept); `watch` makes it again when it comes near. */
+  function unload(): void {
+    if (!iframe || pending.size > 0 || held.has(el)) return;
+    el.style.minHeight = `${iframe.offsetHeight}px`;
+    if (lastParams) {
+      const params: Record<string, ParamInput> = {};
+      for (const [k, v] of Object.entries(lastParams))
+        if (typeof v === 'string' || typeof v === 'number' || typeof v === 'boolean' || Array.isArray(v))
+          params[k] = v as ParamInput;
+      opts = { ...opts, params };
+    }
+    iframe.remove();
+    iframe = null;
+    isReady = false;
+    ready = new Promise<void>((r) => (markReady = r));
+    watch();
+  }
+
+  /** Lazy frames: made when near the viewport; declarative ones also unloaded when far from it. */
+  function watch(): void {
+    observer = new IntersectionObserver(
+      (entries) => {
+        if (entries.some((en) => en.isIntersecting)) {
+          observer?.disconnect();
+          observer = null;
+          build();
+        }
+      },
+      { rootMargin: LAZY_MARGIN },
+    );
+    observer.observe(el);
   }
 
   function onMessage(e: MessageEvent): void {
@@ -173,6 +214,7 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
         steps: typeof s.steps === 'number' ? s.steps : 1,
         derived: s.derived ?? {},
       };
+      lastParams = state.params;
       if (typeof d.id === 'string' && pending.has(d.id)) {
         const p = pending.get(d.id)!;
         pending.delete(d.id);
@@ -210,24 +252,23 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
   else if (!opts.height) el.style.aspectRatio = String(opts.aspectRatio ?? 1.6);
 
   if (opts.lazy && 'IntersectionObserver' in window) {
-    observer = new IntersectionObserver(
+    watch();
+    keeper = new IntersectionObserver(
       (entries) => {
-        if (entries.some((en) => en.isIntersecting)) {
-          observer?.disconnect();
-          observer = null;
-          build();
-        }
+        if (!entries[entries.length - 1].isIntersecting) unload();
       },
-      { rootMargin: LAZY_MARGIN },
+      { rootMargin: UNLOAD_MARGIN },
     );
-    observer.observe(el);
+    keeper.observe(el);
   } else build();
 
-  return {
+  const lab = {
     get iframe() {
       return iframe;
     },
-    ready,
+    get ready() {
+      return ready;
+    },
     get: () => request({ type: 'qlab:get-state' }),
     set: (params) => request({ type: 'qlab:set-state', params: { ...params } }),
     step: (n) => request({ type: 'qlab:set-state', params: { step: n } }),
@@ -242,6 +283,7 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
       if (destroyed) return;
       destroyed = true;
       observer?.disconnect();
+      keeper?.disconnect();
       window.removeEventListener('message', onMessage);
       for (const p of pending.values()) {
         clearTimeout(p.timer);
@@ -256,13 +298,17 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
       labs.delete(el);
     },
   } as Lab;
+  return lab;
 }
 
 const labs = new WeakMap<HTMLElement, Lab>();
+/** The elements whose lab a script asked for with `embed()`: never unloaded. */
+const held = new WeakSet<HTMLElement>();
 
 function embed(element: HTMLElement, options: EmbedOptions = {}): Promise<Lab> {
   if (!(element instanceof HTMLElement))
     return Promise.reject(new TypeError('QuaternionLab.embed: the first argument must be an element'));
+  held.add(element);
   const existing = labs.get(element);
   if (existing) return Promise.resolve(existing);
   const lab = create(element, { lazy: false, ...options });
