@@ -48,7 +48,7 @@ export const DIALOG_TEXT = {
   },
   convActive: {
     en: 'Rotations are active: a vector x is carried to q x q⁻¹ (the object moves, the axes stay).',
-    es: 'Las rotaciones son activas: un vector x se lleva a q x q⁻¹ (se mueve el objeto, los ejes quedan fijos).',
+    es: 'Los giros son activos: un vector x se lleva a q x q⁻¹ (se mueve el objeto, los ejes quedan fijos).',
   },
   convRightHand: {
     en: 'Right-hand rule: q = (cos θ/2, sin θ/2 u) turns by θ counter-clockwise seen from the tip of u looking back at the origin. Axes are right-handed, k points up in the view.',
@@ -67,8 +67,8 @@ export const DIALOG_TEXT = {
     es: 'Dos reflexiones se componen como T = S₂∘S₁: el plano 1 actúa primero.',
   },
   convColors: {
-    en: 'Colours (Okabe–Ito and Paul Tol’s muted set, safe for colour blindness): one meaning per colour in every scene, the same in formulas and in the view, always with a label too:',
-    es: 'Colores (Okabe–Ito y la serie atenuada de Paul Tol, aptos para daltonismo): un significado por color en todas las escenas, el mismo en las fórmulas y en la vista, siempre con etiqueta:',
+    en: 'Colours (from Okabe–Ito’s and Paul Tol’s palettes, made for colour-blind readers, and hues kept apart from them): one meaning per colour in every scene, the same in formulas and in the view, always with a label too:',
+    es: 'Colores (de las paletas de Okabe–Ito y de Paul Tol, pensadas para lectores con daltonismo, y tonos bien separados de ellas): un significado por color en todas las escenas, el mismo en las fórmulas y en la vista, siempre con etiqueta:',
   },
   legendLabel: { en: 'Colour legend', es: 'Leyenda de colores' },
 } as const satisfies Record<string, Text>;
@@ -84,7 +84,10 @@ export const COLOR_LEGEND = {
   i: { en: 'x axis, i', es: 'eje x, i' },
   j: { en: 'y axis, j', es: 'eje y, j' },
   k: { en: 'z axis, k', es: 'eje z, k' },
-  q: { en: 'q (q_s, q_f), its vector part y', es: 'q (q_s, q_f), su parte vectorial y' },
+  q: {
+    en: 'q, its vector part y, and SLERP’s two ends',
+    es: 'q, su parte vectorial y, y los dos extremos de SLERP',
+  },
   minusQ: { en: '−q', es: '−q' },
   p: { en: 'p, its vector part x, and q x q⁻¹', es: 'p, su parte vectorial x, y q x q⁻¹' },
   pq: { en: 'the products pq and qp', es: 'los productos pq y qp' },
