@@ -35,15 +35,17 @@ export function splitNumbers(tex: string): TexNumbers {
 
 /**
  * The same TeX with the i-th number replaced by a probe that no other number of it spells: `7`, the
- * index in three digits, `7` (a last digit of its own, as KaTeX may set it apart, like `3` above).
+ * index in three digits, `7` (a last digit of its own, as KaTeX may set it apart, like `3` above);
+ * braced where it stands for an unbraced sub- or superscript (`a_0`, `S^3`).
  */
 export function probeNumbers(tex: string): { tex: string; probes: string[] } {
   const probes: string[] = [];
-  const out = tex.replace(NUMBER, (m) => {
+  const out = tex.replace(NUMBER, (m: string, at: number) => {
     if (m[0] === '#') return m;
     const p = `7${String(probes.length).padStart(3, '0')}7`;
     probes.push(p);
-    return p;
+    // `a_0` takes one digit as its subscript: the probe is braced to stay whole there.
+    return tex[at - 1] === '_' || tex[at - 1] === '^' ? `{${p}}` : p;
   });
   return { tex: out, probes };
 }

@@ -64,6 +64,10 @@ describe('groupRuns', () => {
       '\\frac{1.5}{2.25} + \\theta = 589.3^\\circ',
       matTex([1, 2, 3, 4, 5, 6, 7, 8, 9], 3, 3),
       `q = ${quatIjkTex([0.1, -0.2, 0.3, -0.4])}`,
+      // Unbraced sub- and superscripts take one digit: the probes must stay whole there.
+      '1 + a_0 = 2,\\quad |\\mathbf x|^2 = 0.25,\\quad S^3',
+      '\\begin{gathered}1 + a_0 = 2,\\quad |\\mathbf x|^2 = 0,\\quad 1 - a_0 = 0 \\\\ p(q) = \\frac{\\mathbf x\\,(1 - a_0)}{|\\mathbf x|^2} = (0,\\,0,\\,0)\\end{gathered}',
+      '\\begin{gathered}p(q) = \\frac{\\mathbf x}{1 + a_0} = \\tan\\tfrac{\\theta}{4}\\,\\mathbf u \\\\ = \\frac{(0,\\,0,\\,0)}{2} = (0,\\,0,\\,0)\\end{gathered}',
     ]) {
       const { tex: probed, probes } = probeNumbers(tex);
       const html = katex.renderToString(probed, { output: 'html' });
