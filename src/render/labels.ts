@@ -276,7 +276,19 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
     place.choice.fill(0);
   }
 
+  /** Drops the labels a scene took off by hand (detached from their parent, or their element removed). */
+  function purge(): void {
+    for (let i = recs.length - 1; i >= 0; i--)
+      if (!recs[i].obj.parent || !recs[i].el.isConnected) remove(recs.splice(i, 1)[0]);
+    resort();
+  }
+
   const frame = (): void => {
+    for (let i = 0; i < recs.length; i++)
+      if (!recs[i].obj.parent || !recs[i].el.isConnected) {
+        purge();
+        break;
+      }
     const width = host.clientWidth;
     const height = host.clientHeight;
     const camera = options.camera ?? viewport.camera;
