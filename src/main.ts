@@ -5,4 +5,8 @@ import { startShell } from './app/shell';
 
 const root = document.getElementById('app');
 if (root) startShell(root);
-addEventListener('load', () => void import('./app/pwa').then((m) => m.startPwa()), { once: true });
+new PerformanceObserver((list, obs) => {
+  if (!list.getEntries().some((e) => e.name.startsWith('qlab-ready'))) return;
+  obs.disconnect();
+  setTimeout(() => void import('./app/pwa').then((m) => m.startPwa()), 2000);
+}).observe({ type: 'mark' });

@@ -1,7 +1,8 @@
 /**
  * The installable, offline lab (issue 14, item 2): registers the service worker that the build
  * generates (`sw.js`, vite.config.ts), once the first scene is on screen. main.ts imports this module
- * lazily after the page has loaded, so the first load does not carry it.
+ * lazily, 2 s after the first frame (the `qlab-ready` mark), so neither this module nor the precache's
+ * download competes with the first load.
  *
  * - From `file://` (the offline single file) nothing is registered: there is no worker to register.
  * - In an embed (`embed=1`, or the page is inside a frame) nothing is registered, and the browser's
