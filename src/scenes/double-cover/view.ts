@@ -91,12 +91,8 @@ const _hits: THREE.Intersection[] = [];
 const _two = new Float64Array(6);
 const Y_UP = new THREE.Vector3(0, 1, 0);
 
-/**
- * The box of the objects a step is about, in the layout, as framed in a view of `aspect` (width /
- * height). The view fits the box's bounding sphere to its shorter side; on a wide view (stage mode's
- * 1920x1080 above all) the box's width, which runs across the screen (x), has room to spare, so it
- * counts 1/aspect of it, and the figure fills the height of the view rather than a sphere around it.
- */
+/** The box of a step's objects; on a wide view (aspect > 1) its width (x, across the screen) counts
+ * 1/aspect, so the figure fills the view's height (frameBox fits a sphere to the shorter side). */
 function stepBox(layout: Layout, step: number, aspect: number = 1): Box3Like {
   const what = STEP_FRAMES[Math.min(STEP_FRAMES.length, Math.max(1, step)) - 1];
   const min: [number, number, number] = [0, 0, 0];
@@ -109,12 +105,10 @@ function stepBox(layout: Layout, step: number, aspect: number = 1): Box3Like {
       max[i] = Math.max(max[i], layout.wall[i] + BENCH_MAX[i]);
     }
   }
-  if (aspect > 1) {
-    const mid = (min[0] + max[0]) / 2;
-    const half = (max[0] - min[0]) / 2 / aspect;
-    min[0] = mid - half;
-    max[0] = mid + half;
-  }
+  const mid = (min[0] + max[0]) / 2;
+  const half = (max[0] - min[0]) / 2 / Math.max(1, aspect);
+  min[0] = mid - half;
+  max[0] = mid + half;
   return { min, max };
 }
 
