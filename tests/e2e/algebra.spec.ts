@@ -6,6 +6,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { leftMatrix, mul, normalize, rightMatrix } from '../../src/math';
 import {
+  drawnPixels,
   expectDrawn,
   expectFormulas,
   getState,
@@ -131,36 +132,10 @@ function visibleLabels(page: Page): Promise<{ text: string; x: number; y: number
   );
 }
 
-/** The bounding box of the canvas' pixels that differ from its background. */
+/** The extent (w × h) of the canvas' pixels that differ from its background (its top-left pixel). */
 async function drawnBox(page: Page): Promise<{ w: number; h: number; width: number; height: number }> {
-  const png = await page.locator('canvas.qlab-canvas').first().screenshot();
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const g = c.getContext('2d', { willReadFrequently: true })!;
-    g.drawImage(img, 0, 0);
-    const d = g.getImageData(0, 0, c.width, c.height).data;
-    const bg = [d[0], d[1], d[2]];
-    let x0 = c.width;
-    let y0 = c.height;
-    let x1 = -1;
-    let y1 = -1;
-    for (let y = 0; y < c.height; y++)
-      for (let x = 0; x < c.width; x++) {
-        const i = 4 * (y * c.width + x);
-        if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 60) {
-          if (x < x0) x0 = x;
-          if (x > x1) x1 = x;
-          if (y < y0) y0 = y;
-          if (y > y1) y1 = y;
-        }
-      }
-    return { w: x1 - x0 + 1, h: y1 - y0 + 1, width: c.width, height: c.height };
-  }, png.toString('base64'));
+  const p = await drawnPixels(page, { background: 'corner', threshold: 60, edge: 0 });
+  return { w: p.x1 - p.x0 + 1, h: p.y1 - p.y0 + 1, width: p.w, height: p.h };
 }
 
 test.describe('every step opened by its URL alone (issue 12)', () => {

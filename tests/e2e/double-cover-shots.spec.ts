@@ -4,16 +4,8 @@
  * at 1920x1080 in the projector theme, 1024x768, a 390x844 phone and a 700x450 embed; a Spanish
  * step 3. Each must also draw, and render its formulas where the page shows them (not in an embed).
  */
-import { test, type Page } from '@playwright/test';
-import { expectDrawn, expectFormulas } from './helpers';
-
-/** Opens `./?query` and waits until the scene is mounted and drawn (patient: a loaded machine is slow). */
-async function openScene(page: Page, query: string, sceneId: string): Promise<void> {
-  await page.goto(`./?${query}`);
-  await page.waitForFunction((id) => document.documentElement.dataset.qlabReady === id, sceneId, {
-    timeout: 120_000,
-  });
-}
+import { test } from '@playwright/test';
+import { expectDrawn, expectFormulas, openScene } from './helpers';
 
 const SHOTS: { name: string; width: number; height: number; query: string }[] = [];
 for (const step of [1, 2, 3, 4, 5, 6])
@@ -35,7 +27,7 @@ SHOTS.push({ name: 'belt-50-1280x720', width: 1280, height: 720, query: 'angle=7
 for (const shot of SHOTS) {
   test(`screenshot ${shot.name}`, async ({ page }) => {
     await page.setViewportSize({ width: shot.width, height: shot.height });
-    await openScene(page, `scene=double-cover&${shot.query}`, 'double-cover');
+    await openScene(page, `scene=double-cover&${shot.query}`, 'double-cover', { timeout: 120_000 });
     // An embed shows the view alone (no derivation panel).
     if (!shot.query.includes('embed=1')) await expectFormulas(page);
     await expectDrawn(page, 1500);

@@ -87,10 +87,10 @@ export function setState(page: Page, params: Record<string, unknown>): Promise<Q
 }
 
 /**
- * What a screenshot of the 3D canvas shows, against its background (its most common colour): how
- * many pixels differ from it by more than 30 (the sum over R, G, B), and the bounding box of those
- * pixels, scanned inside a frame of EDGE = 4 pixels (the view's rounded border); w and h are the
- * screenshot's size. A blank or failed WebGL view draws nothing (drawn = 0, x1 = y1 = −1).
+ * What a screenshot shows against its background: how many pixels differ from it by more than
+ * `threshold` (the sum over R, G, B), and the bounding box of those pixels (x0..x1, y0..y1, in the
+ * screenshot's pixels), scanned inside a frame of `edge` pixels (the view's rounded border); w and h
+ * are the screenshot's size. Nothing drawn: drawn = 0, x0 = w, y0 = h, x1 = y1 = −1.
  */
 export interface DrawnPixels {
   drawn: number;
@@ -102,51 +102,70 @@ export interface DrawnPixels {
   h: number;
 }
 
-export async function drawnPixels(page: Page, selector = 'canvas.qlab-canvas'): Promise<DrawnPixels> {
-  const png = await page.locator(selector).first().screenshot();
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const g = c.getContext('2d', { willReadFrequently: true })!;
-    g.drawImage(img, 0, 0);
-    const d = g.getImageData(0, 0, c.width, c.height).data;
-    const counts = new Map<number, number>();
-    for (let i = 0; i < d.length; i += 4) {
-      const key = (d[i] << 16) | (d[i + 1] << 8) | d[i + 2];
-      counts.set(key, (counts.get(key) ?? 0) + 1);
-    }
-    let bgKey = 0;
-    let best = -1;
-    for (const [k, n] of counts) if (n > best) [bgKey, best] = [k, n];
-    const bg = [(bgKey >> 16) & 255, (bgKey >> 8) & 255, bgKey & 255];
-    const EDGE = 4;
-    let drawn = 0;
-    let x0 = c.width;
-    let y0 = c.height;
-    let x1 = -1;
-    let y1 = -1;
-    for (let y = 0; y < c.height; y++)
-      for (let x = 0; x < c.width; x++) {
-        const i = 4 * (y * c.width + x);
-        if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) <= 30) continue;
-        drawn++;
-        if (x < EDGE || y < EDGE || x >= c.width - EDGE || y >= c.height - EDGE) continue;
-        if (x < x0) x0 = x;
-        if (x > x1) x1 = x;
-        if (y < y0) y0 = y;
-        if (y > y1) y1 = y;
+export interface DrawnPixelsOptions {
+  /** The element to shoot (default the 3D canvas), unless `clip` names a region of the page. */
+  selector?: string;
+  clip?: { x: number; y: number; width: number; height: number };
+  /** The background: the most common colour (default) or the top-left pixel's. */
+  background?: 'common' | 'corner';
+  /** Default 30. */
+  threshold?: number;
+  /** Default 4. */
+  edge?: number;
+}
+
+export async function drawnPixels(page: Page, options: DrawnPixelsOptions = {}): Promise<DrawnPixels> {
+  const { selector = 'canvas.qlab-canvas', clip, background = 'common', threshold = 30, edge = 4 } = options;
+  const png = clip ? await page.screenshot({ clip }) : await page.locator(selector).first().screenshot();
+  return page.evaluate(
+    async ({ b64, common, threshold, edge }) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width;
+      c.height = img.height;
+      const g = c.getContext('2d', { willReadFrequently: true })!;
+      g.drawImage(img, 0, 0);
+      const d = g.getImageData(0, 0, c.width, c.height).data;
+      let bg = [d[0], d[1], d[2]];
+      if (common) {
+        const counts = new Map<number, number>();
+        for (let i = 0; i < d.length; i += 4) {
+          const key = (d[i] << 16) | (d[i + 1] << 8) | d[i + 2];
+          counts.set(key, (counts.get(key) ?? 0) + 1);
+        }
+        let bgKey = 0;
+        let best = -1;
+        for (const [k, n] of counts) if (n > best) [bgKey, best] = [k, n];
+        bg = [(bgKey >> 16) & 255, (bgKey >> 8) & 255, bgKey & 255];
       }
-    return { drawn, x0, y0, x1, y1, w: c.width, h: c.height };
-  }, png.toString('base64'));
+      let drawn = 0;
+      let x0 = c.width;
+      let y0 = c.height;
+      let x1 = -1;
+      let y1 = -1;
+      for (let y = 0; y < c.height; y++)
+        for (let x = 0; x < c.width; x++) {
+          const i = 4 * (y * c.width + x);
+          if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) <= threshold)
+            continue;
+          drawn++;
+          if (x < edge || y < edge || x >= c.width - edge || y >= c.height - edge) continue;
+          if (x < x0) x0 = x;
+          if (x > x1) x1 = x;
+          if (y < y0) y0 = y;
+          if (y > y1) y1 = y;
+        }
+      return { drawn, x0, y0, x1, y1, w: c.width, h: c.height };
+    },
+    { b64: png.toString('base64'), common: background === 'common', threshold, edge },
+  );
 }
 
 /** How many pixels of the 3D canvas differ from its background (`drawnPixels`): a blank view has none. */
 export async function countDrawnPixels(page: Page, selector = 'canvas.qlab-canvas'): Promise<number> {
-  return (await drawnPixels(page, selector)).drawn;
+  return (await drawnPixels(page, { selector })).drawn;
 }
 
 /**

@@ -7,43 +7,16 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { PARAMS, STEPS } from '../../src/scenes/slerp/params';
-import { getState, openScene, watchConsole } from './helpers';
+import { drawnPixels, getState, openScene, watchConsole } from './helpers';
 
 type Box = { x: number; y: number; width: number; height: number };
 
 /** Bounding box (in page pixels) of the pixels of `rect` that differ from the background colour. */
 async function drawnBox(page: Page, rect: Box): Promise<Box | null> {
-  const png = await page.screenshot({ clip: rect });
-  return page.evaluate(
-    async ([b64, ox, oy]) => {
-      const img = new Image();
-      img.src = `data:image/png;base64,${b64}`;
-      await img.decode();
-      const c = document.createElement('canvas');
-      c.width = img.width;
-      c.height = img.height;
-      const g = c.getContext('2d', { willReadFrequently: true })!;
-      g.drawImage(img, 0, 0);
-      const d = g.getImageData(0, 0, c.width, c.height).data;
-      const bg = [d[0], d[1], d[2]];
-      let x0 = Infinity;
-      let y0 = Infinity;
-      let x1 = -Infinity;
-      let y1 = -Infinity;
-      for (let y = 0; y < c.height; y++)
-        for (let x = 0; x < c.width; x++) {
-          const i = 4 * (y * c.width + x);
-          if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 40) {
-            x0 = Math.min(x0, x);
-            x1 = Math.max(x1, x);
-            y0 = Math.min(y0, y);
-            y1 = Math.max(y1, y);
-          }
-        }
-      return x1 < x0 ? null : { x: ox + x0, y: oy + y0, width: x1 - x0 + 1, height: y1 - y0 + 1 };
-    },
-    [png.toString('base64'), rect.x, rect.y] as const,
-  );
+  const p = await drawnPixels(page, { clip: rect, background: 'corner', threshold: 40, edge: 0 });
+  return p.x1 < p.x0
+    ? null
+    : { x: rect.x + p.x0, y: rect.y + p.y0, width: p.x1 - p.x0 + 1, height: p.y1 - p.y0 + 1 };
 }
 
 /** The visible labels' boxes, and the worst overlap of two of them as a share of the smaller. */

@@ -19,7 +19,15 @@ import {
   type Quat,
   type Vec3,
 } from '../../src/math';
-import { expectDrawn, expectFormulas, getState, openScene, setState, watchConsole } from './helpers';
+import {
+  drawnPixels,
+  expectDrawn,
+  expectFormulas,
+  getState,
+  openScene,
+  setState,
+  watchConsole,
+} from './helpers';
 
 type D = Record<string, unknown>;
 const mob = (d: D): Mobius => {
@@ -69,35 +77,8 @@ async function expectLabelsApart(page: Page): Promise<number> {
 
 /** The bounding box of the drawn pixels (away from the background) spans at least half the shorter side. */
 async function expectFilled(page: Page): Promise<void> {
-  const png = await page.locator('canvas.qlab-canvas').first().screenshot();
-  const share = await page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const g = c.getContext('2d', { willReadFrequently: true })!;
-    g.drawImage(img, 0, 0);
-    const d = g.getImageData(0, 0, c.width, c.height).data;
-    const bg = [d[0], d[1], d[2]];
-    let x0 = c.width,
-      x1 = -1,
-      y0 = c.height,
-      y1 = -1;
-    for (let y = 0; y < c.height; y++)
-      for (let x = 0; x < c.width; x++) {
-        const i = 4 * (y * c.width + x);
-        if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 40) {
-          if (x < x0) x0 = x;
-          if (x > x1) x1 = x;
-          if (y < y0) y0 = y;
-          if (y > y1) y1 = y;
-        }
-      }
-    return Math.max(x1 - x0, y1 - y0) / Math.min(c.width, c.height);
-  }, png.toString('base64'));
-  expect(share).toBeGreaterThan(0.5);
+  const p = await drawnPixels(page, { background: 'corner', threshold: 40, edge: 0 });
+  expect(Math.max(p.x1 - p.x0, p.y1 - p.y0) / Math.min(p.w, p.h)).toBeGreaterThan(0.5);
 }
 
 test('step 4 opened by URL with only step: the print’s map is not Euclidean, the pole on the axis makes it one', async ({
