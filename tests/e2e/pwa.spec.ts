@@ -2,8 +2,9 @@
  * The hosted build as a PWA (issue 14, item 2): the page registers the generated service worker
  * once its first scene is on screen; with the network gone, a reload is served from the precache
  * and draws its scene and typesets its formulas with KaTeX's fonts, a scene never opened before
- * loads too (every scene's chunks are precached), and so does an embed. An embed (`embed=1`)
- * registers nothing and refuses the browser's install prompt.
+ * loads too (every scene's chunks are precached), and so does an embed. An update waits: the page
+ * in use is not reloaded, and the lab opened afresh runs it. An embed (`embed=1`) registers nothing
+ * and refuses the browser's install prompt.
  *
  * The app's CSP refuses string evaluation: every wait here passes a function.
  */
@@ -28,7 +29,7 @@ async function openOffline(page: Page, query: string, scene: string): Promise<vo
   await expect(page.locator('html')).toHaveAttribute('data-qlab-ready', scene, { timeout: 30_000 });
 }
 
-test('the hosted page installs a service worker; offline, a reload, another scene and an embed still work', async ({
+test('the hosted page installs a service worker; offline, a reload, another scene and an embed still work; an update waits for the next opening', async ({
   page,
   context,
 }) => {
@@ -84,6 +85,39 @@ test('the hosted page installs a service worker; offline, a reload, another scen
   expect(recipes.text).toContain('Quaternion Lab in your course notes');
   await context.setOffline(false);
   con.expectNone();
+
+  // An update (here: a worker under a new script URL) installs and WAITS: the page in use keeps its
+  // worker and is neither reloaded nor asked anything; the lab opened afresh gets the new one.
+  await page.goto('./?scene=slerp&lang=en');
+  await expect(page.locator('html')).toHaveAttribute('data-qlab-ready', 'slerp', { timeout: 30_000 });
+  const waiting = await page.evaluate(async () => {
+    (window as unknown as { marker: number }).marker = 1;
+    const reg = await navigator.serviceWorker.register('sw.js?update=2', { scope: './' });
+    const w = reg.installing ?? reg.waiting;
+    if (w && w.state !== 'installed')
+      await new Promise<void>((resolve) =>
+        w.addEventListener('statechange', () => {
+          if (w.state === 'installed' || w.state === 'redundant') resolve();
+        }),
+      );
+    await new Promise((r) => setTimeout(r, 300));
+    return {
+      waiting: reg.waiting?.scriptURL ?? '',
+      active: reg.active?.scriptURL ?? '',
+      controller: navigator.serviceWorker.controller?.scriptURL ?? '',
+    };
+  });
+  expect(waiting.waiting).toMatch(/sw\.js\?update=2$/);
+  expect(waiting.active).toMatch(/sw\.js$/);
+  expect(waiting.controller).toMatch(/sw\.js$/);
+  expect(await page.evaluate(() => (window as unknown as { marker?: number }).marker)).toBe(1);
+  await page.close();
+  const next = await context.newPage();
+  await next.goto('./?scene=slerp&lang=en');
+  await expect(next.locator('html')).toHaveAttribute('data-qlab-ready', 'slerp', { timeout: 30_000 });
+  await expect
+    .poll(() => next.evaluate(() => navigator.serviceWorker.ready.then((r) => r.active?.scriptURL ?? '')))
+    .toMatch(/sw\.js\?update=2$/);
 });
 
 test('an embed (embed=1) registers no service worker and refuses the install prompt', async ({ page }) => {
