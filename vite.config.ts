@@ -65,6 +65,9 @@ const pwa = VitePWA({
     clientsClaim: true,
     cleanupOutdatedCaches: true,
     navigateFallback: 'index.html',
+    // Only the lab's own address (the folder or index.html, any query) is answered with index.html:
+    // another page hosted beside the lab (a reveal.js deck, the embed example) is left to the network.
+    navigateFallbackAllowlist: [/^[^?]*\/(index\.html)?(\?.*)?$/],
     // embed.js, reveal-qlab.js and embed.d.ts are built after `vite build` (scripts/build-kit.mjs),
     // so they are not in the precache list: cached when first used, refreshed in the background.
     runtimeCaching: [

@@ -56,6 +56,13 @@ test('the hosted page installs a service worker; offline, a reload, another scen
   expect(manifest.display).toBe('standalone');
   expect(manifest.icons.map((i) => i.sizes)).toEqual(expect.arrayContaining(['192x192', '512x512']));
 
+  // A page hosted beside the lab that is not in the precache (a deck, the embed example) is still
+  // itself: the worker answers only the lab's own address with index.html.
+  await page.goto('./embed-example.html');
+  await expect(page).toHaveTitle('Quaternion Lab: two embeds kept in sync');
+  await page.goto('./?scene=slerp&lang=en');
+  await expect(page.locator('html')).toHaveAttribute('data-qlab-ready', 'slerp', { timeout: 30_000 });
+
   await context.setOffline(true);
   await page.reload();
   await expect(page.locator('html')).toHaveAttribute('data-qlab-ready', 'slerp', { timeout: 30_000 });
