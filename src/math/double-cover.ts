@@ -18,7 +18,12 @@
  *
  * Every function that takes an `out` writes it and returns it; `out` may alias an input.
  */
+import * as internal from './quat-internal';
 import type { MutQuat, MutVec3, Quat, Vec3 } from './types';
+
+// Module-local bindings of the kernels' helpers: a dev-server or test transform may turn an imported
+// binding into a getter call on every use, and these run per point of a frame.
+const { rotateByUnit } = internal;
 
 /** The largest rotation angle the double-cover scene uses: two full turns, 4π, in degrees. */
 export const TWO_TURNS_DEG = 720;
@@ -284,21 +289,9 @@ export const BELT_SAMPLE_STRIDE = 9;
 const _f: MutQuat = [1, 0, 0, 0];
 const _n0: MutVec3 = [0, 0, 1];
 
-/** v rotated by the unit quaternion q = (a0, x): v + 2a0 (x × v) + 2 x × (x × v). Lecture Thm 2.1. */
+/** v rotated by the unit quaternion q (`rotateByUnit`), written at out[o..o + 2]. */
 function rotateUnit(q: Quat, v: Vec3, out: Float64Array, o: number): void {
-  const a0 = q[0];
-  const x1 = q[1];
-  const x2 = q[2];
-  const x3 = q[3];
-  const v1 = v[0];
-  const v2 = v[1];
-  const v3 = v[2];
-  const c1 = x2 * v3 - x3 * v2;
-  const c2 = x3 * v1 - x1 * v3;
-  const c3 = x1 * v2 - x2 * v1;
-  out[o] = v1 + 2 * (a0 * c1 + x2 * c3 - x3 * c2);
-  out[o + 1] = v2 + 2 * (a0 * c2 + x3 * c1 - x1 * c3);
-  out[o + 2] = v3 + 2 * (a0 * c3 + x1 * c2 - x2 * c1);
+  rotateByUnit(q[0], q[1], q[2], q[3], v, out, o);
 }
 
 /**

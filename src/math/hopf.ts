@@ -7,8 +7,12 @@
  */
 import { stereographic } from './stereographic';
 import type { MutQuat, MutVec3, Quat, Vec3 } from './types';
-import { scaleByMax, unit3 } from './quat-internal';
+import * as internal from './quat-internal';
 import { hypot3 } from './vec3';
+
+// Module-local bindings of the kernels' helpers: a dev-server or test transform may turn an imported
+// binding into a getter call on every use, and these run per point of a frame.
+const { scaleByMax, unit3 } = internal;
 
 const _s: MutQuat = [0, 0, 0, 0];
 const _v: MutVec3 = [0, 0, 0];

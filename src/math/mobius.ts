@@ -15,10 +15,16 @@
  * fresh value or writes and returns an optional `out`, its last argument, which may alias an input.
  */
 import { cDiv, cSqrt, type Complex, type MutComplex } from './complex';
-import { conj, mul } from './quat';
-import { unitByMax } from './quat-internal';
+import * as quat from './quat';
+import * as internal from './quat-internal';
 import type { MutQuat, Quat, Vec3 } from './types';
 import { poleFrame } from './stereographic';
+
+// Module-local bindings of the kernels' helpers: a dev-server or test transform may turn an imported
+// binding into a getter call on every use, and these run per point of a frame.
+const { conj, mul } = quat;
+const { unitByMax } = internal;
+const divide = cDiv;
 
 /** A Möbius map z ↦ (az + b)/(cz + d), flat: [Re a, Im a, Re b, Im b, Re c, Im c, Re d, Im d]. */
 export type Mobius = ArrayLike<number>;
@@ -100,7 +106,7 @@ export function mobiusApply(m: Mobius, z: Complex | null, out: MutComplex = [0, 
   _num[1] = ni;
   _den[0] = dr;
   _den[1] = di;
-  return cDiv(_num, _den, out);
+  return divide(_num, _den, out);
 }
 const _num: MutComplex = [0, 0];
 const _den: MutComplex = [0, 0];

@@ -100,6 +100,30 @@ export function unit3(fn: string, v: Vec3, noun: string, zero: string, out: MutV
   return out;
 }
 
+/**
+ * v rotated by the unit quaternion (a0, x) = (a0, (x1, x2, x3)) (unit not checked), written at
+ * out[o], out[o + 1], out[o + 2]: v + 2a0 (x × v) + 2 x × (x × v). Lecture Theorem 2.1.
+ */
+export function rotateByUnit(
+  a0: number,
+  x1: number,
+  x2: number,
+  x3: number,
+  v: Vec3,
+  out: MutVec3 | Float64Array,
+  o: number,
+): void {
+  const v1 = v[0];
+  const v2 = v[1];
+  const v3 = v[2];
+  const c1 = x2 * v3 - x3 * v2;
+  const c2 = x3 * v1 - x1 * v3;
+  const c3 = x1 * v2 - x2 * v1;
+  out[o] = v1 + 2 * (a0 * c1 + x2 * c3 - x3 * c2);
+  out[o + 1] = v2 + 2 * (a0 * c2 + x3 * c1 - x1 * c3);
+  out[o + 2] = v3 + 2 * (a0 * c3 + x1 * c2 - x2 * c1);
+}
+
 export function newMat(n: number): number[] {
   const a = new Array<number>(n);
   for (let i = 0; i < n; i++) a[i] = 0;

@@ -8,26 +8,17 @@
  * (notes: validation belongs where values enter); they throw a RangeError only where a division by
  * zero would otherwise produce garbage.
  */
-import {
-  badQuat,
-  checkedMax,
-  HUGE_SQ_,
-  maxAbs3,
-  maxAbs4,
-  rescaled,
-  scaleByMax,
-  TINY_SQ_,
-  unitByMax,
-} from './quat-internal';
+import * as internal from './quat-internal';
 import { rotationMatrix3 } from './quat-matrix';
 import { EPS_ANGLE } from './tolerances';
 import type { AxisAngle, MutQuat, MutVec3, Quat, Vec3 } from './types';
 import { hypot3 } from './vec3';
 
-// Module-local copies of the thresholds: the hot paths read a local constant, not an imported
-// binding (which a dev-server or test transform may turn into a getter call on every use).
-const HUGE_SQ__ = HUGE_SQ_;
-const TINY_SQ__ = TINY_SQ_;
+// Module-local copies of the thresholds and helpers: the hot paths read a local binding, not an
+// imported one (which a dev-server or test transform may turn into a getter call on every use).
+const { badQuat, checkedMax, maxAbs3, maxAbs4, rescaled, scaleByMax, unitByMax } = internal;
+const HUGE_SQ__ = internal.HUGE_SQ_;
+const TINY_SQ__ = internal.TINY_SQ_;
 /** Scratch for q/max|a_i| (allocation-free). */
 const _s: MutQuat = [0, 0, 0, 0];
 
@@ -112,7 +103,7 @@ export function norm(q: Quat): number {
   const a2 = q[2];
   const a3 = q[3];
   const s = a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3;
-  if (s >= TINY_SQ_ && s <= HUGE_SQ_) return Math.sqrt(s);
+  if (s >= TINY_SQ__ && s <= HUGE_SQ__) return Math.sqrt(s);
   const m = maxAbs4(a0, a1, a2, a3);
   if (m === 0 || m === Infinity || m !== m) return m;
   const b0 = a0 / m;

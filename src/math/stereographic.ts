@@ -5,8 +5,12 @@
  */
 import type { Complex, MutComplex } from './complex';
 import type { MutQuat, MutVec3, Quat, Vec3 } from './types';
-import { checkedMax, unit3, unitByMax } from './quat-internal';
+import * as internal from './quat-internal';
 import { hypot3 } from './vec3';
+
+// Module-local bindings of the kernels' helpers: a dev-server or test transform may turn an imported
+// binding into a getter call on every use, and these run per point of a frame.
+const { checkedMax, rotateByUnit, unit3, unitByMax } = internal;
 
 const _u: MutQuat = [0, 0, 0, 0];
 const _v: MutVec3 = [0, 0, 0];
@@ -261,27 +265,8 @@ export function poleFrame(pole: Vec3, out: MutQuat = [0, 0, 0, 0]): MutQuat {
  * @throws RangeError as `stereographicS2`.
  */
 export function stereographicFromPole(r: Quat, x: Vec3, out: MutComplex = [0, 0]): MutComplex | null {
-  rotateConj(r, x, _x);
+  rotateByUnit(r[0], -r[1], -r[2], -r[3], x, _x, 0); // R_r̄ x for a unit r
   return stereographicS2(_x, out);
-}
-
-/** R_r̄ x for a unit r, inline (no allocation). */
-function rotateConj(r: Quat, v: Vec3, out: MutVec3): MutVec3 {
-  const a0 = r[0];
-  const a1 = -r[1];
-  const a2 = -r[2];
-  const a3 = -r[3];
-  const vx = v[0];
-  const vy = v[1];
-  const vz = v[2];
-  // v + 2 a0 (x × v) + 2 x × (x × v)
-  const cx = a2 * vz - a3 * vy;
-  const cy = a3 * vx - a1 * vz;
-  const cz = a1 * vy - a2 * vx;
-  out[0] = vx + 2 * (a0 * cx + a2 * cz - a3 * cy);
-  out[1] = vy + 2 * (a0 * cy + a3 * cx - a1 * cz);
-  out[2] = vz + 2 * (a0 * cz + a1 * cy - a2 * cx);
-  return out;
 }
 
 /**
