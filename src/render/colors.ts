@@ -164,9 +164,20 @@ function themeOf(el: HTMLElement): ThemeName {
 /**
  * Writes the tokens as CSS custom properties on an element, in the shade its theme
  * (`data-theme`) needs for text: `--c-i`, `--c-plane1`, ... (and `--c-<token>-line` for lines), and
- * keeps them so when the theme changes.
+ * keeps them so when the theme changes; coloured letters of KaTeX formulas follow them too.
  */
 export function applyColorVariables(el: HTMLElement): void {
+  // KaTeX writes a token's \textcolor as an inline `color:<value>` (tex.ts `colored`, its value as
+  // is): these rules give it the token's text shade for the theme, as every other text has.
+  const doc = el.ownerDocument;
+  if (!doc.getElementById('qlab-tex-colors')) {
+    const style = doc.createElement('style');
+    style.id = 'qlab-tex-colors';
+    style.textContent = (Object.keys(COLORS) as ColorToken[])
+      .map((t) => `.katex [style*="color:${COLORS[t]}"]{color:var(--c-${t})!important}`)
+      .join('');
+    doc.head.append(style);
+  }
   let last: ThemeName | null = null;
   const write = (): void => {
     const theme = themeOf(el);
