@@ -11,8 +11,7 @@
 import { readFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import { expect, test, type Frame, type Page } from '@playwright/test';
-import { PNG } from 'pngjs';
-import { watchConsole } from './helpers';
+import { drawnPixels, watchConsole } from './helpers';
 
 const FIGURES = 20;
 const MAX_LIVE = 8;
@@ -103,28 +102,6 @@ function figuresInView(
   });
 }
 
-/** Pixels of a PNG away from its most common colour (the background). */
-function drawnPixels(png: Buffer): number {
-  const { data } = PNG.sync.read(png);
-  const counts = new Map<number, number>();
-  for (let i = 0; i < data.length; i += 4) {
-    const key = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
-    counts.set(key, (counts.get(key) ?? 0) + 1);
-  }
-  let bg = 0;
-  let best = -1;
-  for (const [k, n] of counts) if (n > best) [bg, best] = [k, n];
-  let drawn = 0;
-  for (let i = 0; i < data.length; i += 4) {
-    const d =
-      Math.abs(data[i] - ((bg >> 16) & 255)) +
-      Math.abs(data[i + 1] - ((bg >> 8) & 255)) +
-      Math.abs(data[i + 2] - (bg & 255));
-    if (d > 30) drawn++;
-  }
-  return drawn;
-}
-
 test('twenty embeds, scrolled top to bottom: at most 8 live contexts, each in view draws, the wheel scrolls the page', async ({
   page,
 }) => {
@@ -150,7 +127,7 @@ test('twenty embeds, scrolled top to bottom: at most 8 live contexts, each in vi
             const i = f ? await info(f) : null;
             return Boolean(i?.mounted && i.ready && i.frames > 0);
           },
-          { message: `figure ${n} mounts and draws`, timeout: 30_000 },
+          { message: `figure ${n} mounts and draws`, timeout: 30_000, intervals: [100, 200] },
         )
         .toBe(true);
       const frame = (await labFrames(page)).get(n)!;
@@ -158,8 +135,7 @@ test('twenty embeds, scrolled top to bottom: at most 8 live contexts, each in vi
         false,
       );
       // What the reader sees of it: the page's pixels where the figure is (no scrolling to it).
-      const shot = await page.screenshot({ clip });
-      expect(drawnPixels(shot), `figure ${n} draws`).toBeGreaterThan(2000);
+      expect((await drawnPixels(page, { clip })).drawn, `figure ${n} draws`).toBeGreaterThan(2000);
       drew.add(n);
       if (n === 1) {
         // The reader moves figure 1 to its step 3 (here through the frame's own protocol, not a
@@ -197,6 +173,7 @@ test('twenty embeds, scrolled top to bottom: at most 8 live contexts, each in vi
     await page.mouse.wheel(0, 600);
     await expect
       .poll(() => page.evaluate(() => scrollY), {
+        intervals: [50, 100],
         message: `the wheel scrolls the page at step ${step}${overFigure ? ' (over a figure)' : ''}`,
       })
       .toBeGreaterThan(before);
@@ -221,7 +198,7 @@ test('twenty embeds, scrolled top to bottom: at most 8 live contexts, each in vi
         const f = (await labFrames(page)).get(1);
         return f ? ((await info(f))?.ready ?? '') : '';
       },
-      { timeout: 30_000 },
+      { timeout: 30_000, intervals: [100, 200] },
     )
     .toBe('algebra');
   const again = (await labFrames(page)).get(1)!;
