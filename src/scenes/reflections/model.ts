@@ -153,9 +153,21 @@ export function compose(params: Params, keep?: Layout): Composite {
 /** The scene's model of a state: what its planes compose to. */
 export type Model = Composite;
 
+/** The last model built and its params: while the motion plays only `t` moves, and the planes' model
+ * (their composite and the figure's layout, a search) is the same; it is not built again. */
+let last: { params: Params; model: Model } | null = null;
+function sameButT(a: Params, b: Params): boolean {
+  for (const k of Object.keys(b) as (keyof Params)[]) if (k !== 't' && a[k] !== b[k]) return false;
+  return true;
+}
+
 /** Built once per state by the shell (and, for a drag's frames, by scene.ts from the dragged planes). */
 export function model(state: SceneState<Params>): Model {
-  return compose(state.params);
+  const params = state.params;
+  if (last && sameButT(last.params, params)) return last.model;
+  const built = compose(params);
+  last = { params, model: built };
+  return built;
 }
 
 /** `qlab:state`'s `derived`. */
