@@ -108,6 +108,8 @@ export const COLOR_LEGEND = {
   mirrored: { en: 'a mirror image (det −1)', es: 'una imagen especular (det −1)' },
   axis: { en: 'a rotation axis u (dashed)', es: 'un eje de giro u (a trazos)' },
   circle: { en: 'a circle and its stereographic image', es: 'una circunferencia y su imagen estereográfica' },
+  float64: { en: 'arithmetic in float64 (double precision)', es: 'aritmética en float64 (doble precisión)' },
+  float32: { en: 'arithmetic in float32 (single precision)', es: 'aritmética en float32 (precisión simple)' },
 } as const satisfies Record<Exclude<ColorToken, 'bodyAccent'>, Text>;
 export type DialogKind = 'help' | 'conventions' | 'share';
 

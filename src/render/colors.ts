@@ -6,8 +6,8 @@
  * Okabe–Ito's seven hues (safe for the common colour-vision deficiencies; they survive a washed-out
  * projector) name the axes, q and −q, and SLERP / NLERP; the planes take Paul Tol's muted set (made
  * for the same readers), the body and its images neutrals; the other roles (Euler, p, pq, x × y, the
- * lock, a translation, a circle) hues chosen to keep every two tokens apart (CIEDE2000, each theme's
- * shade; tests/render/colors-distinct.test.ts). The hues are the lines'
+ * lock, a translation, a circle, float64 and float32) hues chosen to keep every two tokens apart
+ * (CIEDE2000, each theme's shade; tests/render/colors-distinct.test.ts). The hues are the lines'
  * colours on the dark and projector backgrounds; `colorFor(token, theme, use)` gives each theme its
  * shade: lines at least 3:1 against the view's background, text (labels, coloured formula letters)
  * 4.5:1 (the unit test computes every ratio). The CSS variables `--c-<token>` follow the theme.
@@ -43,6 +43,9 @@ export const COLORS = {
   translation: '#A112A1',
   /** A circle and its image under the stereographic projection. */
   circle: '#117733',
+  /** Arithmetic in float64 (the precision chart's reference) and in float32 (its rounded runs). */
+  float64: '#4747D1',
+  float32: '#79D2D2',
   /** The reflection planes 1–4 and their normals n₁…n₄. */
   plane1: '#CC6677', // Tol muted rose
   plane2: '#88CCEE', // Tol muted cyan

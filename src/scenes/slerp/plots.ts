@@ -102,7 +102,7 @@ export function precisionChart(d: PrecisionDrift, precision: Precision, lang: La
       {
         key: 'acc64',
         label: TEXT.acc64[lang],
-        color: 'k',
+        color: 'float64',
         dash: 'dashed',
         muted: on32,
         x: frames,
@@ -111,7 +111,7 @@ export function precisionChart(d: PrecisionDrift, precision: Precision, lang: La
       {
         key: 'acc32',
         label: TEXT.acc32[lang],
-        color: 'minusQ',
+        color: 'float32',
         dash: 'dashed',
         muted: !on32,
         x: frames,
@@ -120,7 +120,7 @@ export function precisionChart(d: PrecisionDrift, precision: Precision, lang: La
       {
         key: 'direct32',
         label: TEXT.direct32[lang],
-        color: 'minusQ',
+        color: 'float32',
         muted: !on32,
         x: frames,
         y: d.direct32,
