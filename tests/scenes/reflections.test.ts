@@ -491,3 +491,18 @@ group('what a student reads (issue 13)', () => {
     expect(tex).toContain('\\mathbf x - 2(\\mathbf x\\cdot\\mathbf n)\\,\\mathbf n');
   });
 });
+
+group('the model while the motion plays', () => {
+  it('is built once for the planes: a frame of the motion (another t) reuses it, another plane does not', () => {
+    const base = sceneState(DEFAULT_PARAMS, { count: 2 }) as unknown as SceneState<Params>;
+    const a = model(base);
+    const frame = { ...base, params: { ...base.params, t: 0.37 } };
+    expect(model(frame)).toBe(a);
+    const moved = { ...base, params: { ...base.params, count: 3 } as Params };
+    const b = model(moved);
+    expect(b).not.toBe(a);
+    expect(b.count).toBe(3);
+    // What it would have built afresh.
+    expect(deriveFrom(model(frame))).toEqual(deriveFrom(compose(frame.params)));
+  });
+});
