@@ -4,7 +4,8 @@
  * angles as they are), beside the quaternion's |q̇| = ½|ω|, a flat line. Only the rates fed by the
  * part of ω along the lost axis grow near the lock; the others are flat and finite to the edge.
  * Rebuilt only when what the curves depend on changes (order, outer and inner angles, axis,
- * language); the "now" marker follows the middle angle.
+ * language), and while the outer angles move at most every REBUILD_MS; the "now" marker follows
+ * the middle angle at once.
  */
 import { h, svg } from '../../app/dom';
 import { fill, fmt } from '../../app/format';
@@ -17,6 +18,8 @@ import { plotTitle } from './describe';
 import { PLOT, RING_NAMES } from './strings';
 
 const Y_MAX = 6;
+/** The fastest the curves are drawn again while only the outer angles move (ms). */
+const REBUILD_MS = 250;
 const SAMPLES = 241;
 const AXIS_TOKEN: readonly ColorToken[] = ['i', 'j', 'k'];
 const DASHES: readonly Dash[] = ['solid', 'dashed', 'dotted'];
@@ -97,15 +100,39 @@ export function createRatePlot(): RatePlot {
     return p;
   }
 
+  /** When the curves were last drawn; a rebuild the outer angles alone asked for, waiting. */
+  let builtAt = -Infinity;
+  let kind = '';
+  let waiting: ReturnType<typeof setTimeout> | null = null;
+  let latest: [GimbalModel, 0 | 1 | 2, Lang] | null = null;
+
   function update(m: GimbalModel, axis: 0 | 1 | 2, lang: Lang): void {
     const x0 = m.seq.proper ? 0 : -90;
     const x1 = x0 + 180;
     const k = `${m.order}|${m.anglesRad[0]}|${m.anglesRad[2]}|${axis}|${lang}`;
+    const kindNow = `${m.order}|${axis}|${lang}`;
     if (k !== key || !plot) {
-      key = k;
-      plot?.element.remove();
-      plot = build(m, axis, lang, x0, x1);
-      element.append(plot.element);
+      const nowMs = performance.now();
+      // While the outer angles move (a sweep, a drag) the curves are drawn again at most every
+      // REBUILD_MS, the last state always; the order, the axis or the language: at once.
+      if (plot && kindNow === kind && nowMs - builtAt < REBUILD_MS) {
+        latest = [m, axis, lang];
+        waiting ??= setTimeout(
+          () => {
+            waiting = null;
+            if (latest) update(...latest);
+          },
+          REBUILD_MS - (nowMs - builtAt),
+        );
+      } else {
+        key = k;
+        kind = kindNow;
+        builtAt = nowMs;
+        latest = null;
+        plot?.element.remove();
+        plot = build(m, axis, lang, x0, x1);
+        element.append(plot.element);
+      }
     }
     heading.textContent = fill(tr(PLOT.heading, lang), { axis: AXIS_NAMES[axis] });
     // Where we are now.
