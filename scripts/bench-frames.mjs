@@ -143,7 +143,10 @@ function quantile(sorted, q) {
 }
 
 async function measure(browser, url, { ready, start }) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const context = await browser.newContext({
+    viewport: { width: 1280, height: 720 },
+    serviceWorkers: 'block',
+  });
   await context.addInitScript(COUNTERS);
   const page = await context.newPage();
   const errors = [];
@@ -199,7 +202,12 @@ async function measure(browser, url, { ready, start }) {
     p95Ms: quantile(gaps, 0.95),
     drawCalls: counters.calls / f,
     triangles: counters.tris / f,
-    top: top > 0 ? allocators(profile.head).slice(0, top).map(([k, b]) => [k, b / f]) : [],
+    top:
+      top > 0
+        ? allocators(profile.head)
+            .slice(0, top)
+            .map(([k, b]) => [k, b / f])
+        : [],
     errors,
   };
 }

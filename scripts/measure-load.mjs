@@ -56,7 +56,10 @@ const browser = await chromium.launch({ executablePath: exe, args: CHROMIUM_ARGS
 
 /** Opens a scene cold; returns the JS files it fetched and the time to its first frame. */
 async function measure(sceneId) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const context = await browser.newContext({
+    viewport: { width: 1280, height: 720 },
+    serviceWorkers: 'block',
+  });
   const page = await context.newPage();
   const js = new Set();
   page.on('request', (r) => {

@@ -191,7 +191,8 @@ export function createEmbed(store: Store, viewEl: HTMLElement): Embed {
         ready = true;
         const readyMsg = { type: 'qlab:ready', scene: store.state.def.id };
         if (embedded) post(window.parent, readyMsg, '*');
-        post(window, readyMsg, location.origin);
+        // To this page itself (a console, the tests); a file:// page has the opaque origin 'null'.
+        post(window, readyMsg, location.origin === 'null' ? '*' : location.origin);
         lastNotified = key();
         postResize();
         startQueue();
