@@ -64,8 +64,9 @@ const CASES = [
     start: /^(play|▶)/i,
   },
   {
-    name: 'stereographic, the Hopf fibres (step 5)',
-    url: '?scene=stereographic&step=5',
+    // Its other animation (step 2 is the same glide on S²; step 5, the Hopf fibres, does not move).
+    name: 'stereographic, the circle onto the line (step 1)',
+    url: '?scene=stereographic&step=1',
     start: /^(play|▶)/i,
   },
 ];
