@@ -359,6 +359,9 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
       }
       const lead = leaderFor(place.cx[i], place.cy[i], place.dx[i], place.dy[i], r.w, r.h, _leader);
       writeLeader(r.leader, lead, _leader);
+      // A shown leader takes its label's colour, also one a scene set on the element itself.
+      if (lead && r.leader.line.style.color !== r.el.style.color)
+        r.leader.line.style.color = r.el.style.color;
     }
   };
   const stop = viewport.onAfterRender(frame);
