@@ -154,6 +154,21 @@ export function colorFor(token: ColorToken, theme: ThemeName, use: 'line' | 'tex
   return SHADES[theme][use][token];
 }
 
+const VAR_TEXT = new Map<string, string>();
+const VAR_LINE = new Map<string, string>();
+for (const t of Object.keys(COLORS) as ColorToken[]) {
+  VAR_TEXT.set(COLORS[t], `var(--c-${t})`);
+  VAR_LINE.set(COLORS[t], `var(--c-${t}-line)`);
+}
+/**
+ * A token's value as its CSS variable (`var(--c-<token>)` for text, `var(--c-<token>-line)` for a
+ * line or a mark), so an element styled with it follows the theme; any other colour as it is. No
+ * allocation (the strings are made once).
+ */
+export function cssColor(color: string, use: 'text' | 'line' = 'text'): string {
+  return (use === 'text' ? VAR_TEXT : VAR_LINE).get(color) ?? color;
+}
+
 /** Any colour (a token's value, or a neutral) made readable as text in a theme. */
 export function textColor(color: string, theme: ThemeName): string {
   return /^#[0-9a-f]{6}$/i.test(color) ? shadeFor(color, THEME_VIEW[theme].background, CONTRAST.text) : color;

@@ -5,7 +5,14 @@
  */
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
-import { applyColorVariables, COLORS, colorFor, type ColorToken } from '../../src/render/colors';
+import {
+  applyColorVariables,
+  COLORS,
+  colorFor,
+  cssColor,
+  MATERIAL_COLORS,
+  type ColorToken,
+} from '../../src/render/colors';
 
 function fakeDocument() {
   const byId = new Map<string, { id: string; textContent: string }>();
@@ -46,5 +53,14 @@ describe('applyColorVariables', () => {
     expect(css).toContain(`[style*="${inline}"]{color:var(--c-nlerp)!important}`);
     for (const t of Object.keys(COLORS) as ColorToken[])
       expect(css, t).toContain(`[style*="color:${COLORS[t]}"]{color:var(--c-${t})!important}`);
+  });
+
+  it('cssColor names a token’s value by its variable (text or line) and leaves other colours alone', () => {
+    for (const t of Object.keys(COLORS) as ColorToken[]) {
+      expect(cssColor(COLORS[t])).toBe(`var(--c-${t})`);
+      expect(cssColor(COLORS[t], 'line')).toBe(`var(--c-${t}-line)`);
+    }
+    expect(cssColor(MATERIAL_COLORS.metal)).toBe(MATERIAL_COLORS.metal);
+    expect(cssColor('currentColor', 'line')).toBe('currentColor');
   });
 });

@@ -7,6 +7,7 @@ import * as THREE from 'three';
 import { vec3Cross, vec3Length } from '../../math';
 import type { MutVec3, Vec3 } from '../../math/types';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
+import { cssColor } from '../../render/colors';
 
 const _up = new THREE.Vector3(0, 1, 0);
 const _dir = new THREE.Vector3();
@@ -65,7 +66,7 @@ export class MeshArrow {
 
   paint(color: string): void {
     this.material.color.set(color);
-    this.label.element.style.color = color;
+    this.label.element.style.color = cssColor(color);
   }
 }
 

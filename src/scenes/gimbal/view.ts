@@ -19,7 +19,7 @@ import {
 } from '../../math';
 import { toThreeQuaternion } from '../../render/adapters';
 import { createAxes } from '../../render/axes';
-import { COLORS, THEME_VIEW } from '../../render/colors';
+import { COLORS, cssColor, THEME_VIEW } from '../../render/colors';
 import { createLabelLayer, LABEL_PRIORITY } from '../../render/labels';
 import type { Viewport } from '../../render/viewport';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
@@ -182,7 +182,7 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
           ring: tr(RING_NAMES[k], lang),
         }),
       );
-      l.element.style.color = AXIS_COLORS[g.axis];
+      l.element.style.color = cssColor(AXIS_COLORS[g.axis]);
       l.element.style.fontWeight = '700';
     });
     labels.setText(ghostLabel, fill(tr(LABELS.ghost, lang), { order: m.ghostOrder }));

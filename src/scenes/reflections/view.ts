@@ -14,7 +14,7 @@ import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js'
 import { lectureMat4ToThree } from '../../render/adapters';
 import { createAxes } from '../../render/axes';
 import { createChiralBody } from '../../render/chiral-body';
-import { COLORS, THEME_VIEW, type ThemeName } from '../../render/colors';
+import { COLORS, cssColor, THEME_VIEW, type ThemeName } from '../../render/colors';
 import { createLabelLayer, type LabelLayer } from '../../render/labels';
 import { createPlaneGizmo, type PlaneGizmo } from '../../render/plane-gizmo';
 import { createPolyline, type Polyline } from '../../render/polyline';
@@ -163,7 +163,7 @@ export class ReflectionsView {
   private tag(parent: THREE.Object3D, color: string, at?: THREE.Vector3): Label {
     const l = this.labels.add(parent, '', undefined, at);
     l.element.classList.add('refl-tag');
-    l.element.style.borderLeftColor = color;
+    l.element.style.borderLeftColor = cssColor(color, 'line');
     return l;
   }
 
