@@ -8,7 +8,7 @@
  * URL forms: a number `1.5` (angles in degrees), a quaternion `a0,a1,a2,a3` (scalar first), a vector
  * `x,y,z`, a boolean `1|0|true|false`, an enum by its option name.
  */
-import { normalize } from '../math';
+import { normalize } from '../math/quat';
 import type { ThemeName } from '../render/colors';
 import type { Notice, NoticeKey } from './notices';
 import type { Lang, ParamSpec, ParamValue, SceneDefinition, Vec3ListParam } from './types';

@@ -12,24 +12,13 @@
  * first (the lecture's names, docs/lecture-notes.md W6). Each R_axis(α) is R_q of
  * q = (cos α/2, sin α/2 e_axis), counterclockwise by the right-hand rule.
  */
+import { EULER_ORDERS } from './euler-orders';
 import { mat3Mul } from './mat';
 import { mul } from './quat';
 import { GIMBAL_LOCK_RAD } from './tolerances';
 import type { EulerAngles, EulerOrder, EulerResult, MutMat, MutQuat, Quat } from './types';
 
-/**
- * The 24 order names, as scipy names them: the 12 sequences — Tait–Bryan xyz, xzy, yxz, yzx, zxy,
- * zyx and proper Euler xyx, xzx, yxy, yzy, zxz, zyz — first in lowercase (extrinsic: about the
- * fixed axes) then in uppercase (intrinsic: about the moving axes). The letters name the axes in
- * the order the rotations are applied. Lecture 2.1 h.
- */
-// prettier-ignore
-export const EULER_ORDERS: readonly EulerOrder[] = Object.freeze([
-  'xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'zyx',
-  'xyx', 'xzx', 'yxy', 'yzy', 'zxz', 'zyz',
-  'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX',
-  'XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ',
-] as const);
+export { EULER_ORDERS };
 
 interface Parsed {
   /** Axis indices (0 = x, 1 = y, 2 = z) in the order the letters name them. */

@@ -3,7 +3,7 @@
  * degrees in the URL, the controls and the whole scene; the model turns them into radians once.
  */
 import type { ParamsOf, ParamSpecs, StepSpec, Text } from '../../app/types';
-import { EULER_ORDERS } from '../../math';
+import { EULER_ORDERS } from '../../math/euler-orders';
 
 /** Labels of the 24 orders in the select: fixed (extrinsic) or moving (intrinsic) axes. */
 function orderLabels(): Record<string, Text> {
