@@ -82,6 +82,8 @@ export interface Plot {
   py(y: number): number;
   /** The plotting area in viewBox units. */
   readonly area: { readonly x0: number; readonly x1: number; readonly y0: number; readonly y1: number };
+  /** Draws series `key` through new points (same scales, legend and styles: nothing else is made again). */
+  setData(key: string, x: ArrayLike<number>, y: ArrayLike<number>): void;
 }
 
 /** Margins of the plotting area inside the viewBox (room for tick labels and axis titles). */
@@ -262,15 +264,17 @@ export function createPlot(spec: PlotSpec): Plot {
   );
   const lines = svg('g', { class: 'qlab-plot-lines' });
   const yLog = spec.y.scale === 'log';
-  for (const s of spec.series)
-    lines.append(
-      svg('polyline', {
-        class: seriesClass(s, 'qlab-plot-series'),
-        style: seriesStyle(s),
-        'data-series': s.key,
-        points: pointsOf(s, px, py, yLog),
-      }),
-    );
+  const polylines = new Map<string, SVGPolylineElement>();
+  for (const s of spec.series) {
+    const line = svg('polyline', {
+      class: seriesClass(s, 'qlab-plot-series'),
+      style: seriesStyle(s),
+      'data-series': s.key,
+      points: pointsOf(s, px, py, yLog),
+    });
+    polylines.set(s.key, line);
+    lines.append(line);
+  }
   const overlay = svg('g', { class: 'qlab-plot-overlay' });
   root.append(grid, frame, tickText, titles, lines, overlay);
 
@@ -292,5 +296,8 @@ export function createPlot(spec: PlotSpec): Plot {
     legend.append(h('li', { 'data-series': s.key }, swatch, s.label));
   }
   const element = h('div', { class: 'qlab-plot' }, legend, root);
-  return { element, svg: root, overlay, px, py, area };
+  function setData(key: string, x: ArrayLike<number>, y: ArrayLike<number>): void {
+    polylines.get(key)?.setAttribute('points', pointsOf({ x, y }, px, py, yLog));
+  }
+  return { element, svg: root, overlay, px, py, area, setData };
 }

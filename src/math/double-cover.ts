@@ -143,7 +143,10 @@ export interface StereographicParts {
  * p(q) = x/(1 + a0) = x(1 − a0)/|x|², the second form being the accurate one where a0 < 0.
  */
 export function stereographicParts(q: Quat): StereographicParts {
-  const [a0, x1, x2, x3] = q;
+  const a0 = q[0],
+    x1 = q[1],
+    x2 = q[2],
+    x3 = q[3];
   return {
     onePlusA0: 1 + a0,
     oneMinusA0: 1 - a0,

@@ -99,7 +99,9 @@ function levi(a: number, b: number, c: number): -1 | 1 {
 function rotateAboutAxis(axis: AxisIndex, angleRad: number, v: Vec3, out: MutVec3): MutVec3 {
   const c = Math.cos(angleRad);
   const s = Math.sin(angleRad);
-  const [x, y, z] = v;
+  const x = v[0],
+    y = v[1],
+    z = v[2];
   if (axis === 0) {
     out[0] = x;
     out[1] = c * y - s * z;
@@ -261,7 +263,9 @@ export function eulerRatesFor(
   rotateAboutAxis(seq.middle.axis, anglesRad[1], unit(seq.inner.axis, _a), _b);
   rotateAboutAxis(seq.outer.axis, ao, _b, _n);
   lostAxis(anglesRad, order, _l);
-  const [wx, wy, wz] = omega;
+  const wx = omega[0],
+    wy = omega[1],
+    wz = omega[2];
   const wo = omega[seq.outer.axis];
   const wm = wx * _m[0] + wy * _m[1] + wz * _m[2];
   const wl = wx * _l[0] + wy * _l[1] + wz * _l[2];
@@ -337,7 +341,9 @@ export function equivalentEulerAngles(
 ): MutVec3 {
   const seq = parseEulerOrder(order);
   checkAngles('equivalentEulerAngles', anglesRad);
-  const [t1, t2, t3] = anglesRad;
+  const t1 = anglesRad[0],
+    t2 = anglesRad[1],
+    t3 = anglesRad[2];
   out[0] = wrapAngle(t1 + Math.PI);
   out[1] = wrapAngle(seq.proper ? -t2 : Math.PI - t2);
   out[2] = wrapAngle(t3 + Math.PI);
@@ -390,8 +396,13 @@ export function nearestEulerAngles(
  * ½|ω||q| whatever the orientation: the quaternion has no lock. Lecture 2.2.
  */
 export function quaternionRate(omega: Vec3, q: Quat, out: [number, number, number, number] = [0, 0, 0, 0]) {
-  const [wx, wy, wz] = omega;
-  const [a0, a1, a2, a3] = q;
+  const wx = omega[0],
+    wy = omega[1],
+    wz = omega[2];
+  const a0 = q[0],
+    a1 = q[1],
+    a2 = q[2],
+    a3 = q[3];
   // (0, w)(a0, x) = (−w·x, a0 w + w × x)
   const r0 = -(wx * a1 + wy * a2 + wz * a3);
   const r1 = a0 * wx + (wy * a3 - wz * a2);

@@ -19,7 +19,7 @@ import { PLOT, RING_NAMES } from './strings';
 
 const Y_MAX = 6;
 /** The fastest the curves are drawn again while only the outer angles move (ms). */
-const REBUILD_MS = 250;
+const REBUILD_MS = 500;
 const SAMPLES = 241;
 const AXIS_TOKEN: readonly ColorToken[] = ['i', 'j', 'k'];
 const DASHES: readonly Dash[] = ['solid', 'dashed', 'dotted'];
@@ -34,23 +34,34 @@ export interface RatePlot {
   update(m: GimbalModel, axis: 0 | 1 | 2, lang: Lang): void;
 }
 
+/** The curves' points, written in place: x the middle angle (degrees), y the three rates. */
+interface Samples {
+  readonly x: Float64Array;
+  readonly y: readonly [Float64Array, Float64Array, Float64Array];
+}
+const newSamples = (): Samples => ({
+  x: new Float64Array(SAMPLES),
+  y: [new Float64Array(SAMPLES), new Float64Array(SAMPLES), new Float64Array(SAMPLES)],
+});
+const _a: [number, number, number] = [0, 0, 0];
+const _r: [number, number, number] = [0, 0, 0];
+
 /** The rates of θ, φ, ψ for ω = e_axis over the middle angle's range; clamped to the plot, cut where they leave it far. */
-function samples(m: GimbalModel, axis: 0 | 1 | 2, x0: number, x1: number): { x: number[]; y: number[][] } {
-  const x: number[] = [];
-  const y: number[][] = [[], [], []];
-  const a: [number, number, number] = [m.anglesRad[0], 0, m.anglesRad[2]];
-  const r: [number, number, number] = [0, 0, 0];
+function samples(m: GimbalModel, axis: 0 | 1 | 2, x0: number, x1: number, out: Samples): Samples {
+  _a[0] = m.anglesRad[0];
+  _a[2] = m.anglesRad[2];
   for (let s = 0; s < SAMPLES; s++) {
     const deg = x0 + ((x1 - x0) * s) / (SAMPLES - 1);
-    a[1] = deg * DEG;
-    eulerRatesFor(UNIT_OMEGA[axis], a, m.order, r);
-    x.push(deg);
+    _a[1] = deg * DEG;
+    eulerRatesFor(UNIT_OMEGA[axis], _a, m.order, _r);
+    out.x[s] = deg;
     for (let k = 0; k < 3; k++) {
-      const v = r[k];
-      y[k].push(Number.isFinite(v) && Math.abs(v) <= 4 * Y_MAX ? Math.max(-Y_MAX, Math.min(Y_MAX, v)) : NaN);
+      const v = _r[k];
+      out.y[k][s] =
+        Number.isFinite(v) && Math.abs(v) <= 4 * Y_MAX ? Math.max(-Y_MAX, Math.min(Y_MAX, v)) : NaN;
     }
   }
-  return { x, y };
+  return out;
 }
 
 export function createRatePlot(): RatePlot {
@@ -61,8 +72,10 @@ export function createRatePlot(): RatePlot {
   const now = svg('line', { class: 'gimbal-plot-now' });
   const nowLabel = svg('text', { class: 'gimbal-plot-now-label', 'text-anchor': 'middle' });
 
+  const points = newSamples();
+
   function build(m: GimbalModel, axis: 0 | 1 | 2, lang: Lang, x0: number, x1: number): Plot {
-    const { x, y } = samples(m, axis, x0, x1);
+    const { x, y } = samples(m, axis, x0, x1, points);
     const rings = [m.seq.outer, m.seq.middle, m.seq.inner];
     const series: SeriesSpec[] = [0, 1, 2].map((k) => ({
       key: `rate-${k}`,
@@ -113,8 +126,8 @@ export function createRatePlot(): RatePlot {
     const kindNow = `${m.order}|${axis}|${lang}`;
     if (k !== key || !plot) {
       const nowMs = performance.now();
-      // While the outer angles move (a sweep, a drag) the curves are drawn again at most every
-      // REBUILD_MS, the last state always; the order, the axis or the language: at once.
+      // While the outer angles move (a sweep, a drag) the curves are drawn again in place, at most
+      // every REBUILD_MS, the last state always; the order, the axis or the language: a new plot.
       if (plot && kindNow === kind && nowMs - builtAt < REBUILD_MS) {
         latest = [m, axis, lang];
         waiting ??= setTimeout(
@@ -125,13 +138,19 @@ export function createRatePlot(): RatePlot {
           REBUILD_MS - (nowMs - builtAt),
         );
       } else {
+        const same = plot && kindNow === kind;
         key = k;
         kind = kindNow;
         builtAt = nowMs;
         latest = null;
-        plot?.element.remove();
-        plot = build(m, axis, lang, x0, x1);
-        element.append(plot.element);
+        if (same && plot) {
+          samples(m, axis, x0, x1, points);
+          for (let j = 0; j < 3; j++) plot.setData(`rate-${j}`, points.x, points.y[j]);
+        } else {
+          plot?.element.remove();
+          plot = build(m, axis, lang, x0, x1);
+          element.append(plot.element);
+        }
       }
     }
     heading.textContent = fill(tr(PLOT.heading, lang), { axis: AXIS_NAMES[axis] });
