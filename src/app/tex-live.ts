@@ -13,8 +13,16 @@
  * The DOM part: `numberSlots` (after a full typeset) and `patchNumbers` (during an animation).
  */
 
-/** A TeX number literal; colours (`#D55E00`) and lengths (`4pt`, `0.5em`) are not numbers shown. */
-const NUMBER = /#[0-9A-Fa-f]{3,8}|(?<![\d.])\d+(?:\.\d+)?(?![\d.]|\s*(?:pt|em|ex|mu|px|cm|mm|bp|in)\b)/g;
+/**
+ * A TeX number literal, with its sign where the minus is unary (after `=`, `(`, `,`, `{`, `&`, a
+ * space or `\begin{…}`: `= -0.5`, `(-0.07,\,`, a matrix's first entry), so that a number changing
+ * sign changes only the number; colours (`#D55E00`) and lengths (`4pt`, `0.5em`) are not numbers.
+ */
+const NUMBER =
+  /#[0-9A-Fa-f]{3,8}|(?:(?<=^|[=(,{&\s]|\\begin\{[a-z*]+\})-)?(?<![\d.])\d+(?:\.\d+)?(?![\d.]|\s*(?:pt|em|ex|mu|px|cm|mm|bp|in)\b)/g;
+/** KaTeX's minus sign. */
+const MINUS = '\u2212';
+const digitsOf = (n: string): string => (n[0] === '-' ? n.slice(1) : n);
 
 export interface TexNumbers {
   /** The TeX with every shown number replaced by `#`: two lines with one skeleton differ only in numbers. */
@@ -44,8 +52,10 @@ export function probeNumbers(tex: string): { tex: string; probes: string[] } {
     if (m[0] === '#') return m;
     const p = `7${String(probes.length).padStart(3, '0')}7`;
     probes.push(p);
-    // `a_0` takes one digit as its subscript: the probe is braced to stay whole there.
-    return tex[at - 1] === '_' || tex[at - 1] === '^' ? `{${p}}` : p;
+    // The sign stays (the probe has the line's structure); `a_0` takes one digit as its
+    // subscript: the probe is braced to stay whole there.
+    const sign = m[0] === '-' ? '-' : '';
+    return tex[at - 1] === '_' || tex[at - 1] === '^' ? `{${sign}${p}}` : `${sign}${p}`;
   });
   return { tex: out, probes };
 }
@@ -115,8 +125,12 @@ interface Piece {
 /** Where a typeset line shows its numbers: the pieces of each, in the HTML and the MathML. */
 export interface NumberSlots {
   readonly skeleton: string;
+  /** The numbers as the TeX has them now (with their signs). */
   readonly numbers: string[];
-  readonly pieces: readonly (readonly Piece[])[];
+  /** Per number, its runs of pieces: the HTML's, then the MathML's. */
+  readonly runs: readonly (readonly (readonly Piece[])[])[];
+  /** Per number that was negative when typeset, the text nodes of its minus sign (HTML, MathML). */
+  readonly minus: readonly (readonly Text[])[];
   readonly annotation: Text | null;
 }
 
@@ -150,20 +164,41 @@ export function numberSlots(
   const probe = probeNumbers(tex);
   const scratch = el.ownerDocument.createElement('div');
   typeset(scratch, probe.tex);
-  const all: Piece[][] = [];
+  const runsOf: Piece[][][] = numbers.map(() => []);
+  const minus: Text[][] = numbers.map(() => []);
   for (const part of ['.katex-html', '.katex-mathml']) {
     const runs = groupRuns(pieces(scratch.querySelector(part)).map(textOf), probe.probes);
     // The line itself has the probe's structure: the same pieces, now spelling the real numbers.
-    const real = pieces(el.querySelector(part));
-    if (!runs || real.length !== runs.reduce((n, r) => n + r.length, 0)) return null;
+    const root = el.querySelector(part);
+    const real = pieces(root);
+    if (!root || !runs || real.length !== runs.reduce((n, r) => n + r.length, 0)) return null;
+    const walker = el.ownerDocument.createTreeWalker(root, NodeFilter.SHOW_TEXT);
     for (let k = 0; k < runs.length; k++) {
       const got = runs[k].map((i) => real[i]);
-      if (got.map(textOf).join('') !== numbers[k]) return null;
-      (all[k] ??= []).push(...got);
+      if (got.map(textOf).join('') !== digitsOf(numbers[k])) return null;
+      runsOf[k].push(got);
+      if (numbers[k][0] !== '-') continue;
+      // A negative number's minus is the text just before its digits.
+      walker.currentNode = got[0].cut.node;
+      const before = walker.previousNode();
+      if (
+        got[0].part !== 1 ||
+        got[0].cut.parts[0] !== '' ||
+        !(before instanceof Text) ||
+        before.data !== MINUS
+      )
+        return null;
+      minus[k].push(before);
     }
   }
   const ann = el.querySelector('annotation')?.firstChild;
-  return { skeleton, numbers: [...numbers], pieces: all, annotation: ann instanceof Text ? ann : null };
+  return {
+    skeleton,
+    numbers: [...numbers],
+    runs: runsOf,
+    minus,
+    annotation: ann instanceof Text ? ann : null,
+  };
 }
 
 /**
@@ -176,21 +211,20 @@ export function patchNumbers(slots: NumberSlots, tex: string): boolean {
   if (skeleton !== slots.skeleton || numbers.length !== slots.numbers.length) return false;
   for (let k = 0; k < numbers.length; k++) {
     if (numbers[k] === slots.numbers[k]) continue;
-    // The HTML's pieces, then the MathML's: each spells the number once.
-    const all = slots.pieces[k];
-    let from = 0;
-    while (from < all.length) {
-      let to = from;
-      let spelled = '';
-      while (to < all.length && spelled !== slots.numbers[k]) spelled += textOf(all[to++]);
-      const run = all.slice(from, to);
-      const parts = distribute(numbers[k], run.map(textOf));
+    // A sign that changes: the typeset minus is emptied or filled again. A number typeset positive
+    // has no minus to fill: it is typeset again (and has one from then on).
+    const negative = numbers[k][0] === '-';
+    const signs = slots.minus[k];
+    if (negative && signs.length === 0) return false;
+    for (const m of signs) m.data = negative ? MINUS : '';
+    const value = digitsOf(numbers[k]);
+    for (const run of slots.runs[k]) {
+      const parts = distribute(value, run.map(textOf));
       if (!parts) return false;
       run.forEach((p, i) => {
         p.cut.parts[p.part] = parts[i];
         p.cut.node.data = p.cut.parts.join('');
       });
-      from = to;
     }
     slots.numbers[k] = numbers[k];
   }

@@ -12,7 +12,7 @@ describe('splitNumbers', () => {
     expect(numbers).toEqual(['589.3', '1', '10', '3']);
     expect(skeleton).toBe('\\textcolor{#D55E00}{\\theta} = #^\\circ \\\\[4pt] \\hspace{0.5em} x_# + #^{#}');
   });
-  it('two lines of one template differ only in their numbers', () => {
+  it('two lines of one template differ only in their numbers, signs included', () => {
     fc.assert(
       fc.property(
         fc.array(fc.double({ min: -5, max: 5, noNaN: true }), { minLength: 9, maxLength: 9 }),
@@ -25,16 +25,16 @@ describe('splitNumbers', () => {
               3,
             ),
           );
-          // The sign is part of the skeleton: equal skeletons mean the same signs.
-          const sameSigns = m.every(
-            (x) =>
-              (num(x) === '0') === (num(-x) === '0') && num(x).startsWith('-') === num(-x).startsWith('-'),
-          );
-          expect(a.skeleton === b.skeleton).toBe(sameSigns);
-          expect(a.numbers.length).toBe(9);
+          // A unary minus belongs to its number: a sign that flips leaves the skeleton as it is.
+          expect(a.skeleton).toBe(b.skeleton);
+          expect(b.numbers).toEqual(m.map((x) => num(-x)));
         },
       ),
     );
+  });
+  it('a binary minus is not a sign', () => {
+    expect(splitNumbers('x - 0.5 = -0.25').numbers).toEqual(['0.5', '-0.25']);
+    expect(splitNumbers('a_0 - 1').numbers).toEqual(['0', '1']);
   });
 });
 
@@ -64,6 +64,9 @@ describe('groupRuns', () => {
       '\\frac{1.5}{2.25} + \\theta = 589.3^\\circ',
       matTex([1, 2, 3, 4, 5, 6, 7, 8, 9], 3, 3),
       `q = ${quatIjkTex([0.1, -0.2, 0.3, -0.4])}`,
+      // Negative numbers: the minus is typeset apart from the digits.
+      matTex([1, -2, 3, -4.5, 5, 6, -7, 8, 9], 3, 3),
+      '\\theta = -12.5^\\circ',
       // Unbraced sub- and superscripts take one digit: the probes must stay whole there.
       '1 + a_0 = 2,\\quad |\\mathbf x|^2 = 0.25,\\quad S^3',
       '\\begin{gathered}1 + a_0 = 2,\\quad |\\mathbf x|^2 = 0,\\quad 1 - a_0 = 0 \\\\ p(q) = \\frac{\\mathbf x\\,(1 - a_0)}{|\\mathbf x|^2} = (0,\\,0,\\,0)\\end{gathered}',
@@ -78,7 +81,9 @@ describe('groupRuns', () => {
         (m) => m[1],
       );
       const runs = groupRuns(texts, probes)!;
-      expect(runs.map((run) => run.map((i) => real[i]).join(''))).toEqual(splitNumbers(tex).numbers);
+      expect(runs.map((run) => run.map((i) => real[i]).join(''))).toEqual(
+        splitNumbers(tex).numbers.map((n) => n.replace(/^-/, '')),
+      );
     }
   });
 });

@@ -7,10 +7,12 @@
 import { expect, test } from '@playwright/test';
 import {
   drawnPixels,
+  expectAsTypeset,
   expectFramed,
   expectLabelsApart,
   getState,
   openScene,
+  readDerivation,
   sliderWidths,
   visibleLabelBoxes,
   watchConsole,
@@ -82,6 +84,13 @@ test('while the loop plays, the panel, the derivation and qlab:state follow the 
   const half = (panelDeg * Math.PI) / 360;
   expect(Math.abs(q[0] - Math.cos(half))).toBeLessThan(0.002);
   expect(Math.abs(q[3] - Math.sin(half))).toBeLessThan(0.002);
+
+  // The loop turns signs over (q's and R_q's entries): the numbers written in place, signs included,
+  // read as KaTeX typesets each line's TeX.
+  for (let i = 0; i < 4; i++) {
+    expectAsTypeset(await readDerivation(page));
+    await page.waitForTimeout(350);
+  }
 
   // Paused, all three say the same angle.
   await page.getByRole('button', { name: 'Pause', exact: true }).first().click();

@@ -5,6 +5,7 @@
  * once a scene is mounted and has drawn, and exposes `window.__qlab` (see src/app/debug.ts).
  */
 import { expect, type Page, type ConsoleMessage } from '@playwright/test';
+import katex from 'katex';
 
 export interface QlabState {
   type: 'qlab:state';
@@ -301,4 +302,48 @@ export async function heapGrowthPerWindow(
     before = after;
   }
   return growth;
+}
+
+/** A derivation line as the page shows it: its TeX (annotation), visible text and MathML numbers. */
+export interface ShownLine {
+  readonly tex: string;
+  readonly html: string;
+  readonly mathml: string;
+  /** Whether its typeset formula is the one marked at the previous read (written in place since). */
+  readonly marked: boolean;
+}
+
+/** Reads every derivation line, and marks each typeset formula (see `ShownLine.marked`). */
+export function readDerivation(page: Page): Promise<ShownLine[]> {
+  return page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('.deriv-math')].map((el) => {
+      const k = el.querySelector('.katex') as (Element & { __mark?: boolean }) | null;
+      const marked = !!k?.__mark;
+      if (k) k.__mark = true;
+      return {
+        marked,
+        tex: el.querySelector('annotation')?.textContent ?? '',
+        html: el.querySelector('.katex-html')?.textContent ?? '',
+        mathml: [...el.querySelectorAll('.katex-mathml mn')].map((n) => n.textContent).join(' '),
+      };
+    }),
+  );
+}
+
+/** What KaTeX makes of each line's TeX (its annotation) is what the page shows, digit for digit. */
+export function expectAsTypeset(lines: readonly ShownLine[]): void {
+  const text = (s: string): string =>
+    s
+      .replace(/<[^>]*>/g, '')
+      .replace(/&amp;/g, '&')
+      .replace(/&lt;/g, '<')
+      .replace(/&gt;/g, '>')
+      .replace(/&quot;/g, '"')
+      .replace(/&#x27;/g, "'");
+  for (const line of lines) {
+    const fresh = katex.renderToString(line.tex, { displayMode: true, output: 'htmlAndMathml' });
+    const [mml, html] = fresh.split('<span class="katex-html"');
+    expect(line.html, line.tex).toBe(text(`<x${html}`));
+    expect(line.mathml, line.tex).toBe([...mml.matchAll(/<mn>([^<]*)<\/mn>/g)].map((m) => m[1]).join(' '));
+  }
 }

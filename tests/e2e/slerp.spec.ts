@@ -4,10 +4,10 @@
  * for stopping when paused.
  */
 import { expect, test } from '@playwright/test';
-import katex from 'katex';
 import { fromAxisAngle, normalize, sameRotation, slerp, type Quat } from '../../src/math';
 import { PARAMS as SLERP_PARAMS } from '../../src/scenes/slerp/params';
 import {
+  expectAsTypeset,
   expectDrawn,
   expectFormulas,
   framesDrawn,
@@ -15,6 +15,7 @@ import {
   heapGrowthPerWindow,
   maxAbsDiff,
   openScene,
+  readDerivation,
   setState,
   watchConsole,
 } from './helpers';
@@ -167,42 +168,16 @@ test('while playing, the derivation’s numbers are written in place, and read a
   const con = watchConsole(page);
   await openScene(page, 'scene=slerp&step=2&play=1&lang=en', 'slerp');
   await expect(page.locator('.slerp-play')).toHaveAttribute('aria-pressed', 'true');
-  // Mark each typeset formula: a line whose digits are written in place keeps its marked nodes.
-  const read = () =>
-    page.evaluate(() =>
-      [...document.querySelectorAll<HTMLElement>('.deriv-math')].map((el) => {
-        const k = el.querySelector('.katex') as (Element & { __mark?: boolean }) | null;
-        const marked = !!k?.__mark;
-        if (k) k.__mark = true;
-        return {
-          marked,
-          tex: el.querySelector('annotation')?.textContent ?? '',
-          html: el.querySelector('.katex-html')?.textContent ?? '',
-          mathml: [...el.querySelectorAll('.katex-mathml mn')].map((n) => n.textContent).join(' '),
-        };
-      }),
-    );
-  const first = await read();
+  // Each typeset formula is marked: a line whose digits are written in place keeps its mark.
+  const first = await readDerivation(page);
   let kept = 0;
   let moved = 0;
   // Until some lines have moved (a slow machine draws few frames a second), at most 20 s.
   for (let i = 0; i < 50 && kept < 3; i++) {
     await page.waitForTimeout(400);
-    const now = await read();
+    const now = await readDerivation(page);
+    expectAsTypeset(now);
     for (const [j, line] of now.entries()) {
-      // What KaTeX makes of the line's TeX (its annotation) is what the page shows, digit for digit.
-      const fresh = katex.renderToString(line.tex, { displayMode: true, output: 'htmlAndMathml' });
-      const [mml, html] = fresh.split('<span class="katex-html"');
-      const text = (s: string) =>
-        s
-          .replace(/<[^>]*>/g, '')
-          .replace(/&amp;/g, '&')
-          .replace(/&lt;/g, '<')
-          .replace(/&gt;/g, '>')
-          .replace(/&quot;/g, '"')
-          .replace(/&#x27;/g, "'");
-      expect(line.html, line.tex).toBe(text(`<x${html}`));
-      expect(line.mathml, line.tex).toBe([...mml.matchAll(/<mn>([^<]*)<\/mn>/g)].map((m) => m[1]).join(' '));
       if (line.tex !== first[j].tex) {
         moved++;
         if (line.marked) kept++;
