@@ -48,8 +48,10 @@ async function expectClean(page: Page, query: string): Promise<void> {
     pwned: (window as unknown as { __pwned?: unknown }).__pwned,
     polluted: ({} as Record<string, unknown>).polluted,
     handlers: document.querySelectorAll('[onerror], [onload], [onmouseover]').length,
-    injected: document.querySelectorAll('body img, body svg:not(.katex svg), body script, body iframe, b')
-      .length,
+    // The page's own SVG (KaTeX's, the label layer's leader lines) is not injected markup.
+    injected: document.querySelectorAll(
+      'body img, body svg:not(.katex svg):not(.qlab-leaders), body script, body iframe, b',
+    ).length,
     scripts: [...document.scripts].filter((s) => !s.src || /pwned/.test(s.textContent ?? '')).length,
   }));
   expect(bad, query).toEqual({ pwned: undefined, polluted: undefined, handlers: 0, injected: 0, scripts: 0 });
