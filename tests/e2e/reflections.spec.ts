@@ -14,6 +14,7 @@ import { PNG } from 'pngjs';
 import {
   expectDrawn,
   expectFormulas,
+  expectLabelsApart,
   getState,
   heapGrowthPerWindow,
   maxAbsDiff,
@@ -339,17 +340,7 @@ test('every step opened by URL with only step=N shows its own figure: planes, ty
         }),
     );
     expect(boxes.length).toBeGreaterThan(1);
-    for (let i = 0; i < boxes.length; i++)
-      for (let j = i + 1; j < boxes.length; j++) {
-        const a = boxes[i];
-        const b = boxes[j];
-        const ix = Math.max(0, Math.min(a.x + a.w, b.x + b.w) - Math.max(a.x, b.x));
-        const iy = Math.max(0, Math.min(a.y + a.h, b.y + b.h) - Math.max(a.y, b.y));
-        const smaller = Math.min(a.w * a.h, b.w * b.h);
-        expect(ix * iy, `step ${step}: labels “${a.text}” and “${b.text}” overlap`).toBeLessThanOrEqual(
-          0.2 * smaller,
-        );
-      }
+    expectLabelsApart(boxes, `step ${step}`);
     // What is drawn (everything that is not the background) spans at least half the shorter side.
     const canvas = page.locator('canvas.qlab-canvas');
     const cb = (await canvas.boundingBox())!;
