@@ -175,9 +175,7 @@ export function createChrome(root: HTMLElement, store: Store, opts: { defaultThe
   const caption = h('div', { class: 'stage-caption stage-only', 'aria-hidden': 'true' });
   viewSection.insertBefore(caption, viewHint);
   let stage = false;
-  let captionQueued = false;
   const updateCaption = (): void => {
-    captionQueued = false;
     if (!stage) return;
     const src =
       derivList.querySelector('.deriv-line.is-current .katex-display') ??
@@ -217,12 +215,16 @@ export function createChrome(root: HTMLElement, store: Store, opts: { defaultThe
   document.fonts?.addEventListener?.('loadingdone', queueScrollers);
   // At once after a change (a test or a tool reading the page right after it sees the stops).
   new MutationObserver(markScrollers).observe(side, { subtree: true, childList: true });
-  new MutationObserver(() => {
-    if (stage && !captionQueued) {
-      captionQueued = true;
-      requestAnimationFrame(updateCaption);
-    }
-  }).observe(derivList, { subtree: true, childList: true, attributes: true, attributeFilter: ['class'] });
+  // The caption follows the derivation at once (one copy per batch of changes), also its
+  // characters: an animation's live numbers are written into the typeset formulas in place
+  // (tex-live.ts), and a caption a frame late would lag a whole frame behind the view.
+  new MutationObserver(updateCaption).observe(derivList, {
+    subtree: true,
+    childList: true,
+    characterData: true,
+    attributes: true,
+    attributeFilter: ['class'],
+  });
   function setDrawer(open: boolean): void {
     html.classList.toggle('stage-drawer-open', open);
     drawerButton.setAttribute('aria-expanded', String(open));

@@ -166,17 +166,32 @@ test('while playing, the derivation’s numbers are written in place, and read a
   page,
 }) => {
   const con = watchConsole(page);
-  await openScene(page, 'scene=slerp&step=2&play=1&lang=en', 'slerp');
+  // In stage mode: its caption (a copy of step 3's line, the speeds at t) must follow the numbers too.
+  await openScene(page, 'scene=slerp&step=3&play=1&layout=stage&lang=en', 'slerp');
   await expect(page.locator('.slerp-play')).toHaveAttribute('aria-pressed', 'true');
+  const pair = () =>
+    page.evaluate(() => ({
+      caption: document.querySelector('.stage-caption .katex-html')?.textContent ?? '',
+      line: document.querySelector('.deriv-line.is-current .katex-html')?.textContent ?? '',
+    }));
+  const seen = new Set<string>();
   // Each typeset formula is marked: a line whose digits are written in place keeps its mark.
   const first = await readDerivation(page);
   let kept = 0;
   let moved = 0;
   // Until some lines have moved (a slow machine draws few frames a second), at most 20 s.
-  for (let i = 0; i < 50 && kept < 3; i++) {
+  for (let i = 0; i < 50 && (kept < 3 || seen.size < 3); i++) {
     await page.waitForTimeout(400);
     const now = await readDerivation(page);
     expectAsTypeset(now);
+    // The caption catches up within a frame.
+    await expect
+      .poll(async () => {
+        const p = await pair();
+        return p.caption !== '' && p.caption === p.line;
+      })
+      .toBe(true);
+    seen.add((await pair()).caption);
     for (const [j, line] of now.entries()) {
       if (line.tex !== first[j].tex) {
         moved++;
@@ -186,6 +201,7 @@ test('while playing, the derivation’s numbers are written in place, and read a
   }
   expect(moved, 'lines whose numbers moved while playing').toBeGreaterThan(0);
   expect(kept, 'of them, lines whose digits were written in place').toBeGreaterThan(0);
+  expect(seen.size, 'captions seen while playing').toBeGreaterThanOrEqual(3);
   con.expectNone();
 });
 
