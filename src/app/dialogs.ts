@@ -1,77 +1,15 @@
 /**
  * The three dialogs (presenter keys, conventions, share / embed), loaded on first use so that their
  * code and prose stay out of the first load. Text only (`textContent`); the share fields are form
- * values, never HTML.
+ * values, never HTML. The text itself is in dialogs.json (the translators' file).
  */
 import type { ColorToken } from '../render/colors';
 import { h } from './dom';
-import type { Lang, Text } from './types';
+import strings from './dialogs.json';
+import type { Lang, Texts } from './types';
 
 /** The dialogs' strings in both languages (a unit test checks every entry). */
-export const DIALOG_TEXT = {
-  close: { en: 'Close', es: 'Cerrar' },
-  helpTitle: { en: 'Presenter keys', es: 'Teclas de presentación' },
-  shareTitle: { en: 'Share or embed this view', es: 'Compartir o insertar esta vista' },
-  shareUrl: { en: 'Link to this exact view', es: 'Enlace a esta vista exacta' },
-  shareIframe: { en: 'Embed in course notes (iframe)', es: 'Insertar en apuntes (iframe)' },
-  copy: { en: 'Copy', es: 'Copiar' },
-  copied: { en: 'Copied', es: 'Copiado' },
-  copyFailed: {
-    en: 'Could not copy: select the text and copy it by hand.',
-    es: 'No se pudo copiar: seleccione el texto y cópielo a mano.',
-  },
-  keyNext: { en: 'next step', es: 'paso siguiente' },
-  keyPrev: { en: 'previous step', es: 'paso anterior' },
-  keyFirstLast: { en: 'first / last step', es: 'primer / último paso' },
-  keyFullscreen: { en: 'the view in fullscreen on / off', es: 'la vista a pantalla completa sí / no' },
-  keyStage: {
-    en: 'stage mode on / off: the view on the whole screen, the step’s key formula under it, the derivation as a drawer',
-    es: 'modo escenario sí / no: la vista en toda la pantalla, la fórmula clave del paso debajo, el desarrollo como panel lateral',
-  },
-  keyBlank: { en: 'blank the screen / show it again', es: 'pantalla en negro / volver a mostrarla' },
-  keyProjector: { en: 'projector theme on / off', es: 'tema de proyector sí / no' },
-  keyHelp: { en: 'this list of keys', es: 'esta lista de teclas' },
-  keyScene: { en: 'jump to scene 1–9', es: 'ir a la escena 1–9' },
-  keyEscape: { en: 'close this panel', es: 'cerrar este panel' },
-  keysNote: {
-    en: 'Keys act while the page has focus and no text field is being edited. A presentation clicker sends PageDown and PageUp.',
-    es: 'Las teclas actúan cuando la página tiene el foco y no se está editando un campo de texto. Un mando de presentación envía AvPág y RePág.',
-  },
-  convTitle: { en: 'Conventions used throughout', es: 'Convenciones usadas en todo el laboratorio' },
-  convOrder: {
-    en: 'Quaternions are written scalar first, q = (a₀, (a₁, a₂, a₃)) = a₀ + a₁i + a₂j + a₃k, in the URL too (q=a0,a1,a2,a3).',
-    es: 'Los cuaterniones se escriben con la parte escalar primero, q = (a₀, (a₁, a₂, a₃)) = a₀ + a₁i + a₂j + a₃k, también en la URL (q=a0,a1,a2,a3).',
-  },
-  convHamilton: {
-    en: 'Hamilton’s rule: i² = j² = k² = ijk = −1, so ij = k, jk = i, ki = j (and ji = −k).',
-    es: 'Regla de Hamilton: i² = j² = k² = ijk = −1, así que ij = k, jk = i, ki = j (y ji = −k).',
-  },
-  convActive: {
-    en: 'Rotations are active: a vector x is carried to q x q⁻¹ (the object moves, the axes stay).',
-    es: 'Los giros son activos: un vector x se lleva a q x q⁻¹ (se mueve el objeto, los ejes quedan fijos).',
-  },
-  convRightHand: {
-    en: 'Right-hand rule: q = (cos θ/2, sin θ/2 u) turns by θ counter-clockwise seen from the tip of u looking back at the origin. Axes are right-handed, k points up in the view.',
-    es: 'Regla de la mano derecha: q = (cos θ/2, sen θ/2 u) gira θ en sentido antihorario visto desde la punta de u mirando hacia el origen. Los ejes son dextrógiros; k apunta hacia arriba en la vista.',
-  },
-  convMatrices: {
-    en: 'Matrices act on column vectors and are written row by row as the lecture prints them. The lecture’s 4×4 form puts the homogeneous coordinate first: [[1, 0], [v, A]] acts on (1, x₁, x₂, x₃), with the translation in the first column.',
-    es: 'Las matrices actúan sobre vectores columna y se escriben fila a fila como en el texto. La forma 4×4 del texto pone primero la coordenada homogénea: [[1, 0], [v, A]] actúa sobre (1, x₁, x₂, x₃), con la traslación en la primera columna.',
-  },
-  convEuler: {
-    en: 'Euler (Tait–Bryan) angles: M = Rz(ψ)·Ry(φ)·Rx(θ), i.e. the rotation about x is applied first, then y, then z (fixed axes). Controls are labelled by axis.',
-    es: 'Ángulos de Euler (Tait–Bryan): M = Rz(ψ)·Ry(φ)·Rx(θ), es decir, primero el giro en torno a x, luego y, luego z (ejes fijos). Los controles se etiquetan por eje.',
-  },
-  convReflections: {
-    en: 'Two reflections compose as T = S₂∘S₁: plane 1 acts first.',
-    es: 'Dos reflexiones se componen como T = S₂∘S₁: el plano 1 actúa primero.',
-  },
-  convColors: {
-    en: 'Colours (from Okabe–Ito’s and Paul Tol’s palettes, made for colour-blind readers, and hues kept apart from them): one meaning per colour in every scene, the same in formulas and in the view, always with a label too:',
-    es: 'Colores (de las paletas de Okabe–Ito y de Paul Tol, pensadas para lectores con daltonismo, y tonos bien separados de ellas): un significado por color en todas las escenas, el mismo en las fórmulas y en la vista, siempre con etiqueta:',
-  },
-  legendLabel: { en: 'Colour legend', es: 'Leyenda de colores' },
-} as const satisfies Record<string, Text>;
+export const DIALOG_TEXT: Texts<keyof typeof strings.DIALOG_TEXT> = strings.DIALOG_TEXT;
 
 type Key = keyof typeof DIALOG_TEXT;
 
@@ -80,37 +18,7 @@ type Key = keyof typeof DIALOG_TEXT;
  * token but `bodyAccent`, a shade of the body; a unit test checks the list is complete). Here, in the
  * dialogs' chunk, not in colors.ts, so the first load does not carry it.
  */
-export const COLOR_LEGEND = {
-  i: { en: 'x axis, i', es: 'eje x, i' },
-  j: { en: 'y axis, j', es: 'eje y, j' },
-  k: { en: 'z axis, k', es: 'eje z, k' },
-  q: {
-    en: 'q, its vector part y, and SLERP’s two ends',
-    es: 'q, su parte vectorial y, y los dos extremos de SLERP',
-  },
-  minusQ: { en: '−q', es: '−q' },
-  p: { en: 'p, its vector part x, and q x q⁻¹', es: 'p, su parte vectorial x, y q x q⁻¹' },
-  pq: { en: 'the products pq and qp', es: 'los productos pq y qp' },
-  cross: { en: 'the cross product x × y', es: 'el producto vectorial x × y' },
-  slerp: { en: 'SLERP', es: 'SLERP' },
-  nlerp: { en: 'NLERP', es: 'NLERP' },
-  euler: { en: 'Euler angles', es: 'ángulos de Euler' },
-  lock: {
-    en: 'the gimbal lock: aligned axes, the lost axis',
-    es: 'el bloqueo de cardán: ejes alineados, el eje perdido',
-  },
-  plane1: { en: 'plane 1, n₁', es: 'plano 1, n₁' },
-  plane2: { en: 'plane 2, n₂', es: 'plano 2, n₂' },
-  plane3: { en: 'plane 3, n₃', es: 'plano 3, n₃' },
-  plane4: { en: 'plane 4, n₄', es: 'plano 4, n₄' },
-  translation: { en: 'a translation v', es: 'una traslación v' },
-  body: { en: 'the body', es: 'el cuerpo' },
-  mirrored: { en: 'a mirror image (det −1)', es: 'una imagen especular (det −1)' },
-  axis: { en: 'a rotation axis u (dashed)', es: 'un eje de giro u (a trazos)' },
-  circle: { en: 'a circle and its stereographic image', es: 'una circunferencia y su imagen estereográfica' },
-  float64: { en: 'arithmetic in float64 (double precision)', es: 'aritmética en float64 (doble precisión)' },
-  float32: { en: 'arithmetic in float32 (single precision)', es: 'aritmética en float32 (precisión simple)' },
-} as const satisfies Record<Exclude<ColorToken, 'bodyAccent'>, Text>;
+export const COLOR_LEGEND: Texts<Exclude<ColorToken, 'bodyAccent'>> = strings.COLOR_LEGEND;
 export type DialogKind = 'help' | 'conventions' | 'share';
 
 export interface ShareInfo {

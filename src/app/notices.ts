@@ -1,54 +1,15 @@
 /**
  * Notices: small dismissible messages that say which input was ignored. Text only (`textContent`);
  * the notice carries a parameter's name, shortened, never its value. Its own chunk: loaded only when
- * there is something to say.
+ * there is something to say. The text itself is in notices.json (the translators' file).
  */
 import { h } from './dom';
 import { fill } from './format';
-import type { Lang, Text } from './types';
+import strings from './notices.json';
+import type { Lang, Texts } from './types';
 
 /** The notices' strings in both languages; `{name}` and the reason's slots are filled as text. */
-export const NOTICE_TEXT = {
-  dismiss: { en: 'Dismiss', es: 'Descartar' },
-  noticeUnknownScene: {
-    en: 'Unknown scene “{name}”: the first scene is shown instead.',
-    es: 'Escena desconocida «{name}»: se muestra la primera escena.',
-  },
-  noticeBadValue: {
-    en: 'The value of “{name}” was ignored ({why}); the default is used.',
-    es: 'Se ignoró el valor de «{name}» ({why}); se usa el valor por defecto.',
-  },
-  noticeClamped: {
-    en: 'A component of “{name}” was too large and was clamped to ±{max}.',
-    es: 'Una componente de «{name}» era demasiado grande y se limitó a ±{max}.',
-  },
-  noticeRepeated: {
-    en: '“{name}” was given more than once; the first value is used.',
-    es: '«{name}» se dio más de una vez; se usa el primer valor.',
-  },
-  noticeUnknownParam: {
-    en: 'Unknown parameter “{name}” was ignored.',
-    es: 'Se ignoró el parámetro desconocido «{name}».',
-  },
-  noticeTooLong: {
-    en: 'The address was too long; its parameters were ignored.',
-    es: 'La dirección era demasiado larga; se ignoraron sus parámetros.',
-  },
-  noticeBadEncoding: {
-    en: 'Part of the address could not be decoded and was ignored.',
-    es: 'Una parte de la dirección no se pudo decodificar y se ignoró.',
-  },
-  whyNotNumber: { en: 'not a number', es: 'no es un número' },
-  whyNotFinite: { en: 'not a finite number', es: 'no es un número finito' },
-  whyOutOfRange: { en: 'outside {min} … {max}', es: 'fuera de {min} … {max}' },
-  whyNotInteger: { en: 'not a whole number', es: 'no es un número entero' },
-  whyCount: { en: 'needs {n} comma-separated numbers', es: 'necesita {n} números separados por comas' },
-  whyZero: { en: 'must not be zero', es: 'no puede ser cero' },
-  whyNotBool: { en: 'not 0 or 1', es: 'no es 0 ni 1' },
-  whyNotOption: { en: 'not one of {options}', es: 'no es uno de {options}' },
-  whyTooLong: { en: 'too long', es: 'demasiado largo' },
-  whyType: { en: 'wrong type', es: 'tipo incorrecto' },
-} as const satisfies Record<string, Text>;
+export const NOTICE_TEXT: Texts<keyof typeof strings.NOTICE_TEXT> = strings.NOTICE_TEXT;
 
 export type NoticeKey = keyof typeof NOTICE_TEXT;
 

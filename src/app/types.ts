@@ -29,6 +29,13 @@ export interface Text {
   readonly es: string;
 }
 
+/**
+ * A catalogue table: a `Text` for each key. The en/es catalogues are JSON data files beside the
+ * module that uses them (`strings.json`, `i18n.json`...); that module types each table with this,
+ * e.g. `export const SAY: Texts<keyof typeof strings.SAY> = strings.SAY`.
+ */
+export type Texts<K extends string = string> = { readonly [P in K]: Text };
+
 /** A parsed parameter value, as `qlab:state` reports it and `SceneState.params` holds it. */
 export type ParamValue = number | boolean | string | readonly number[];
 
