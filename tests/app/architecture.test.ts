@@ -171,6 +171,7 @@ const SCENE_FILES = [
   'derivation.ts',
   'describe.ts',
   'strings.ts',
+  'strings.json',
   'view.ts',
   'panel.ts',
   'scene.ts',
