@@ -2,7 +2,7 @@
  * The gimbal scene's parameters and presenter steps (in the main chunk: keep it small). Angles are
  * degrees in the URL, the controls and the whole scene; the model turns them into radians once.
  */
-import type { ParamsOf, ParamSpecs, StepSpec, Text } from '../../app/types';
+import type { NumberParam, ParamsOf, ParamSpecs, StepSpec, Text } from '../../app/types';
 import { EULER_ORDERS } from '../../math/euler-orders';
 
 /** Labels of the 24 orders in the select: fixed (extrinsic) or moving (intrinsic) axes. */
@@ -20,63 +20,59 @@ function orderLabels(): Record<string, Text> {
   return out;
 }
 
-const angleHelp = (pos: Text, def: Text): Text => ({
-  en: `The ${pos.en} angle of the sequence, in degrees. ${def.en} The lecture calls the rotation about x “yaw” and about z “roll”; aerospace usage swaps these two names.`,
-  es: `El ${pos.es} ángulo de la secuencia, en grados. ${def.es} El texto llama «yaw» (guiñada) al giro en torno a x y «roll» (alabeo) al giro en torno a z; en aeronáutica es al revés.`,
-});
-
-export const PARAMS = {
-  yaw: {
+/**
+ * One of the three angles: degrees in [−180°, 180°], whole-degree steps, and its help text: its place
+ * in the sequence, the axis it turns about in the default order xyz, and `more` if given.
+ */
+function angleSpec(
+  label: Text,
+  defaultDeg: number,
+  pos: Text,
+  symbol: string,
+  axis: string,
+  more?: Text,
+): NumberParam {
+  return {
     kind: 'number',
-    label: { en: 'θ, 1st angle (xyz: about x, “yaw”)', es: 'θ, 1.er ángulo (xyz: en torno a x, «yaw»)' },
+    label,
     unit: '°',
-    default: 30,
+    default: defaultDeg,
     min: -180,
     max: 180,
     step: 1,
-    help: angleHelp(
-      { en: 'first', es: 'primer' },
-      {
-        en: 'In the default order xyz: θ about the x axis.',
-        es: 'En el orden por defecto xyz: θ en torno al eje x.',
-      },
-    ),
-  },
-  pitch: {
-    kind: 'number',
-    label: {
+    help: {
+      en: `The ${pos.en} angle of the sequence, in degrees. In the default order xyz: ${symbol} about the ${axis} axis.${more ? ` ${more.en}` : ''} The lecture calls the rotation about x “yaw” and about z “roll”; aerospace usage swaps these two names.`,
+      es: `El ${pos.es} ángulo de la secuencia, en grados. En el orden por defecto xyz: ${symbol} en torno al eje ${axis}.${more ? ` ${more.es}` : ''} El texto llama «yaw» (guiñada) al giro en torno a x y «roll» (alabeo) al giro en torno a z; en aeronáutica es al revés.`,
+    },
+  };
+}
+
+export const PARAMS = {
+  yaw: angleSpec(
+    { en: 'θ, 1st angle (xyz: about x, “yaw”)', es: 'θ, 1.er ángulo (xyz: en torno a x, «yaw»)' },
+    30,
+    { en: 'first', es: 'primer' },
+    'θ',
+    'x',
+  ),
+  pitch: angleSpec(
+    {
       en: 'φ, 2nd angle, the middle one (xyz: about y, “pitch”)',
       es: 'φ, 2.º ángulo, el del medio (xyz: en torno a y, «pitch»)',
     },
-    unit: '°',
-    default: 40,
-    min: -180,
-    max: 180,
-    step: 1,
-    help: angleHelp(
-      { en: 'second (middle)', es: 'segundo (del medio)' },
-      {
-        en: 'In the default order xyz: φ about the y axis. The lock is at φ = ±90°.',
-        es: 'En el orden por defecto xyz: φ en torno al eje y. El bloqueo está en φ = ±90°.',
-      },
-    ),
-  },
-  roll: {
-    kind: 'number',
-    label: { en: 'ψ, 3rd angle (xyz: about z, “roll”)', es: 'ψ, 3.er ángulo (xyz: en torno a z, «roll»)' },
-    unit: '°',
-    default: 20,
-    min: -180,
-    max: 180,
-    step: 1,
-    help: angleHelp(
-      { en: 'third', es: 'tercer' },
-      {
-        en: 'In the default order xyz: ψ about the z axis.',
-        es: 'En el orden por defecto xyz: ψ en torno al eje z.',
-      },
-    ),
-  },
+    40,
+    { en: 'second (middle)', es: 'segundo (del medio)' },
+    'φ',
+    'y',
+    { en: 'The lock is at φ = ±90°.', es: 'El bloqueo está en φ = ±90°.' },
+  ),
+  roll: angleSpec(
+    { en: 'ψ, 3rd angle (xyz: about z, “roll”)', es: 'ψ, 3.er ángulo (xyz: en torno a z, «roll»)' },
+    20,
+    { en: 'third', es: 'tercer' },
+    'ψ',
+    'z',
+  ),
   order: {
     kind: 'enum',
     label: { en: 'Order of the rotations', es: 'Orden de los giros' },
