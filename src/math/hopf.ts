@@ -5,6 +5,7 @@
  * (stereographic.ts, `stereographic`) sends to a circle of ℝ³, or to a line when it passes through
  * −1 (only the fibre over b = i does). Any two fibres are linked once.
  */
+import { copy4 } from './copy4';
 import { stereographic } from './stereographic';
 import type { MutQuat, MutVec3, Quat, Vec3 } from './types';
 import * as internal from './quat-internal';
@@ -65,24 +66,14 @@ export function hopfLift(b: Vec3, out: MutQuat = [0, 0, 0, 0]): MutQuat {
     a3 = y;
   } else {
     const s2 = y * y + z * z;
-    if (s2 === 0) {
-      out[0] = 0;
-      out[1] = 0;
-      out[2] = 1;
-      out[3] = 0;
-      return out;
-    }
+    if (s2 === 0) return copy4(0, 0, 1, 0, out);
     a0 = 0;
     a1 = s2 / (1 - x);
     a2 = y;
     a3 = z;
   }
   const n = Math.hypot(a0, a1, a2, a3);
-  out[0] = a0 / n;
-  out[1] = a1 / n;
-  out[2] = a2 / n;
-  out[3] = a3 / n;
-  return out;
+  return copy4(a0 / n, a1 / n, a2 / n, a3 / n, out);
 }
 
 /** The fibre's point q₀ (cos φ + i sin φ) (right multiplication by e^{iφ} keeps h: it commutes with i). */

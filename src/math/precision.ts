@@ -5,6 +5,7 @@
  * resolution, the animation will be defficient"). Lecture 2.2; docs/lecture-notes.md §4.4.
  * Conventions as in interpolation.ts.
  */
+import { copy4 } from './copy4';
 import { angleBetween, conj, mul } from './quat';
 import { slerp, slerpRounded, wantsFlip } from './slerp';
 import type { MutQuat, Quat, SlerpOptions } from './types';
@@ -39,11 +40,7 @@ export function mulF32(p: Quat, q: Quat, out: MutQuat = [0, 0, 0, 0]): MutQuat {
   const r1 = f32(f32(f32(f32(a0 * b1) + f32(a1 * b0)) + f32(a2 * b3)) - f32(a3 * b2));
   const r2 = f32(f32(f32(f32(a0 * b2) - f32(a1 * b3)) + f32(a2 * b0)) + f32(a3 * b1));
   const r3 = f32(f32(f32(f32(a0 * b3) + f32(a1 * b2)) - f32(a2 * b1)) + f32(a3 * b0));
-  out[0] = r0;
-  out[1] = r1;
-  out[2] = r2;
-  out[3] = r3;
-  return out;
+  return copy4(r0, r1, r2, r3, out);
 }
 
 /**

@@ -2,6 +2,7 @@
  * Interpolation of orientations on S³: SLERP (Lecture 2.2) and nlerp, for comparison.
  * Conventions: see types.ts. The ends are unit quaternions (points of S³).
  */
+import { copy4 } from './copy4';
 import { SLERP_ACOS_SAFE_DOT, SLERP_ANTIPODAL_SIN, SLERP_RENORMALIZE_SIN } from './tolerances';
 import type { MutQuat, Quat, SlerpOptions } from './types';
 
@@ -263,14 +264,6 @@ export function slerpRounded(
     r3 = r(r3 * k);
   }
   return copy4(r0, r1, r2, r3, out);
-}
-
-function copy4(a: number, b: number, c: number, d: number, out: MutQuat): MutQuat {
-  out[0] = a;
-  out[1] = b;
-  out[2] = c;
-  out[3] = d;
-  return out;
 }
 
 /** Whether SLERP flips qf to −qf: the short arc asked for and qs·qf < 0 (not on the tie). */

@@ -4,6 +4,7 @@
  * q = (cos θ/2, sin θ/2 u), the modified Rodrigues parameters. p(−q) = −p(q)/|p(q)|².
  */
 import type { Complex, MutComplex } from './complex';
+import { copy4 } from './copy4';
 import type { MutQuat, MutVec3, Quat, Vec3 } from './types';
 import * as internal from './quat-internal';
 import { hypot3 } from './vec3';
@@ -58,11 +59,7 @@ export function inverseStereographic(p: Vec3 | null, out: MutQuat = [0, 0, 0, 0]
   if (p === null || !(Math.abs(p[0]) < Infinity && Math.abs(p[1]) < Infinity && Math.abs(p[2]) < Infinity)) {
     if (p !== null && (p[0] !== p[0] || p[1] !== p[1] || p[2] !== p[2]))
       throw new RangeError('inverseStereographic: the point has a NaN component');
-    out[0] = -1;
-    out[1] = 0;
-    out[2] = 0;
-    out[3] = 0;
-    return out;
+    return copy4(-1, 0, 0, 0, out);
   }
   const p0 = p[0];
   const p1 = p[1];
@@ -239,24 +236,14 @@ export function poleFrame(pole: Vec3, out: MutQuat = [0, 0, 0, 0]): MutQuat {
     a2 = x;
   } else {
     const s = Math.hypot(x, y);
-    if (s === 0) {
-      out[0] = 0;
-      out[1] = 1;
-      out[2] = 0;
-      out[3] = 0;
-      return out;
-    }
+    if (s === 0) return copy4(0, 1, 0, 0, out);
     // divided by s: (s/(1 − z), −y/s, x/s)
     a0 = s / (1 - z);
     a1 = -y / s;
     a2 = x / s;
   }
   const n = Math.hypot(a0, a1, a2);
-  out[0] = a0 / n;
-  out[1] = a1 / n;
-  out[2] = a2 / n;
-  out[3] = 0;
-  return out;
+  return copy4(a0 / n, a1 / n, a2 / n, 0, out);
 }
 
 /**
