@@ -5,7 +5,7 @@
  * src/app/format.
  */
 import type { Lang, Texts } from '../../app/types';
-import strings from './strings.json';
+import * as strings from './strings.json';
 
 /** Labels in the 3D view. */
 export const VIEW: Texts<keyof typeof strings.VIEW> = strings.VIEW;
