@@ -41,6 +41,12 @@ const FRAME_GOAL = 1.5;
  * The animated steps. `url` opens the step; `start` (optional) is the accessible name of the button
  * that starts its animation (a RegExp), clicked once the scene is ready. A case whose animation
  * draws no frames in the window is reported as such, never as a zero cost.
+ *
+ * `runMs`: the animation ends by itself after that long (the scene's own duration constant). Such a
+ * case is measured inside its run (a shorter warm-up, and the window closes before the motion ends):
+ * what the scene does once when the motion ends (the state committed, the URL, the whole derivation
+ * typeset) is not a frame, and the idle time after it would add bytes but no frames. A window that
+ * still saw the motion end is flagged in the table.
  */
 const CASES = [
   { name: 'slerp, playing (step 1)', url: '?scene=slerp&step=1&play=1' },
@@ -55,19 +61,37 @@ const CASES = [
     url: '?scene=double-cover&step=5',
     start: /belt|untwist|play/i,
   },
-  { name: 'reflections, the rotation (step 2)', url: '?scene=reflections&step=2', start: /^(play|▶)/i },
-  { name: 'reflections, the screw (step 5)', url: '?scene=reflections&step=5', start: /^(play|▶)/i },
-  { name: 'gimbal, the sweep at the lock (step 4)', url: '?scene=gimbal&step=4', start: /sweep/i },
+  // reflections/scene.ts PLAY_MS and PLAY_MS_SCREW; gimbal/scene.ts DUR_SWEEP_MS.
+  {
+    name: 'reflections, the rotation (step 2)',
+    url: '?scene=reflections&step=2',
+    start: /^(play|▶)/i,
+    runMs: 2600,
+  },
+  {
+    name: 'reflections, the screw (step 5)',
+    url: '?scene=reflections&step=5',
+    start: /^(play|▶)/i,
+    runMs: 3400,
+  },
+  {
+    name: 'gimbal, the sweep at the lock (step 4)',
+    url: '?scene=gimbal&step=4',
+    start: /sweep/i,
+    runMs: 3200,
+  },
   {
     name: 'stereographic, the rotation as a Möbius map (step 3)',
     url: '?scene=stereographic&step=3',
     start: /^(play|▶)/i,
+    runMs: 3000, // stereographic/scene.ts DURATION_MS.q
   },
   {
     // Its other animation (step 2 is the same glide on S²; step 5, the Hopf fibres, does not move).
     name: 'stereographic, the circle onto the line (step 1)',
     url: '?scene=stereographic&step=1',
     start: /^(play|▶)/i,
+    runMs: 2500, // DURATION_MS.angle
   },
 ];
 
@@ -143,7 +167,15 @@ function quantile(sorted, q) {
   return sorted[i];
 }
 
-async function measure(browser, url, { ready, start }) {
+/** Warm-up and window of a case: 1 s and `--seconds`, or inside a motion that ends after `runMs`. */
+function windowOf(runMs) {
+  if (!runMs) return { warmupMs: 1000, windowMs: seconds * 1000 };
+  const warmupMs = 600;
+  return { warmupMs, windowMs: Math.min(seconds * 1000, runMs - warmupMs - 300) };
+}
+
+async function measure(browser, url, { ready, start, runMs }) {
+  const { warmupMs, windowMs } = windowOf(runMs);
   const context = await browser.newContext({
     viewport: { width: 1280, height: 720 },
     serviceWorkers: 'block',
@@ -162,7 +194,7 @@ async function measure(browser, url, { ready, start }) {
     }
     await button.click();
   }
-  await page.waitForTimeout(1000); // warm-up: the JIT and the caches settle
+  await page.waitForTimeout(warmupMs); // warm-up: the JIT and the caches settle
   const cdp = await context.newCDPSession(page);
   await cdp.send('HeapProfiler.enable');
   await cdp.send('HeapProfiler.collectGarbage');
@@ -179,10 +211,12 @@ async function measure(browser, url, { ready, start }) {
     includeObjectsCollectedByMajorGC: true,
     includeObjectsCollectedByMinorGC: true,
   });
-  await page.waitForTimeout(seconds * 1000);
+  const t0 = await page.evaluate(() => performance.now());
+  await page.waitForTimeout(windowMs);
   const counters = await page.evaluate(() => {
     const st = window.__bench;
     return {
+      now: performance.now(),
       calls: st.calls,
       tris: st.tris,
       frames: st.frames,
@@ -196,7 +230,11 @@ async function measure(browser, url, { ready, start }) {
   for (let i = 1; i < counters.times.length; i++) gaps.push(counters.times[i] - counters.times[i - 1]);
   gaps.sort((a, b) => a - b);
   const f = Math.max(counters.frames, 1);
+  // The motion ended inside the window when no frame drew in its last 300 ms.
+  const lastFrame = counters.times[counters.times.length - 1] ?? t0;
   return {
+    windowMs,
+    endedEarly: counters.now - lastFrame > 300,
     frames: counters.frames,
     bytesPerFrame: counters.frames > 0 ? bytes / f : NaN,
     medianMs: quantile(gaps, 0.5),
@@ -230,6 +268,7 @@ try {
       const r = await measure(browser, `${app.base}${c.url}&lang=en`, {
         ready: appReady(id),
         start: c.start,
+        runMs: c.runMs,
       });
       rows.push({ ...c, ...r });
     } catch (err) {
@@ -252,7 +291,7 @@ try {
       ? x.toLocaleString('en-US', { maximumFractionDigits: d, minimumFractionDigits: d })
       : '–';
   const lines = [
-    `Frames at 1280x720, ${seconds} s per case after a 1 s warm-up (software WebGL; ratios to the reference of this run)`,
+    `Frames at 1280x720, ${seconds} s per case after a 1 s warm-up, or inside a motion that ends by itself (software WebGL; ratios to the reference of this run)`,
     '',
     '| page, while animating | frames | bytes / frame | × ref | median ms | p95 ms | × ref (median) | draw calls | triangles |',
     '|---|---:|---:|---:|---:|---:|---:|---:|---:|',
@@ -268,8 +307,9 @@ try {
     const ra = r.bytesPerFrame / reference.bytesPerFrame;
     const rf = r.medianMs / reference.medianMs;
     if (ra > ALLOC_GOAL || rf > FRAME_GOAL) over++;
+    const name = `${r.name}${r.runMs ? ` [${(r.windowMs / 1000).toFixed(1)} s]` : ''}${r.endedEarly ? ' (the motion ended inside the window)' : ''}`;
     lines.push(
-      `| ${r.name} | ${fmt(r.frames)} | ${fmt(r.bytesPerFrame)} | ${fmt(ra, 2)} | ${fmt(r.medianMs, 1)} | ${fmt(r.p95Ms, 1)} | ${fmt(rf, 2)} | ${fmt(r.drawCalls)} | ${fmt(r.triangles)} |`,
+      `| ${name} | ${fmt(r.frames)} | ${fmt(r.bytesPerFrame)} | ${fmt(ra, 2)} | ${fmt(r.medianMs, 1)} | ${fmt(r.p95Ms, 1)} | ${fmt(rf, 2)} | ${fmt(r.drawCalls)} | ${fmt(r.triangles)} |`,
     );
     for (const e of r.errors) lines.push(`  page error in ${r.name}: ${e}`);
   }

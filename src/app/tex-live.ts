@@ -122,6 +122,18 @@ interface Piece {
   readonly part: number;
 }
 
+/**
+ * Where a number typeset positive puts a minus it takes later, just before its first digits. In the
+ * HTML, in the same text node: KaTeX sets a unary minus as an ordinary symbol beside its digits with
+ * no space between, so `−0.25` in one node looks the same. In the MathML, in an `<mo>` before the
+ * `<mn>`, as KaTeX writes it (made the first time the number turns negative, then kept).
+ */
+interface SignSlot {
+  readonly piece: Piece;
+  readonly mathml: boolean;
+  mo: Text | null;
+}
+
 /** Where a typeset line shows its numbers: the pieces of each, in the HTML and the MathML. */
 export interface NumberSlots {
   readonly skeleton: string;
@@ -131,6 +143,8 @@ export interface NumberSlots {
   readonly runs: readonly (readonly (readonly Piece[])[])[];
   /** Per number that was negative when typeset, the text nodes of its minus sign (HTML, MathML). */
   readonly minus: readonly (readonly Text[])[];
+  /** Per number that was positive when typeset, where a minus it takes goes (HTML, MathML). */
+  readonly plus: readonly (readonly SignSlot[])[];
   readonly annotation: Text | null;
 }
 
@@ -166,6 +180,7 @@ export function numberSlots(
   typeset(scratch, probe.tex);
   const runsOf: Piece[][][] = numbers.map(() => []);
   const minus: Text[][] = numbers.map(() => []);
+  const plus: SignSlot[][] = numbers.map(() => []);
   for (const part of ['.katex-html', '.katex-mathml']) {
     const runs = groupRuns(pieces(scratch.querySelector(part)).map(textOf), probe.probes);
     // The line itself has the probe's structure: the same pieces, now spelling the real numbers.
@@ -177,7 +192,15 @@ export function numberSlots(
       const got = runs[k].map((i) => real[i]);
       if (got.map(textOf).join('') !== digitsOf(numbers[k])) return null;
       runsOf[k].push(got);
-      if (numbers[k][0] !== '-') continue;
+      if (numbers[k][0] !== '-') {
+        // Its minus, if it takes one, goes just before its first digits.
+        const mathml = part === '.katex-mathml';
+        const first = got[0];
+        if (first.part === 1 && first.cut.parts[0] === '')
+          if (!mathml || first.cut.node.parentElement?.localName === 'mn')
+            plus[k].push({ piece: first, mathml, mo: null });
+        continue;
+      }
       // A negative number's minus is the text just before its digits.
       walker.currentNode = got[0].cut.node;
       const before = walker.previousNode();
@@ -197,8 +220,26 @@ export function numberSlots(
     numbers: [...numbers],
     runs: runsOf,
     minus,
+    plus,
     annotation: ann instanceof Text ? ann : null,
   };
+}
+
+/** Writes or takes away the minus of a number typeset positive (see SignSlot). */
+function setSign(slot: SignSlot, negative: boolean): void {
+  const { piece } = slot;
+  if (!slot.mathml) {
+    piece.cut.parts[piece.part - 1] = negative ? MINUS : '';
+    piece.cut.node.data = piece.cut.parts.join('');
+    return;
+  }
+  if (!slot.mo && negative) {
+    const mn = piece.cut.node.parentElement!;
+    const mo = mn.ownerDocument.createElementNS(mn.namespaceURI, 'mo');
+    slot.mo = mo.appendChild(mn.ownerDocument.createTextNode(''));
+    mn.before(mo);
+  }
+  if (slot.mo) slot.mo.data = negative ? MINUS : '';
 }
 
 /**
@@ -211,12 +252,14 @@ export function patchNumbers(slots: NumberSlots, tex: string): boolean {
   if (skeleton !== slots.skeleton || numbers.length !== slots.numbers.length) return false;
   for (let k = 0; k < numbers.length; k++) {
     if (numbers[k] === slots.numbers[k]) continue;
-    // A sign that changes: the typeset minus is emptied or filled again. A number typeset positive
-    // has no minus to fill: it is typeset again (and has one from then on).
+    // A sign that changes: the typeset minus is emptied or filled again; a number typeset positive
+    // gets its minus written just before its digits (and taken away again).
     const negative = numbers[k][0] === '-';
-    const signs = slots.minus[k];
-    if (negative && signs.length === 0) return false;
-    for (const m of signs) m.data = negative ? MINUS : '';
+    const typesetNegative = slots.minus[k].length > 0;
+    // (A number typeset positive whose digits do not start a text node has nowhere for a minus.)
+    if (negative && !typesetNegative && slots.plus[k].length !== slots.runs[k].length) return false;
+    for (const m of slots.minus[k]) m.data = negative ? MINUS : '';
+    for (const p of slots.plus[k]) setSign(p, negative);
     const value = digitsOf(numbers[k]);
     for (const run of slots.runs[k]) {
       const parts = distribute(value, run.map(textOf));

@@ -68,7 +68,12 @@ export function matTex(
   return `\\begin{pmatrix}${lines.join(' \\\\ ')}\\end{pmatrix}`;
 }
 
-/** An angle in radians shown in degrees, e.g. 90^\circ. */
+/**
+ * An angle in radians shown in degrees, `{90}^\circ`: braced, so that KaTeX makes the whole number
+ * the degree sign's base, one text node whatever its digits (an animation's live numbers are
+ * written into it in place; unbraced, the last digit alone is the base, and `8` → `16` changes the
+ * typeset structure). It looks the same.
+ */
 export function degTex(angleRad: number, digits = 1): string {
-  return `${num((angleRad * 180) / Math.PI, digits)}^\\circ`;
+  return `{${num((angleRad * 180) / Math.PI, digits)}}^\\circ`;
 }

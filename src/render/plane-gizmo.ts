@@ -60,6 +60,10 @@ export function createPlaneGizmo(options: PlaneGizmoOptions): PlaneGizmo {
     opacity: options.opacity ?? 0.2,
     side: THREE.DoubleSide,
     depthWrite: false,
+    // A flat disc covers each pixel once, so one pass draws both sides as three.js's two passes
+    // would; those two passes flip `side` and `needsUpdate` on every draw, which rebuilds the
+    // program's parameters (kilobytes of garbage a frame while the planes move).
+    forceSinglePass: true,
   });
   const disc = new THREE.Mesh(new THREE.CircleGeometry(radius, 64), discMat);
   disc.renderOrder = 1;

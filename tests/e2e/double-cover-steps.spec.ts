@@ -66,7 +66,7 @@ test('while the loop plays, the panel, the derivation and qlab:state follow the 
       const live = document.querySelector('.dc-live')!.textContent!;
       const qRow = document.querySelector('.dc-rowQ td')!.textContent!;
       const tex = [...document.querySelectorAll('annotation')].map((a) => a.textContent ?? '').join(' ');
-      const m = /\\theta = (-?[\d.]+)\^\\circ/.exec(tex);
+      const m = /\\theta = \{(-?[\d.]+)\}\^\\circ/.exec(tex);
       return { live, qRow, derivationDeg: m ? Number(m[1]) : NaN };
     });
   const first = await read();

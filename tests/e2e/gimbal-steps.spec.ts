@@ -72,7 +72,7 @@ test('while "Go to the lock" plays, the panel, the derivation and qlab:state sho
       const status = document.querySelector('[data-testid="gimbal-status"]')!.textContent!;
       const tex = [...document.querySelectorAll('annotation')].map((a) => a.textContent ?? '').join(' ');
       const p = /Middle angle φ = (−?[\d.]+)°/.exec(status);
-      const d = /\\varphi = (-?[\d.]+)\^\\circ/.exec(tex);
+      const d = /\\varphi = \{(-?[\d.]+)\}\^\\circ/.exec(tex);
       return {
         panelDeg: p ? Number(p[1].replace('−', '-')) : NaN,
         derivationDeg: d ? Number(d[1]) : NaN,

@@ -32,7 +32,7 @@ function gathered(...rows: string[]): string {
 }
 
 function degreesTex(deg: number): string {
-  return `${num(deg, 4)}^\\circ`;
+  return `{${num(deg, 4)}}^\\circ`;
 }
 
 type Keyed = DerivationLine & { readonly key: string };

@@ -19,7 +19,7 @@ const UNIT: readonly Vec3[] = [
 
 /** An angle given in degrees, as TeX. */
 function degTex(deg: number): string {
-  return `${num(deg, 1)}^\\circ`;
+  return `{${num(deg, 1)}}^\\circ`;
 }
 
 /** R_x, R_y or R_z with the axis letter in its colour. */

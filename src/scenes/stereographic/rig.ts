@@ -84,18 +84,20 @@ export function createRig(
   const en: MutVec3 = [0, 0, 1];
   let pole: MutVec3 = [0, 0, 1];
 
-  const sphere = new THREE.Mesh(
-    new THREE.SphereGeometry(1, 48, 32),
-    new THREE.MeshPhongMaterial({
-      color: COLORS.body,
-      transparent: true,
-      opacity: 0.22,
-      depthWrite: false,
-      side: THREE.DoubleSide,
-    }),
+  // The glass sphere seen from both sides: its back faces, then its front faces, as two meshes. This
+  // is what three.js's own transparent DoubleSide draws, but three.js does it by flipping `side` and
+  // `needsUpdate` twice per draw, which rebuilds the program's parameters every frame (kilobytes of
+  // garbage a frame while the sphere turns). The front mesh is the one that is picked.
+  const sphereGeometry = new THREE.SphereGeometry(1, 48, 32);
+  const glass = { color: COLORS.body, transparent: true, opacity: 0.22, depthWrite: false };
+  const sphereBack = new THREE.Mesh(
+    sphereGeometry,
+    new THREE.MeshPhongMaterial({ ...glass, side: THREE.BackSide }),
   );
+  sphereBack.renderOrder = -1.5;
+  const sphere = new THREE.Mesh(sphereGeometry, new THREE.MeshPhongMaterial(glass));
   sphere.renderOrder = -1;
-  group.add(sphere);
+  group.add(sphereBack, sphere);
   const disc = new THREE.Mesh(
     new THREE.CircleGeometry(PLANE_R, 64),
     new THREE.MeshBasicMaterial({
@@ -104,6 +106,8 @@ export function createRig(
       opacity: 0.08,
       depthWrite: false,
       side: THREE.DoubleSide,
+      // A flat disc covers each pixel once: one pass draws it as three.js's two passes would.
+      forceSinglePass: true,
     }),
   );
   disc.renderOrder = -2;
