@@ -16,6 +16,7 @@ import {
 } from '../../app/types';
 import { h } from '../../app/dom';
 import { offsetFromRay, tiltFromRay, type PlaneHandle } from '../../render/plane-gizmo';
+import { capturePointers } from '../../render/pointer';
 import { compose, decomposeMotion, type Model } from './model';
 import type { Layout } from './layout';
 import { describeModel, detailOf, kindOf, notesOf } from './describe';
@@ -291,11 +292,12 @@ export function mount(host: SceneHost, initial: Snap, ctx: SceneContext<Params>)
     redraw();
   };
   // Capture phase on the host: these run before OrbitControls' listeners on the canvas.
-  const hostEl = viewport.host;
-  hostEl.addEventListener('pointerdown', onPointerDown, { capture: true });
-  hostEl.addEventListener('pointermove', onPointerMove, { capture: true });
-  hostEl.addEventListener('pointerup', onPointerUp, { capture: true });
-  hostEl.addEventListener('pointercancel', onPointerUp, { capture: true });
+  const releasePointers = capturePointers(viewport, {
+    down: onPointerDown,
+    move: onPointerMove,
+    up: onPointerUp,
+    cancel: onPointerUp,
+  });
 
   // Planes set by the scene itself (a step's preset, a decomposition) play their motion once the
   // shell hands them back through `update`.
@@ -342,11 +344,7 @@ export function mount(host: SceneHost, initial: Snap, ctx: SceneContext<Params>)
     },
     dispose() {
       stopMotion(false);
-      hostEl.removeEventListener('pointerdown', onPointerDown, { capture: true });
-      hostEl.removeEventListener('pointermove', onPointerMove, { capture: true });
-      hostEl.removeEventListener('pointerup', onPointerUp, { capture: true });
-      hostEl.removeEventListener('pointercancel', onPointerUp, { capture: true });
-      viewport.controls.enabled = true;
+      releasePointers();
       viewNote.remove();
       panel.dispose();
       view.dispose();

@@ -8,6 +8,7 @@
 import { LIVE_THROTTLE_MS, type SceneContext, type SceneHandle, type SceneHost } from '../../app/types';
 import { slerp, stereographicS1, type MutQuat, type MutVec3, type Quat, type Vec3 } from '../../math';
 import { createLabelLayer } from '../../render/labels';
+import { capturePointers } from '../../render/pointer';
 import { circlePlane, type StereoModel, type StereoSnapshot } from './model';
 import { createPanel, type BasePreset } from './panel';
 import { STEPS, type Params } from './params';
@@ -325,10 +326,7 @@ export function mount(
     const next = [...snap.params.base, round(b[0] / l, 4), round(b[1] / l, 4), round(b[2] / l, 4)];
     ctx.setParams({ base: next.length > 48 ? next.slice(3) : next });
   };
-  const hostEl = viewport.host;
-  hostEl.addEventListener('pointerdown', onDown, { capture: true });
-  hostEl.addEventListener('pointermove', onMove, { capture: true });
-  hostEl.addEventListener('pointerup', onUp, { capture: true });
+  const releasePointers = capturePointers(viewport, { down: onDown, move: onMove, up: onUp });
 
   // ---- Updates -------------------------------------------------------------------------------
   function apply(next: StereoSnapshot, isFirst: boolean): void {
@@ -360,10 +358,7 @@ export function mount(
     },
     dispose() {
       stop();
-      hostEl.removeEventListener('pointerdown', onDown, { capture: true });
-      hostEl.removeEventListener('pointermove', onMove, { capture: true });
-      hostEl.removeEventListener('pointerup', onUp, { capture: true });
-      viewport.controls.enabled = true;
+      releasePointers();
       view.dispose();
       labels.dispose();
       panel.dispose();
