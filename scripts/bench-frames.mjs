@@ -61,7 +61,7 @@ const CASES = [
     url: '?scene=double-cover&step=5',
     start: /belt|untwist|play/i,
   },
-  // reflections/scene.ts PLAY_MS and PLAY_MS_SCREW; gimbal/scene.ts DUR_SWEEP_MS.
+  // reflections/scene.ts PLAY_MS and PLAY_MS_SCREW; gimbal/scene.ts DURATION_MS.sweep.
   {
     name: 'reflections, the rotation (step 2)',
     url: '?scene=reflections&step=2',

@@ -147,11 +147,13 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
 
   /** Values of the frame on screen while a scene animates (`ctx.live`); never stored or written to the URL. */
   let liveParams: Record<string, ParamValue> | null = null;
-  /** What the derivation, readout and `qlab:state` show now: the live frame's values, else the state. */
+  /**
+   * What the derivation, readout and `qlab:state` show now: the live frame's values, else the state.
+   * Built once per `ctx.live` call (the scene's panel gets the same snapshot), when it is called.
+   */
   let liveSnap: Snapshot | null = null;
   const renderLive = throttle(() => {
     if (!module) return;
-    liveSnap = liveParams ? withModel(stateOf(liveParams)) : null;
     const shown = liveSnap ?? snapshot();
     renderDerivation(shown, liveSnap !== null);
     describe(shown);
@@ -162,7 +164,9 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
     setParams: (patch) => store.setParams(patch, true),
     live(patch) {
       liveParams = patch ? ({ ...store.state.params, ...patch } as Record<string, ParamValue>) : null;
+      liveSnap = liveParams && module ? withModel(stateOf(liveParams)) : null;
       renderLive();
+      return liveSnap;
     },
     setStep: (step) => store.setStep(step),
     announce(message) {

@@ -200,7 +200,7 @@ export interface DerivationLine {
 }
 
 /** What the scene can ask of the shell. */
-export interface SceneContext<V = AnyParams> {
+export interface SceneContext<V = AnyParams, M = unknown> {
   /**
    * Changes some of this scene's parameters (by URL name, parsed values). The shell validates them,
    * writes the URL (throttled), and calls `update` with the new state; called during an `update`, the
@@ -213,8 +213,11 @@ export interface SceneContext<V = AnyParams> {
    * shell shows them in the derivation, the readout and `qlab:state` without storing them or writing
    * the URL, at most every `LIVE_THROTTLE_MS`; `null` goes back to the stored state. The scene's own
    * panel is the scene's to update. Commit the final values with `setParams` when the motion ends.
+   * Returns the frame's snapshot, its model built once (the shell shows the same one): a scene whose
+   * panel follows the frame reads it instead of building the model again. Call it at most every
+   * `LIVE_THROTTLE_MS`, not every frame.
    */
-  live(patch: Partial<V> | null): void;
+  live(patch: Partial<V> | null): Snapshot<V, M> | null;
   /** Moves the presenter step (1-based). */
   setStep(step: number): void;
   /** Says something in the aria-live region (the shell also says `describe(state)` after changes). */
@@ -244,7 +247,7 @@ export interface SceneModule<V = AnyParams, M = unknown> {
    */
   model(state: SceneState<V>): M;
   /** Builds the view (and any panel DOM) and returns its handle. */
-  mount(host: SceneHost, snapshot: Snapshot<V, M>, ctx: SceneContext<V>): SceneHandle<V, M>;
+  mount(host: SceneHost, snapshot: Snapshot<V, M>, ctx: SceneContext<V, M>): SceneHandle<V, M>;
   /**
    * The computed values the scene shows, for `qlab:state`'s `derived` (plain JSON: numbers, arrays,
    * strings, booleans, null). Every scene with an orientation includes `quaternion` (scalar first).

@@ -41,7 +41,7 @@ type AnimKind = 'loop' | 'untwist' | 'attempt';
 export function mount(
   host: SceneHost,
   initial: DoubleCoverSnapshot,
-  ctx: SceneContext<Params>,
+  ctx: SceneContext<Params, DoubleCoverModel>,
 ): SceneHandle<Params, DoubleCoverModel> {
   const { viewport } = host;
   let snap = initial;
@@ -119,9 +119,10 @@ export function mount(
   function showLive(): void {
     livePatch.angle = round2(liveAngle);
     livePatch.untwist = liveAngle === 720 ? round2(liveTau) : 0;
-    ctx.live(livePatch);
-    // The frame's own model (a state that is not stored), for the panel's table: ten times a second.
-    panel.showLive(model({ ...snap, params: { ...snap.params, ...livePatch } }), liveAngle);
+    // The frame's own model (a state that is not stored), built once by the shell for the derivation
+    // and the readout, is the panel's table's too: ten times a second.
+    const shown = ctx.live(livePatch);
+    panel.showLive(shown?.model ?? model({ ...snap, params: { ...snap.params, ...livePatch } }), liveAngle);
   }
 
   function frameTick(dtMs: number): boolean {
