@@ -30,12 +30,11 @@ export { model, derive } from './model';
 export { derivation } from './derivation';
 export { describe } from './describe';
 
+/** How long each animation plays: the glide to a step's figure, to the lock, the sweep, a nudge. */
+const DURATION_MS = { step: 1400, toLock: 1600, sweep: 3200, nudge: 1400 } as const;
+/** How far a nudge turns the body, and how far the sweep turns the outer ring (the inner one back). */
 const NUDGE_DEG = 10;
-const DUR_STEP_MS = 1400;
-const DUR_TO_LOCK_MS = 1600;
-const DUR_SWEEP_MS = 3200;
 const SWEEP_DEG = 120;
-const DUR_NUDGE_MS = 1400;
 /** Substeps used to follow a small rotation when motion is reduced (no frames drawn between). */
 const REDUCED_SUBSTEPS = 120;
 const UNIT_AXES: readonly Vec3[] = [
@@ -81,7 +80,7 @@ function stepTarget(step: number, m: GimbalModel): Angles | null {
 export function mount(
   host: SceneHost,
   initial: Snap,
-  ctx: SceneContext<Params>,
+  ctx: SceneContext<Params, GimbalModel>,
 ): SceneHandle<Params, GimbalModel> {
   const { viewport } = host;
   let snap = initial;
@@ -103,12 +102,12 @@ export function mount(
     toLock: () => {
       const m = snap.model;
       const to: Angles = [m.anglesDeg[0], m.lockAngleDeg, m.anglesDeg[2]];
-      start({ kind: 'glide', elapsed: 0, from: [...m.anglesDeg], to }, DUR_TO_LOCK_MS);
+      start({ kind: 'glide', elapsed: 0, from: [...m.anglesDeg], to }, DURATION_MS.toLock);
     },
     sweep: () => {
       const m = snap.model;
       if (m.gimbalLock)
-        start({ kind: 'sweep', elapsed: 0, from: [...m.anglesDeg], sign: m.lock.sign }, DUR_SWEEP_MS);
+        start({ kind: 'sweep', elapsed: 0, from: [...m.anglesDeg], sign: m.lock.sign }, DURATION_MS.sweep);
     },
     nudge: (axis) => {
       const m = snap.model;
@@ -121,7 +120,7 @@ export function mount(
         lastE: 0,
         maxRatio: 0,
       };
-      start(a, DUR_NUDGE_MS);
+      start(a, DURATION_MS.nudge);
     },
   });
 
@@ -161,9 +160,10 @@ export function mount(
   /** The frame on screen, in the panel and (throttled by the shell) the derivation and `qlab:state`. */
   function showLive(): void {
     const patch = { yaw: live[0], pitch: live[1], roll: live[2] };
-    ctx.live(patch);
-    // A model of the frame's state, not the stored one: the panel's numbers follow the animation.
-    panel.update(model({ ...snap, params: { ...snap.params, ...patch } }), panelView(true));
+    // A model of the frame's state, not the stored one (built once, by the shell, for the derivation
+    // too): the panel's numbers follow the animation.
+    const shown = ctx.live(patch);
+    panel.update(shown?.model ?? model({ ...snap, params: { ...snap.params, ...patch } }), panelView(true));
   }
 
   function start(a: Anim, durationMs: number): void {
@@ -249,7 +249,7 @@ export function mount(
       const to = stepTarget(next.step, next.model);
       const at = next.model.anglesDeg;
       if (to && (to[0] !== at[0] || to[1] !== at[1] || to[2] !== at[2]))
-        start({ kind: 'glide', elapsed: 0, from: [...at], to }, DUR_STEP_MS);
+        start({ kind: 'glide', elapsed: 0, from: [...at], to }, DURATION_MS.step);
     }
   }
 
