@@ -89,6 +89,14 @@ function axisLine(
   return { line, material, geometry };
 }
 
+/**
+ * The ring's tube: 12 facets round it and 96 along it, 2,304 triangles. A ring 250 px in radius is
+ * then within 0.15 px of a circle, and the lit tube reads round; 18 × 120 drew 4,320 triangles a
+ * ring for no visible gain, and software WebGL pays for every one of them each frame.
+ */
+const RING_RADIAL_SEGMENTS = 12;
+const RING_TUBULAR_SEGMENTS = 96;
+
 export function createGimbalRing(options: GimbalRingOptions): GimbalRing {
   const { radius, tube, pivotAxis, normal } = options;
   const pivot = pivotAxis.clone().normalize();
@@ -98,7 +106,10 @@ export function createGimbalRing(options: GimbalRingOptions): GimbalRing {
   const ringMaterial = new THREE.MeshStandardMaterial({ color, roughness: 0.35, metalness: 0.35 });
   const metal = new THREE.MeshStandardMaterial({ color: METAL, roughness: 0.3, metalness: 0.7 });
 
-  const torus = new THREE.Mesh(new THREE.TorusGeometry(radius, tube, 18, 120), ringMaterial);
+  const torus = new THREE.Mesh(
+    new THREE.TorusGeometry(radius, tube, RING_RADIAL_SEGMENTS, RING_TUBULAR_SEGMENTS),
+    ringMaterial,
+  );
   torus.quaternion.setFromUnitVectors(Z, normal.clone().normalize());
   object.add(torus);
 
@@ -192,7 +203,7 @@ export function createGimbalStand(options: GimbalStandOptions): { object: THREE.
   });
   // TorusGeometry's arc starts at +X and turns towards +Y: with the basis X → axis, Y → away the arc
   // runs from +axis through `away` to −axis.
-  const arc = new THREE.Mesh(new THREE.TorusGeometry(radius, tube, 14, 64, Math.PI), metal);
+  const arc = new THREE.Mesh(new THREE.TorusGeometry(radius, tube, 10, 48, Math.PI), metal);
   const basis = new THREE.Matrix4().makeBasis(a, f, new THREE.Vector3().crossVectors(a, f));
   arc.quaternion.setFromRotationMatrix(basis);
   object.add(arc);
