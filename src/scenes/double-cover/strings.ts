@@ -38,3 +38,6 @@ export function ptext(key: PanelKey, lang: Lang, slots?: Readonly<Record<string,
 
 /** The screen-reader sentences (describe.ts). */
 export const SAY: Texts<keyof typeof strings.SAY> = strings.SAY;
+
+/** The derivation's titles, notes and errata (plain text; `{slot}` templates filled by derivation.ts). */
+export const DERIV: Texts<keyof typeof strings.DERIV> = strings.DERIV;

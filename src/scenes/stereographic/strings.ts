@@ -21,3 +21,6 @@ export function panelText(key: PanelKey, lang: Lang): string {
 
 /** The screen-reader sentences, by step. */
 export const SAY: Texts<keyof typeof strings.SAY> = strings.SAY;
+
+/** The derivation's titles, notes and errata (plain text). */
+export const DERIV: Texts<keyof typeof strings.DERIV> = strings.DERIV;
