@@ -260,6 +260,12 @@ export interface SceneModule<V = AnyParams, M = unknown> {
 }
 
 /**
+ * A scene's `mount` as the contract types it: `export const mount: SceneMount<Params, Model> =
+ * (host, snapshot, ctx) => { … }` states the signature once, here, for every scene.
+ */
+export type SceneMount<V = AnyParams, M = unknown> = SceneModule<V, M>['mount'];
+
+/**
  * Declares a scene. The registry (src/app/registry.ts) finds every `src/scenes/<id>/index.ts` by
  * `import.meta.glob` and lists them by `order`, so adding a scene touches no shared file. Keep
  * index.ts small (it is in the main chunk): `load` imports the heavy part, `./scene.ts`.

@@ -6,7 +6,7 @@
  * glide, a jump under reduced motion); the reader's orbit is kept within a step.
  */
 import './algebra.css';
-import { LIVE_THROTTLE_MS, type SceneContext, type SceneHandle, type SceneHost } from '../../app/types';
+import { LIVE_THROTTLE_MS, type SceneMount } from '../../app/types';
 import type { MutQuat, Quat } from '../../math/types';
 import { boxOfPoints } from '../../render/framing';
 import { fillFrame, newFrame, UNIT_QUAT, type AlgebraSnapshot, type Model, type Unit } from './model';
@@ -34,11 +34,7 @@ function sameParams(a: Params, b: Params): boolean {
   return sameQuat(a.p, b.p) && sameQuat(a.q, b.q) && a.u1 === b.u1 && a.u2 === b.u2;
 }
 
-export function mount(
-  host: SceneHost,
-  snap: AlgebraSnapshot,
-  ctx: SceneContext<Params>,
-): SceneHandle<Params, Model> {
+export const mount: SceneMount<Params, Model> = (host, snap, ctx) => {
   const viewport = host.viewport;
   let current = snap;
   const view = createView(viewport, snap);
@@ -199,4 +195,4 @@ export function mount(
       panel.dispose();
     },
   };
-}
+};

@@ -7,7 +7,7 @@
  * committed with `ctx.setParams`.
  */
 import { fmt, fmtVec } from '../../app/format';
-import { LIVE_THROTTLE_MS, type SceneContext, type SceneHandle, type SceneHost } from '../../app/types';
+import { LIVE_THROTTLE_MS, type SceneMount } from '../../app/types';
 import { createLabelLayer } from '../../render/labels';
 import { antipodeAngleDeg, model, type DoubleCoverModel, type DoubleCoverSnapshot } from './model';
 import { createDoubleCoverPanel, type AnimationShown } from './panel';
@@ -38,11 +38,7 @@ function presetAngle(step: number): number | null {
 
 type AnimKind = 'loop' | 'untwist' | 'attempt';
 
-export function mount(
-  host: SceneHost,
-  initial: DoubleCoverSnapshot,
-  ctx: SceneContext<Params, DoubleCoverModel>,
-): SceneHandle<Params, DoubleCoverModel> {
+export const mount: SceneMount<Params, DoubleCoverModel> = (host, initial, ctx) => {
   const { viewport } = host;
   let snap = initial;
   const labels = createLabelLayer(viewport);
@@ -310,4 +306,4 @@ export function mount(
       panel.dispose();
     },
   };
-}
+};

@@ -5,7 +5,7 @@
  * frame's values go to `ctx.live` and the panel (throttled), and the end is committed with
  * `ctx.setParams`. The frame callback allocates nothing but the throttled live patch.
  */
-import type { SceneContext, SceneHandle, SceneHost, Snapshot } from '../../app/types';
+import type { SceneMount, Snapshot } from '../../app/types';
 import { LIVE_THROTTLE_MS } from '../../app/types';
 import {
   dot,
@@ -77,11 +77,7 @@ function stepTarget(step: number, m: GimbalModel): Angles | null {
   return [p.yaw, m.seq.proper ? 90 - p.pitch : p.pitch, p.roll];
 }
 
-export function mount(
-  host: SceneHost,
-  initial: Snap,
-  ctx: SceneContext<Params, GimbalModel>,
-): SceneHandle<Params, GimbalModel> {
+export const mount: SceneMount<Params, GimbalModel> = (host, initial, ctx) => {
   const { viewport } = host;
   let snap = initial;
   const view = createGimbalView(viewport, snap);
@@ -263,4 +259,4 @@ export function mount(
       view.dispose();
     },
   };
-}
+};

@@ -7,13 +7,7 @@
  * or pauses.
  */
 import * as THREE from 'three';
-import {
-  LIVE_THROTTLE_MS,
-  type SceneContext,
-  type SceneHandle,
-  type SceneHost,
-  type Snapshot,
-} from '../../app/types';
+import { LIVE_THROTTLE_MS, type SceneMount } from '../../app/types';
 import { h } from '../../app/dom';
 import { offsetFromRay, tiltFromRay, type PlaneHandle } from '../../render/plane-gizmo';
 import { capturePointers } from '../../render/pointer';
@@ -37,8 +31,6 @@ const DRAG_COMMIT_MS = 120;
 /** The step whose derivation is the proof of Theorem 2.1 (its panel links to the statement). */
 const PROOF_STEP = 6;
 
-type Snap = Snapshot<Params, Model>;
-
 function sameValue(a: unknown, b: unknown): boolean {
   if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, i) => x === b[i]);
   return a === b;
@@ -53,7 +45,7 @@ const _ndc = new THREE.Vector2();
 const _camDir = new THREE.Vector3();
 const _n = new THREE.Vector3();
 
-export function mount(host: SceneHost, initial: Snap, ctx: SceneContext<Params>): SceneHandle<Params, Model> {
+export const mount: SceneMount<Params, Model> = (host, initial, ctx) => {
   const viewport = host.viewport;
   let snap = initial;
   const view = new ReflectionsView(viewport, snap.theme);
@@ -350,4 +342,4 @@ export function mount(host: SceneHost, initial: Snap, ctx: SceneContext<Params>)
       view.dispose();
     },
   };
-}
+};

@@ -13,7 +13,7 @@
  * - At steps 3 and 5 the step's chart stands in the view's second panel; at steps 2 and 4 that panel
  *   shows the projected S³.
  */
-import { LIVE_THROTTLE_MS, type SceneContext, type SceneHandle, type SceneHost } from '../../app/types';
+import { LIVE_THROTTLE_MS, type SceneMount } from '../../app/types';
 import { chartOf, createSample, sampleAt, type Model, type SlerpSnapshot } from './model';
 import { createPanel, type FigureName } from './panel';
 import { PASS_SECONDS, STEPS, type Params } from './params';
@@ -29,11 +29,7 @@ const T_DECIMALS = 4;
 /** How long a step's glide of t to its preset takes. */
 const GLIDE_MS = 900;
 
-export function mount(
-  host: SceneHost,
-  initial: SlerpSnapshot,
-  ctx: SceneContext<Params>,
-): SceneHandle<Params, Model> {
+export const mount: SceneMount<Params, Model> = (host, initial, ctx) => {
   const viewport = host.viewport;
   let snap = initial;
   const sample = createSample();
@@ -216,4 +212,4 @@ export function mount(
       view.dispose();
     },
   };
-}
+};
