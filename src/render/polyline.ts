@@ -3,6 +3,9 @@
  * allocating: the segment buffer is made once, for `maxPoints` points, and `setPoints` writes into it
  * and marks it for upload. Used for arcs, helices and traces; `visibleCount` draws a prefix (a trace
  * that grows as an animation plays). The width is in CSS pixels, so it stays thick on a projector.
+ * A dashed line's distances along it (what the dashes are measured by) live in a buffer made once too
+ * and are written with the points: three.js's `computeLineDistances` makes a new array, buffer and two
+ * attributes on every call, and the WebGL buffers of the attributes it replaces are never deleted.
  */
 import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
@@ -51,6 +54,25 @@ export function lineMaterial(options: Omit<PolylineOptions, 'maxPoints'>): LineM
   });
 }
 
+/**
+ * The distance along a line at each end of its first `count` segments (flat [ax, ay, az, bx, by, bz]
+ * per segment) into `out` (d0, d1 per segment): each segment starts where the one before ended, as
+ * three.js's `LineSegments2.computeLineDistances` counts them, in place.
+ */
+function writeLineDistances(segments: ArrayLike<number>, count: number, out: Float32Array): void {
+  let along = 0;
+  for (let s = 0; s < count; s++) {
+    const o = 6 * s;
+    out[2 * s] = along;
+    along += Math.hypot(
+      segments[o + 3] - segments[o],
+      segments[o + 4] - segments[o + 1],
+      segments[o + 5] - segments[o + 2],
+    );
+    out[2 * s + 1] = along;
+  }
+}
+
 export function createPolyline(options: PolylineOptions): Polyline {
   const maxSegments = Math.max(1, options.maxPoints - 1);
   const segments = new Float32Array(maxSegments * 6);
@@ -59,6 +81,15 @@ export function createPolyline(options: PolylineOptions): Polyline {
   const start = geometry.getAttribute('instanceStart') as THREE.InterleavedBufferAttribute;
   const buffer = start.data as THREE.InstancedInterleavedBuffer;
   const dashed = options.dashed ?? false;
+  const distances = dashed ? new Float32Array(maxSegments * 2) : null;
+  const distanceBuffer = distances ? new THREE.InstancedInterleavedBuffer(distances, 2, 1) : null;
+  if (distanceBuffer) {
+    geometry.setAttribute(
+      'instanceDistanceStart',
+      new THREE.InterleavedBufferAttribute(distanceBuffer, 1, 0),
+    );
+    geometry.setAttribute('instanceDistanceEnd', new THREE.InterleavedBufferAttribute(distanceBuffer, 1, 1));
+  }
   const material = lineMaterial(options);
   const object = new LineSegments2(geometry, material);
   // The buffer is rewritten in place, so a stale bounding sphere would cull it: never cull.
@@ -83,7 +114,10 @@ export function createPolyline(options: PolylineOptions): Polyline {
       }
       buffer.needsUpdate = true;
       geometry.instanceCount = Math.max(0, n - 1);
-      if (dashed) object.computeLineDistances();
+      if (distances && distanceBuffer) {
+        writeLineDistances(segments, n - 1, distances);
+        distanceBuffer.needsUpdate = true;
+      }
     },
     setVisibleCount(count) {
       geometry.instanceCount = Math.max(0, Math.min(count, pointCount) - 1);
