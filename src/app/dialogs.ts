@@ -5,7 +5,7 @@
  */
 import type { ColorToken } from '../render/colors';
 import { h } from './dom';
-import * as strings from './dialogs.json';
+import strings from './dialogs.json' with { type: 'json' };
 import type { Lang, Texts } from './types';
 
 /** The dialogs' strings in both languages (a unit test checks every entry). */

@@ -5,7 +5,7 @@
  * `textContent`, never as HTML.
  */
 import { fill } from './format';
-import * as strings from './i18n.json';
+import strings from './i18n.json' with { type: 'json' };
 import type { Lang, Texts } from './types';
 
 /** The chrome's words and sentences. */

@@ -5,7 +5,7 @@
  */
 import { h } from './dom';
 import { fill } from './format';
-import * as strings from './notices.json';
+import strings from './notices.json' with { type: 'json' };
 import type { Lang, Texts } from './types';
 
 /** The notices' strings in both languages; `{name}` and the reason's slots are filled as text. */

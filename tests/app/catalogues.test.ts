@@ -138,7 +138,11 @@ describe('every catalogue', () => {
       const module = join(ROOT, dirname(file), `${basename(file, '.json')}.ts`);
       expect(existsSync(module), `${module} exists`).toBe(true);
       const source = readFileSync(module, 'utf8');
-      expect(source).toMatch(new RegExp(`import \\* as strings from '\\./${basename(file)}';`));
+      // The default import with its attribute: the form both Vite and Node (the browser tests'
+      // runner imports scene modules) accept; Node gives a JSON module no named exports.
+      expect(source).toMatch(
+        new RegExp(`import strings from '\\./${basename(file)}' with \\{ type: 'json' \\};`),
+      );
       const unread = Object.keys(data as object).filter((t) => !source.includes(`strings.${t}`));
       expect(unread, `tables of ${file} that ${basename(module)} never reads`).toEqual([]);
       const importers = walkTs(SRC)

@@ -6,7 +6,7 @@
  * p = (p₀, x), q = (q₀, y); where the lecture writes q in components, q = (a₀, (a₁, a₂, a₃)).
  */
 import type { Texts } from '../../app/types';
-import * as strings from './strings.json';
+import strings from './strings.json' with { type: 'json' };
 
 /** Titles, notes and errata of the derivation, by step. */
 export const D: Texts<keyof typeof strings.D> = strings.D;

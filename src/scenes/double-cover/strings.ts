@@ -5,7 +5,7 @@
  */
 import { fill } from '../../app/format';
 import type { Lang, Texts } from '../../app/types';
-import * as strings from './strings.json';
+import strings from './strings.json' with { type: 'json' };
 
 type ViewKey = keyof typeof strings.VIEW;
 

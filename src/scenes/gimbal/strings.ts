@@ -5,7 +5,7 @@
  * module gives each table its type. `{slot}`s are filled with `fill` (src/app/format.ts).
  */
 import type { Text, Texts } from '../../app/types';
-import * as strings from './strings.json';
+import strings from './strings.json' with { type: 'json' };
 
 /** Names of the three rings, outer to inner. */
 export const RING_NAMES: readonly Text[] = strings.RING_NAMES;

@@ -8,7 +8,7 @@
  */
 import { fill } from '../../app/format';
 import type { Text, Texts } from '../../app/types';
-import * as strings from './strings.json';
+import strings from './strings.json' with { type: 'json' };
 
 /** A `Text` with the same slots filled in both languages. */
 export function fillText(t: Text, slots: Readonly<Record<string, string | number>>): Text {

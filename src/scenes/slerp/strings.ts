@@ -7,7 +7,7 @@
  * control labels) names the ends in words instead.
  */
 import type { Text, Texts } from '../../app/types';
-import * as strings from './strings.json';
+import strings from './strings.json' with { type: 'json' };
 
 /** The panel's and the view's words: one `Text` each, the methods' names and the "how" paragraphs. */
 export const TEXT = strings.TEXT satisfies Readonly<Record<string, Text | readonly Text[] | Texts>>;

@@ -5,7 +5,7 @@
  * src/app/format.
  */
 import type { Lang, Texts } from '../../app/types';
-import * as strings from './strings.json';
+import strings from './strings.json' with { type: 'json' };
 
 /** Labels in the 3D view. */
 export const VIEW: Texts<keyof typeof strings.VIEW> = strings.VIEW;
