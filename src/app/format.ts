@@ -14,16 +14,40 @@ export interface FormatOptions {
 }
 
 /**
+ * `toFixed`'s text without its trailing zeros (and then without a trailing point): 0.500 → 0.5,
+ * 2.000 → 2, -0.000 → -0. Char by char, no regular expression: live numbers go through it several
+ * times a frame.
+ */
+export function trimZeros(s: string): string {
+  if (s.indexOf('.') < 0) return s;
+  let end = s.length;
+  while (s.charCodeAt(end - 1) === 48) end--; // '0'
+  if (s.charCodeAt(end - 1) === 46) end--; // '.'
+  return end === s.length ? s : s.slice(0, end);
+}
+
+/**
  * x with `digits` decimals: trailing zeros trimmed (unless `trim: false`), a real minus sign,
  * −0 shown as 0, |x| ≥ 1e6 in exponent form, and non-finite values as NaN, ∞ or −∞.
  */
 export function fmt(x: number, digits: number = TEXT_DIGITS, opts: FormatOptions = {}): string {
   if (Number.isNaN(x)) return 'NaN';
   if (!Number.isFinite(x)) return x > 0 ? '∞' : '−∞';
-  let s = Math.abs(x) >= 1e6 ? x.toExponential(digits) : x.toFixed(digits);
-  if (opts.trim !== false && !s.includes('e') && s.includes('.')) s = s.replace(/0+$/, '').replace(/\.$/, '');
-  if (/^-0(\.0*)?$/.test(s)) s = s.slice(1);
-  return opts.asciiMinus ? s : s.replace('-', '−');
+  const big = Math.abs(x) >= 1e6;
+  let s = big ? x.toExponential(digits) : x.toFixed(digits);
+  if (opts.trim !== false && !big) s = trimZeros(s);
+  if (s.charCodeAt(0) !== 45) return s; // '-'
+  if (isNegativeZero(s)) return s.slice(1);
+  return opts.asciiMinus ? s : `−${s.slice(1)}`;
+}
+
+/** Whether `-…` (a `toFixed` text) spells zero: -0, -0.0, -0.000. */
+function isNegativeZero(s: string): boolean {
+  for (let i = 1; i < s.length; i++) {
+    const c = s.charCodeAt(i);
+    if (c !== 48 && !(c === 46 && i === 2)) return false;
+  }
+  return s.length > 1 && s.charCodeAt(1) === 48;
 }
 
 /** A vector (x, y, z) (or any length), each component by `fmt`. */

@@ -3,6 +3,7 @@
  * numbers from the state, never from user text. Every helper returns TeX.
  */
 import { COLORS, type ColorToken } from '../render/colors';
+import { trimZeros } from './format';
 
 /** Digits after the point for live numbers: enough to see a change, few enough to read. */
 export const TEX_DIGITS = 3;
@@ -15,9 +16,8 @@ export function num(x: number, digits: number = TEX_DIGITS): string {
   if (Number.isNaN(x)) return '\\text{NaN}';
   if (!Number.isFinite(x)) return x > 0 ? '\\infty' : '-\\infty';
   const big = Math.abs(x) >= 1e6;
-  let s = big ? x.toExponential(digits) : x.toFixed(digits);
-  if (!big && s.includes('.')) s = s.replace(/0+$/, '').replace(/\.$/, '');
-  if (/^-0(\.0*)?$/.test(s)) s = '0';
+  let s = big ? x.toExponential(digits) : trimZeros(x.toFixed(digits));
+  if (s === '-0') s = '0';
   if (big) {
     const [mant, exp] = s.split('e');
     return `${mant.replace(/\.?0+$/, '')} \\times 10^{${Number(exp)}}`;
