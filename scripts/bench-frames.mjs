@@ -34,6 +34,11 @@ const jsonOut = opt('json', '');
 const check = args.includes('--check');
 /** `--top N`: also print each case's N largest allocators (function, script:line), bytes per frame. */
 const top = Math.max(0, Number(opt('top', 0)));
+/** `--warmup MS`: how long a case runs before its window (1000; a motion that ends by itself: 600). */
+const warmupOpt = Number(opt('warmup', 0)) || 0;
+/** `--size WxH`: the page's size (1280x720, the issue's). */
+const [sizeW, sizeH] = opt('size', '1280x720').split('x').map(Number);
+const SIZE = { width: sizeW || 1280, height: sizeH || 720 };
 const ALLOC_GOAL = 1.25;
 const FRAME_GOAL = 1.5;
 
@@ -169,15 +174,15 @@ function quantile(sorted, q) {
 
 /** Warm-up and window of a case: 1 s and `--seconds`, or inside a motion that ends after `runMs`. */
 function windowOf(runMs) {
-  if (!runMs) return { warmupMs: 1000, windowMs: seconds * 1000 };
-  const warmupMs = 600;
+  if (!runMs) return { warmupMs: warmupOpt || 1000, windowMs: seconds * 1000 };
+  const warmupMs = Math.min(warmupOpt || 600, runMs / 2);
   return { warmupMs, windowMs: Math.min(seconds * 1000, runMs - warmupMs - 300) };
 }
 
 async function measure(browser, url, { ready, start, runMs }) {
   const { warmupMs, windowMs } = windowOf(runMs);
   const context = await browser.newContext({
-    viewport: { width: 1280, height: 720 },
+    viewport: SIZE,
     serviceWorkers: 'block',
   });
   await context.addInitScript(COUNTERS);
@@ -291,7 +296,7 @@ try {
       ? x.toLocaleString('en-US', { maximumFractionDigits: d, minimumFractionDigits: d })
       : '–';
   const lines = [
-    `Frames at 1280x720, ${seconds} s per case after a 1 s warm-up, or inside a motion that ends by itself (software WebGL; ratios to the reference of this run)`,
+    `Frames at ${SIZE.width}x${SIZE.height}, ${seconds} s per case after a 1 s warm-up, or inside a motion that ends by itself (software WebGL; ratios to the reference of this run)`,
     '',
     '| page, while animating | frames | bytes / frame | × ref | median ms | p95 ms | × ref (median) | draw calls | triangles |',
     '|---|---:|---:|---:|---:|---:|---:|---:|---:|',

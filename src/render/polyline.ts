@@ -1,16 +1,16 @@
 /**
- * A thick polyline (three.js Line2 machinery) whose points can be rewritten every frame without
- * allocating: the segment buffer is made once, for `maxPoints` points, and `setPoints` writes into it
- * and marks it for upload. Used for arcs, helices and traces; `visibleCount` draws a prefix (a trace
- * that grows as an animation plays). The width is in CSS pixels, so it stays thick on a projector.
- * A dashed line's distances along it (what the dashes are measured by) live in a buffer made once too
- * and are written with the points: three.js's `computeLineDistances` makes a new array, buffer and two
- * attributes on every call, and the WebGL buffers of the attributes it replaces are never deleted.
+ * A thick polyline (three.js's LineMaterial on the plain mesh of `thick-segments.ts`) whose points
+ * can be rewritten every frame without allocating: the buffers are made once, for `maxPoints`
+ * points, and `setPoints` writes into them and marks them for upload. Used for arcs, helices and
+ * traces; `visibleCount` draws a prefix (a trace that grows as an animation plays). The width is in
+ * CSS pixels, so it stays thick on a projector. A dashed line's distances along it (what the dashes
+ * are measured by) are written with the points, into buffers made once too (three.js's
+ * `computeLineDistances` makes a new array, buffer and two attributes on every call, and never
+ * deletes the WebGL buffers of the attributes it replaces).
  */
 import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
-import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
-import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
+import { createThickSegments } from './thick-segments';
 
 export interface PolylineOptions {
   color: THREE.ColorRepresentation;
@@ -25,7 +25,8 @@ export interface PolylineOptions {
 }
 
 export interface Polyline {
-  readonly object: LineSegments2;
+  /** A mesh with the line's material (`thick-segments.ts`): add it to the scene, show or hide it. */
+  readonly object: THREE.Mesh;
   /**
    * Writes `count` points from `xyz` (flat x, y, z, ...) into the line; no allocation. Draws all of
    * them until `setVisibleCount` says otherwise.
@@ -35,6 +36,9 @@ export interface Polyline {
   setVisibleCount(count: number): void;
   setWidth(px: number): void;
   setColor(color: THREE.ColorRepresentation): void;
+  /** Segments drawn now, and segment s's ends (for tests and checks). */
+  segmentCount(): number;
+  segmentEnds(s: number, a: THREE.Vector3, b: THREE.Vector3): void;
   dispose(): void;
 }
 
@@ -54,73 +58,45 @@ export function lineMaterial(options: Omit<PolylineOptions, 'maxPoints'>): LineM
   });
 }
 
-/**
- * The distance along a line at each end of its first `count` segments (flat [ax, ay, az, bx, by, bz]
- * per segment) into `out` (d0, d1 per segment): each segment starts where the one before ended, as
- * three.js's `LineSegments2.computeLineDistances` counts them, in place.
- */
-function writeLineDistances(segments: ArrayLike<number>, count: number, out: Float32Array): void {
-  let along = 0;
-  for (let s = 0; s < count; s++) {
-    const o = 6 * s;
-    out[2 * s] = along;
-    along += Math.hypot(
-      segments[o + 3] - segments[o],
-      segments[o + 4] - segments[o + 1],
-      segments[o + 5] - segments[o + 2],
-    );
-    out[2 * s + 1] = along;
-  }
-}
+/** Widths (CSS px) from which a solid line keeps its round caps (see thick-segments.ts). */
+export const CAPS_FROM_PX = 2;
+
+/** Whether a line of these options keeps its caps: a dashed line's shader discards them anyway. */
+export const wantsCaps = (dashed: boolean, widthPx: number): boolean => !dashed && widthPx >= CAPS_FROM_PX;
 
 export function createPolyline(options: PolylineOptions): Polyline {
   const maxSegments = Math.max(1, options.maxPoints - 1);
-  const segments = new Float32Array(maxSegments * 6);
-  const geometry = new LineSegmentsGeometry();
-  geometry.setPositions(segments);
-  const start = geometry.getAttribute('instanceStart') as THREE.InterleavedBufferAttribute;
-  const buffer = start.data as THREE.InstancedInterleavedBuffer;
   const dashed = options.dashed ?? false;
-  const distances = dashed ? new Float32Array(maxSegments * 2) : null;
-  const distanceBuffer = distances ? new THREE.InstancedInterleavedBuffer(distances, 2, 1) : null;
-  if (distanceBuffer) {
-    geometry.setAttribute(
-      'instanceDistanceStart',
-      new THREE.InterleavedBufferAttribute(distanceBuffer, 1, 0),
-    );
-    geometry.setAttribute('instanceDistanceEnd', new THREE.InterleavedBufferAttribute(distanceBuffer, 1, 1));
-  }
   const material = lineMaterial(options);
-  const object = new LineSegments2(geometry, material);
-  // The buffer is rewritten in place, so a stale bounding sphere would cull it: never cull.
-  object.frustumCulled = false;
+  const segs = createThickSegments(maxSegments, material, {
+    caps: wantsCaps(dashed, options.widthPx ?? 3),
+    dashed,
+  });
   let pointCount = 0;
-  geometry.instanceCount = 0;
 
   return {
-    object,
+    object: segs.object,
     setPoints(xyz, count) {
       const n = Math.min(count, maxSegments + 1);
       pointCount = n;
+      // Distances along the line, for dashes: each segment starts where the one before ended.
+      let along = 0;
       for (let s = 0; s < n - 1; s++) {
         const a = 3 * s;
-        const o = 6 * s;
-        segments[o] = xyz[a];
-        segments[o + 1] = xyz[a + 1];
-        segments[o + 2] = xyz[a + 2];
-        segments[o + 3] = xyz[a + 3];
-        segments[o + 4] = xyz[a + 4];
-        segments[o + 5] = xyz[a + 5];
+        const ax = xyz[a];
+        const ay = xyz[a + 1];
+        const az = xyz[a + 2];
+        const bx = xyz[a + 3];
+        const by = xyz[a + 4];
+        const bz = xyz[a + 5];
+        const d0 = along;
+        if (dashed) along += Math.hypot(bx - ax, by - ay, bz - az);
+        segs.set(s, ax, ay, az, bx, by, bz, d0, along);
       }
-      buffer.needsUpdate = true;
-      geometry.instanceCount = Math.max(0, n - 1);
-      if (distances && distanceBuffer) {
-        writeLineDistances(segments, n - 1, distances);
-        distanceBuffer.needsUpdate = true;
-      }
+      segs.commit(n - 1);
     },
     setVisibleCount(count) {
-      geometry.instanceCount = Math.max(0, Math.min(count, pointCount) - 1);
+      segs.show(Math.min(count, pointCount) - 1);
     },
     setWidth(px) {
       material.linewidth = px;
@@ -128,8 +104,10 @@ export function createPolyline(options: PolylineOptions): Polyline {
     setColor(color) {
       material.color.set(color);
     },
+    segmentCount: () => segs.count,
+    segmentEnds: (s, a, b) => segs.ends(s, a, b),
     dispose() {
-      geometry.dispose();
+      segs.dispose();
       material.dispose();
     },
   };

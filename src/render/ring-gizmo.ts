@@ -8,9 +8,8 @@
  */
 import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
-import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
-import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
 import { COLORS, MATERIAL_COLORS } from './colors';
+import { fixedThickSegments, type ThickSegments } from './thick-segments';
 
 export interface GimbalRingOptions {
   /** Centre-line radius of the torus. */
@@ -67,16 +66,7 @@ function axisLine(
   half: number,
   color: THREE.ColorRepresentation,
   widthPx: number,
-): { line: LineSegments2; material: LineMaterial; geometry: LineSegmentsGeometry } {
-  const geometry = new LineSegmentsGeometry();
-  geometry.setPositions([
-    -axis.x * half,
-    -axis.y * half,
-    -axis.z * half,
-    axis.x * half,
-    axis.y * half,
-    axis.z * half,
-  ]);
+): { line: THREE.Mesh; material: LineMaterial; segments: ThickSegments } {
   const material = new LineMaterial({
     color: new THREE.Color(color).getHex(),
     linewidth: widthPx,
@@ -84,9 +74,10 @@ function axisLine(
     dashSize: 0.14,
     gapSize: 0.1,
   });
-  const line = new LineSegments2(geometry, material);
-  line.computeLineDistances();
-  return { line, material, geometry };
+  const ends = [-axis.x * half, -axis.y * half, -axis.z * half, axis.x * half, axis.y * half, axis.z * half];
+  // Dashed: no caps (its shader discards them anyway).
+  const segments = fixedThickSegments(ends, material, { caps: false, dashed: true });
+  return { line: segments.object, material, segments };
 }
 
 /**
@@ -170,7 +161,7 @@ export function createGimbalRing(options: GimbalRingOptions): GimbalRing {
       ringMaterial.dispose();
       metal.dispose();
       ax.material.dispose();
-      ax.geometry.dispose();
+      ax.segments.dispose();
       object.removeFromParent();
     },
   };

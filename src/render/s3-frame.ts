@@ -24,15 +24,14 @@
  */
 import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
-import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
-import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { stereographic } from '../math';
 import type { MutVec3, Quat } from '../math/types';
 import { COLORS } from './colors';
 import { LABEL_PRIORITY, type LabelLayer } from './labels';
-import { lineMaterial } from './polyline';
+import { lineMaterial, wantsCaps } from './polyline';
+import { createThickSegments, fixedThickSegments } from './thick-segments';
 import { disposeObject } from './viewport';
 
 /** Where `project` put a point: inside the ball, clamped onto its surface, or at −1 (infinity). */
@@ -75,13 +74,14 @@ export interface S3Frame {
 
 const _p: MutVec3 = [0, 0, 0];
 
-/** A LineSegments2 for fixed segments given as pairs of points (flat xyz xyz ...). */
-function fixedSegments(points: number[], color: THREE.ColorRepresentation, widthPx: number): LineSegments2 {
-  const geometry = new LineSegmentsGeometry();
-  geometry.setPositions(points);
+/** A thick line through fixed segments given as pairs of points (flat xyz xyz ...). */
+function fixedSegments(points: number[], color: THREE.ColorRepresentation, widthPx: number): FixedLine {
   const material = new LineMaterial({ color: new THREE.Color(color).getHex(), linewidth: widthPx });
-  return new LineSegments2(geometry, material);
+  const segments = fixedThickSegments(points, material, { caps: wantsCaps(false, widthPx), dashed: false });
+  return Object.assign(segments.object, { lineMaterial: material });
 }
+/** A fixed line's mesh, with its material typed. */
+type FixedLine = THREE.Mesh & { lineMaterial: LineMaterial };
 
 /** A circle of radius r in the plane spanned by the unit vectors a and b, as segment pairs. */
 function circleSegments(r: number, a: readonly number[], b: readonly number[], n = 96): number[] {
@@ -103,7 +103,7 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
   const neutral = new THREE.Color(options.neutralColor ?? COLORS.body);
   const group = new THREE.Group();
   group.name = 's3-frame';
-  const lines: LineSegments2[] = [];
+  const lines: FixedLine[] = [];
   const labels: CSS2DObject[] = [];
   const layer = options.labels;
 
@@ -225,7 +225,7 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
       return 'finite';
     },
     setLineWidth(px) {
-      for (const l of lines) l.material.linewidth = l === circles ? Math.max(1, px / 2) : px;
+      for (const l of lines) l.lineMaterial.linewidth = l === circles ? Math.max(1, px / 2) : px;
     },
     setInfinityText(text) {
       if (layer && infinityLabel) layer.setText(infinityLabel, text);
@@ -234,7 +234,7 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
       neutral.set(color);
       oneMaterial.color.set(neutral);
       (sphere.material as THREE.MeshBasicMaterial).color.set(neutral);
-      circles.material.color.set(neutral);
+      circles.lineMaterial.color.set(neutral);
       const css = labelColor ?? `#${neutral.getHexString()}`;
       if (oneLabel) oneLabel.element.style.color = css;
       if (infinityLabel) infinityLabel.element.style.color = css;
@@ -262,7 +262,8 @@ export interface S3TraceOptions {
 }
 
 export interface S3Trace {
-  readonly object: LineSegments2;
+  /** A mesh with the trace's line material (render/thick-segments.ts). */
+  readonly object: THREE.Mesh;
   /**
    * Draws the path through the first `count` quaternions of `quats` (flat a0, a1, a2, a3, ...),
    * projected with `frame.project`: a segment is left out where it touches −1 or runs outside the
@@ -277,6 +278,9 @@ export interface S3Trace {
    */
   reveal(count: number): void;
   setWidth(px: number): void;
+  /** Segments drawn now, and segment s's ends (for tests and checks). */
+  segmentCount(): number;
+  segmentEnds(s: number, a: THREE.Vector3, b: THREE.Vector3): void;
   dispose(): void;
 }
 
@@ -287,22 +291,16 @@ const _pb = new THREE.Vector3();
 /** A path on S³ drawn in the projected frame (add `object` to `frame.group`). */
 export function createS3Trace(frame: S3Frame, options: S3TraceOptions): S3Trace {
   const maxSegments = Math.max(1, options.maxPoints - 1);
-  const segments = new Float32Array(maxSegments * 6);
-  const distances = new Float32Array(maxSegments * 2);
   /** For each segment written, the index of its end point in the path. */
   const segmentEnd = new Int32Array(maxSegments);
   let segmentCount = 0;
-  const geometry = new LineSegmentsGeometry();
-  geometry.setPositions(segments);
-  const start = geometry.getAttribute('instanceStart') as THREE.InterleavedBufferAttribute;
-  const buffer = start.data as THREE.InstancedInterleavedBuffer;
-  const distanceBuffer = new THREE.InstancedInterleavedBuffer(distances, 2, 1);
-  geometry.setAttribute('instanceDistanceStart', new THREE.InterleavedBufferAttribute(distanceBuffer, 1, 0));
-  geometry.setAttribute('instanceDistanceEnd', new THREE.InterleavedBufferAttribute(distanceBuffer, 1, 1));
   const material = lineMaterial(options);
-  const object = new LineSegments2(geometry, material);
-  object.frustumCulled = false;
-  geometry.instanceCount = 0;
+  const dashed = options.dashed ?? false;
+  const segs = createThickSegments(maxSegments, material, {
+    caps: wantsCaps(dashed, options.widthPx ?? 3),
+    dashed,
+  });
+  const object = segs.object;
   const bound = frame.bound;
 
   function load(quats: ArrayLike<number>, i: number, out: THREE.Vector3): S3ProjectStatus {
@@ -328,26 +326,17 @@ export function createS3Trace(frame: S3Frame, options: S3TraceOptions): S3Trace 
           (prev === 'clamped' && cur === 'clamped') ||
           _pa.distanceTo(_pb) > bound;
         if (!skip) {
-          const o = 6 * written;
-          segments[o] = _pa.x;
-          segments[o + 1] = _pa.y;
-          segments[o + 2] = _pa.z;
-          segments[o + 3] = _pb.x;
-          segments[o + 4] = _pb.y;
-          segments[o + 5] = _pb.z;
-          distances[2 * written] = along;
+          const d0 = along;
           along += _pa.distanceTo(_pb);
-          distances[2 * written + 1] = along;
+          segs.set(written, _pa.x, _pa.y, _pa.z, _pb.x, _pb.y, _pb.z, d0, along);
           segmentEnd[written] = i;
           written++;
         }
         _pa.copy(_pb);
         prev = cur;
       }
-      buffer.needsUpdate = true;
-      distanceBuffer.needsUpdate = true;
       segmentCount = written;
-      geometry.instanceCount = written;
+      segs.commit(written);
     },
     reveal(count) {
       // The segments are in path order: the first one whose end lies beyond `count - 1` (binary search).
@@ -358,14 +347,16 @@ export function createS3Trace(frame: S3Frame, options: S3TraceOptions): S3Trace 
         if (segmentEnd[mid] < count) lo = mid + 1;
         else hi = mid;
       }
-      geometry.instanceCount = lo;
+      segs.show(lo);
     },
     setWidth(px) {
       material.linewidth = px;
     },
+    segmentCount: () => segs.count,
+    segmentEnds: (s, a, b) => segs.ends(s, a, b),
     dispose() {
       object.removeFromParent();
-      geometry.dispose();
+      segs.dispose();
       material.dispose();
     },
   };

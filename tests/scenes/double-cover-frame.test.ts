@@ -66,15 +66,13 @@ describe('createS3Frame', () => {
     const u = [0.3, -0.4, 0.866];
     for (let i = 0; i <= 180; i++) quats.set(polarQuatDeg(u as never, 4 * i), 4 * i); // 0 .. 720°
     trace.setPath(quats, 181);
-    const geometry = trace.object.geometry;
-    const count = geometry.instanceCount;
+    const count = trace.segmentCount();
     expect(count).toBeGreaterThan(100);
     expect(count).toBeLessThan(180);
-    const start = geometry.getAttribute('instanceStart') as THREE.InterleavedBufferAttribute;
-    const end = geometry.getAttribute('instanceEnd') as THREE.InterleavedBufferAttribute;
+    const a = new THREE.Vector3();
+    const b = new THREE.Vector3();
     for (let s = 0; s < count; s++) {
-      const a = new THREE.Vector3(start.getX(s), start.getY(s), start.getZ(s));
-      const b = new THREE.Vector3(end.getX(s), end.getY(s), end.getZ(s));
+      trace.segmentEnds(s, a, b);
       expect(a.length()).toBeLessThanOrEqual(3 + 1e-6);
       expect(b.length()).toBeLessThanOrEqual(3 + 1e-6);
       expect(a.distanceTo(b)).toBeLessThan(3);
@@ -83,7 +81,7 @@ describe('createS3Frame', () => {
     const inner = new Float64Array(4 * 3);
     [0, 20, 40].forEach((deg, i) => inner.set(polarQuatDeg([0, 0, 1], deg) as unknown as Quat, 4 * i));
     trace.setPath(inner, 3);
-    expect(geometry.instanceCount).toBe(2);
+    expect(trace.segmentCount()).toBe(2);
     trace.dispose();
   });
 

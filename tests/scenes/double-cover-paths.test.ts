@@ -136,7 +136,7 @@ describe('S3Trace.reveal', () => {
         whole.setPath(quats, 721);
         whole.reveal(count);
         prefix.setPath(quats, count);
-        expect(whole.object.geometry.instanceCount).toBe(prefix.object.geometry.instanceCount);
+        expect(whole.segmentCount()).toBe(prefix.segmentCount());
       }),
       { numRuns: 60 },
     );

@@ -1,0 +1,211 @@
+/**
+ * Thick line segments as one plain mesh: three.js's LineMaterial (widths in CSS pixels, dashes,
+ * opacity) on a geometry that spells out every segment's quad, instead of three.js's LineSegments2,
+ * which draws one instanced quad per segment.
+ *
+ * Why: software WebGL (SwiftShader, what a PC without a usable GPU, a locked-down classroom machine
+ * or these tests' Chromium gets) pays for every instance of an instanced draw on its own. The
+ * stereographic scene's 3,200 segments took about 120 ms a frame as instances and about 45 ms as
+ * this mesh (the same pixels); on a GPU both are free. The shader is three.js's own: it reads the
+ * segment's ends from the attributes `instanceStart` and `instanceEnd` whether they advance per
+ * instance or per vertex, so each vertex of a segment carries both ends.
+ *
+ * A segment is four vertices and two triangles (the quad from start to end, as wide as the line),
+ * or eight and six with `caps` (the round caps half a width past each end, as LineSegments2 has
+ * them: they matter only where a wide solid line ends or turns sharply). Everything is allocated
+ * once, for `maxSegments`; `set` writes a segment in place, `commit` marks what was written for
+ * upload and draws the first n. Raycasting is off: the geometry's `position` is the quad's pattern,
+ * not the line; the bounding box is the segments' own, kept up to date by `commit`.
+ */
+import * as THREE from 'three';
+import type { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
+
+/** The quad's corners (x: side, y: 0 at the start, 1 at the end) and uvs, and its two triangles. */
+const QUAD = {
+  positions: [-1, 1, 0, 1, 1, 0, -1, 0, 0, 1, 0, 0],
+  uvs: [-1, 1, 1, 1, -1, -1, 1, -1],
+  index: [0, 2, 1, 2, 3, 1],
+};
+/** With the round caps (y = 2 and y = −1: half a width past the end and the start), LineSegments2's. */
+const CAPPED = {
+  positions: [-1, 2, 0, 1, 2, 0, -1, 1, 0, 1, 1, 0, -1, 0, 0, 1, 0, 0, -1, -1, 0, 1, -1, 0],
+  uvs: [-1, 2, 1, 2, -1, 1, 1, 1, -1, -1, 1, -1, -1, -2, 1, -2],
+  index: [0, 2, 1, 2, 3, 1, 2, 4, 3, 4, 5, 3, 4, 6, 5, 6, 7, 5],
+};
+
+export interface ThickSegmentsOptions {
+  /** The round caps at both ends of every segment (see the file's comment). */
+  readonly caps: boolean;
+  /** Whether the distances along the line (for dashes) are kept. */
+  readonly dashed: boolean;
+}
+
+export interface ThickSegments {
+  readonly object: THREE.Mesh;
+  readonly maxSegments: number;
+  /** Segments drawn now (what the last `commit` or `show` said). */
+  readonly count: number;
+  /** Segment `s` from a to b; its distances along the line d0 at a, d1 at b (dashed lines only). */
+  set(
+    s: number,
+    ax: number,
+    ay: number,
+    az: number,
+    bx: number,
+    by: number,
+    bz: number,
+    d0?: number,
+    d1?: number,
+  ): void;
+  /** Marks the segments written for upload and draws the first `n` (their bounding box updated). */
+  commit(n: number): void;
+  /** Draws only the first `n` of the segments written (nothing is uploaded again). */
+  show(n: number): void;
+  /** Segment `s`'s ends, as written. */
+  ends(s: number, a: THREE.Vector3, b: THREE.Vector3): void;
+  dispose(): void;
+}
+
+const _viewport = new THREE.Vector4();
+
+export function createThickSegments(
+  maxSegments: number,
+  material: LineMaterial,
+  options: ThickSegmentsOptions,
+): ThickSegments {
+  const pattern = options.caps ? CAPPED : QUAD;
+  const per = pattern.positions.length / 3;
+  const perIndex = pattern.index.length;
+  const vertices = per * maxSegments;
+  const positions = new Float32Array(3 * vertices);
+  const uvs = new Float32Array(2 * vertices);
+  const index =
+    vertices > 65535 ? new Uint32Array(perIndex * maxSegments) : new Uint16Array(perIndex * maxSegments);
+  for (let s = 0; s < maxSegments; s++) {
+    positions.set(pattern.positions, 3 * per * s);
+    uvs.set(pattern.uvs, 2 * per * s);
+    for (let k = 0; k < perIndex; k++) index[perIndex * s + k] = per * s + pattern.index[k];
+  }
+  const start = new Float32Array(3 * vertices);
+  const end = new Float32Array(3 * vertices);
+  const startAttr = new THREE.BufferAttribute(start, 3);
+  const endAttr = new THREE.BufferAttribute(end, 3);
+  const geometry = new THREE.BufferGeometry();
+  geometry.setIndex(new THREE.BufferAttribute(index, 1));
+  geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+  geometry.setAttribute('uv', new THREE.BufferAttribute(uvs, 2));
+  geometry.setAttribute('instanceStart', startAttr);
+  geometry.setAttribute('instanceEnd', endAttr);
+  let d0s: Float32Array | null = null;
+  let d1s: Float32Array | null = null;
+  let d0Attr: THREE.BufferAttribute | null = null;
+  let d1Attr: THREE.BufferAttribute | null = null;
+  if (options.dashed) {
+    d0s = new Float32Array(vertices);
+    d1s = new Float32Array(vertices);
+    d0Attr = new THREE.BufferAttribute(d0s, 1);
+    d1Attr = new THREE.BufferAttribute(d1s, 1);
+    geometry.setAttribute('instanceDistanceStart', d0Attr);
+    geometry.setAttribute('instanceDistanceEnd', d1Attr);
+  }
+  geometry.setDrawRange(0, 0);
+  geometry.boundingBox = new THREE.Box3();
+  geometry.boundingSphere = new THREE.Sphere();
+
+  const object = new THREE.Mesh(geometry, material);
+  // The buffers are rewritten in place, so a stale bounding sphere would cull the line: never cull.
+  object.frustumCulled = false;
+  object.raycast = () => {};
+  // What LineSegments2 does before each draw: the shader needs the viewport's size in pixels.
+  object.onBeforeRender = (renderer) => {
+    renderer.getViewport(_viewport);
+    material.resolution.set(_viewport.z, _viewport.w);
+  };
+
+  let count = 0;
+  let written = 0;
+  const box = geometry.boundingBox;
+  const sphere = geometry.boundingSphere;
+  const show = (n: number): void => {
+    count = Math.max(0, Math.min(n, written));
+    geometry.setDrawRange(0, perIndex * count);
+  };
+
+  return {
+    object,
+    maxSegments,
+    get count() {
+      return count;
+    },
+    set(s, ax, ay, az, bx, by, bz, d0 = 0, d1 = 0) {
+      let o = 3 * per * s;
+      for (let v = 0; v < per; v++, o += 3) {
+        start[o] = ax;
+        start[o + 1] = ay;
+        start[o + 2] = az;
+        end[o] = bx;
+        end[o + 1] = by;
+        end[o + 2] = bz;
+      }
+      if (d0s && d1s) {
+        const p = per * s;
+        for (let v = 0; v < per; v++) {
+          d0s[p + v] = d0;
+          d1s[p + v] = d1;
+        }
+      }
+    },
+    commit(n) {
+      written = Math.max(0, Math.min(n, maxSegments));
+      startAttr.needsUpdate = true;
+      endAttr.needsUpdate = true;
+      if (d0Attr && d1Attr) {
+        d0Attr.needsUpdate = true;
+        d1Attr.needsUpdate = true;
+      }
+      box.makeEmpty();
+      for (let s = 0; s < written; s++) {
+        const o = 3 * per * s;
+        box.expandByPoint(_a.set(start[o], start[o + 1], start[o + 2]));
+        box.expandByPoint(_a.set(end[o], end[o + 1], end[o + 2]));
+      }
+      if (written > 0) box.getBoundingSphere(sphere);
+      else sphere.makeEmpty();
+      show(written);
+    },
+    show,
+    ends(s, a, b) {
+      const o = 3 * per * s;
+      a.set(start[o], start[o + 1], start[o + 2]);
+      b.set(end[o], end[o + 1], end[o + 2]);
+    },
+    dispose() {
+      geometry.dispose();
+    },
+  };
+}
+
+const _a = new THREE.Vector3();
+
+/**
+ * Fixed segments given as pairs of points (flat ax, ay, az, bx, by, bz, ...), written once. A dashed
+ * one is measured along them, each segment starting where the one before ended (as three.js's
+ * `computeLineDistances` counts).
+ */
+export function fixedThickSegments(
+  pairs: ArrayLike<number>,
+  material: LineMaterial,
+  options: ThickSegmentsOptions,
+): ThickSegments {
+  const n = Math.floor(pairs.length / 6);
+  const segs = createThickSegments(Math.max(1, n), material, options);
+  let along = 0;
+  for (let s = 0; s < n; s++) {
+    const o = 6 * s;
+    const d0 = along;
+    along += Math.hypot(pairs[o + 3] - pairs[o], pairs[o + 4] - pairs[o + 1], pairs[o + 5] - pairs[o + 2]);
+    segs.set(s, pairs[o], pairs[o + 1], pairs[o + 2], pairs[o + 3], pairs[o + 4], pairs[o + 5], d0, along);
+  }
+  segs.commit(n);
+  return segs;
+}
