@@ -126,9 +126,13 @@ export function createThickSegments(
   let written = 0;
   const box = geometry.boundingBox;
   const sphere = geometry.boundingSphere;
+  const shownLayers = object.layers.mask;
   const show = (n: number): void => {
     count = Math.max(0, Math.min(n, written));
     geometry.setDrawRange(0, perIndex * count);
+    // three.js issues a draw call even for an empty draw range: an empty line is on no layer, so no
+    // camera draws it (its `visible` stays the caller's).
+    object.layers.mask = count > 0 ? shownLayers : 0;
   };
 
   return {

@@ -75,6 +75,14 @@ describe('createPolyline', () => {
     expect(line.segmentCount()).toBe(1);
     line.setVisibleCount(9);
     expect(line.segmentCount()).toBe(2);
+    // An empty line is on no layer (three.js would issue an empty draw call); a drawn one on layer 0.
+    const camera = new THREE.PerspectiveCamera();
+    expect(line.object.layers.test(camera.layers)).toBe(true);
+    line.setVisibleCount(1);
+    expect(line.segmentCount()).toBe(0);
+    expect(line.object.layers.test(camera.layers)).toBe(false);
+    line.setVisibleCount(3);
+    expect(line.object.layers.test(camera.layers)).toBe(true);
     // The bounding box is the segments', not the quad pattern's.
     const box = line.object.geometry.boundingBox!;
     expect(box.min.toArray()).toEqual([0, 0, 0]);
