@@ -183,7 +183,47 @@ function ticksOf(axis: AxisSpec): readonly number[] {
   return axis.scale === 'log' ? logTicks(axis.min, axis.max, axis.logStep) : niceTicks(axis.min, axis.max);
 }
 
-/** The points attribute of a series: "x,y x,y ...", one decimal; log values ≤ 0 are left out. */
+/** The characters of a points attribute being written (grown when a series needs more), and their decoder. */
+let chars = new Uint8Array(2048);
+const decoder = new TextDecoder();
+
+/**
+ * Writes `v` with one decimal at `at` in `chars`, exactly as `v.toFixed(1)` spells it, and returns
+ * where it ends. Digit by digit: `toFixed` makes a string a number, and a curve redrawn while the
+ * gimbal sweeps is 723 numbers twice a second. Near a tie (x.x5, where the double's exact value
+ * decides) and for large values it asks `toFixed` itself.
+ */
+function putFixed1(v: number, at: number): number {
+  const neg = v < 0;
+  const a10 = (neg ? -v : v) * 10;
+  const fl = Math.floor(a10);
+  if (!(a10 < 1e7) || Math.abs(a10 - fl - 0.5) < 1e-6) {
+    const s = v.toFixed(1);
+    for (let i = 0; i < s.length; i++) chars[at++] = s.charCodeAt(i);
+    return at;
+  }
+  const t = a10 - fl > 0.5 ? fl + 1 : fl;
+  if (neg) chars[at++] = 45; // '-' (toFixed writes −0.04 as -0.0 too)
+  let whole = Math.floor(t / 10);
+  const start = at;
+  do {
+    chars[at++] = 48 + (whole % 10);
+    whole = Math.floor(whole / 10);
+  } while (whole > 0);
+  for (let i = start, j = at - 1; i < j; i++, j--) {
+    const c = chars[i];
+    chars[i] = chars[j];
+    chars[j] = c;
+  }
+  chars[at++] = 46; // '.'
+  chars[at++] = 48 + (t % 10);
+  return at;
+}
+
+/**
+ * The points attribute of a series: "x,y x,y ...", one decimal (as `toFixed(1)`); log values ≤ 0
+ * are left out. Written into one buffer and decoded once: the attribute is the only string made.
+ */
 export function pointsOf(
   series: Pick<SeriesSpec, 'x' | 'y'>,
   px: (x: number) => number,
@@ -191,13 +231,22 @@ export function pointsOf(
   yLog: boolean,
 ): string {
   const n = Math.min(series.x.length, series.y.length);
-  const parts: string[] = [];
+  let at = 0;
   for (let i = 0; i < n; i++) {
     const y = series.y[i];
     if (!Number.isFinite(y) || (yLog && !(y > 0))) continue;
-    parts.push(`${px(series.x[i]).toFixed(1)},${py(y).toFixed(1)}`);
+    // Room for two numbers as toFixed may spell them (up to 23 characters each), a comma, a space.
+    if (at + 64 > chars.length) {
+      const grown = new Uint8Array(2 * chars.length + 64);
+      grown.set(chars.subarray(0, at));
+      chars = grown;
+    }
+    if (at > 0) chars[at++] = 32; // ' '
+    at = putFixed1(px(series.x[i]), at);
+    chars[at++] = 44; // ','
+    at = putFixed1(py(y), at);
   }
-  return parts.join(' ');
+  return decoder.decode(chars.subarray(0, at));
 }
 
 function seriesStyle(s: SeriesSpec): string {

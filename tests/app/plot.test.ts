@@ -94,3 +94,32 @@ describe('app/plot: scales and labels', () => {
     expect(pointsOf({ x: [0, 1, 2, 3], y: [1, NaN, 0, 2] }, px, py, true)).toBe('0.0,99.0 30.0,98.0');
   });
 });
+
+describe('pointsOf, digit by digit', () => {
+  /** The toFixed form it replaces: the oracle. */
+  const byToFixed = (x: number[], y: number[], yLog: boolean): string =>
+    x
+      .map((xi, i) => [xi, y[i]] as const)
+      .filter(([, yi]) => Number.isFinite(yi) && !(yLog && !(yi > 0)))
+      .map(([xi, yi]) => `${xi.toFixed(1)},${yi.toFixed(1)}`)
+      .join(' ');
+  // Pixel-like values, exact ties (x.x5 and x.x25), tiny negatives, huge values, non-finite x.
+  const value = fc.oneof(
+    fc.double({ min: -2000, max: 2000, noNaN: true }),
+    fc.integer({ min: -40000, max: 40000 }).map((n) => n / 20),
+    fc.integer({ min: -40000, max: 40000 }).map((n) => n / 40),
+    fc.double({ min: -0.06, max: 0.06, noNaN: true }),
+    fc.constantFrom(0, -0, 1e6, -1e6 - 0.05, 123456789.25, 1e21, NaN, Infinity),
+  );
+  it('spells every point as toFixed(1) does, and skips what it skipped', () => {
+    fc.assert(
+      fc.property(fc.array(fc.tuple(value, value), { maxLength: 300 }), fc.boolean(), (pts, yLog) => {
+        const x = pts.map((p) => p[0]);
+        const y = pts.map((p) => p[1]);
+        const id = (v: number): number => v;
+        expect(pointsOf({ x, y }, id, id, yLog)).toBe(byToFixed(x, y, yLog));
+      }),
+      { numRuns: 400 },
+    );
+  });
+});
