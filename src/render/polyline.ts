@@ -77,23 +77,8 @@ export function createPolyline(options: PolylineOptions): Polyline {
   return {
     object: segs.object,
     setPoints(xyz, count) {
-      const n = Math.min(count, maxSegments + 1);
-      pointCount = n;
-      // Distances along the line, for dashes: each segment starts where the one before ended.
-      let along = 0;
-      for (let s = 0; s < n - 1; s++) {
-        const a = 3 * s;
-        const ax = xyz[a];
-        const ay = xyz[a + 1];
-        const az = xyz[a + 2];
-        const bx = xyz[a + 3];
-        const by = xyz[a + 4];
-        const bz = xyz[a + 5];
-        const d0 = along;
-        if (dashed) along += Math.hypot(bx - ax, by - ay, bz - az);
-        segs.set(s, ax, ay, az, bx, by, bz, d0, along);
-      }
-      segs.commit(n - 1);
+      pointCount = Math.min(count, maxSegments + 1);
+      segs.setPolyline(xyz, pointCount);
     },
     setVisibleCount(count) {
       segs.show(Math.min(count, pointCount) - 1);

@@ -57,6 +57,12 @@ export interface ThickSegments {
     d0?: number,
     d1?: number,
   ): void;
+  /**
+   * The segments of a polyline through the first `count` points of `xyz` (flat x, y, z, ...), each
+   * starting where the one before ended (a dashed one measured along them), then `commit`: one loop,
+   * no call a segment (a call would box its numbers).
+   */
+  setPolyline(xyz: ArrayLike<number>, count: number): void;
   /** Marks the segments written for upload and draws the first `n` (their bounding box updated). */
   commit(n: number): void;
   /** Draws only the first `n` of the segments written (nothing is uploaded again). */
@@ -135,6 +141,36 @@ export function createThickSegments(
     object.layers.mask = count > 0 ? shownLayers : 0;
   };
 
+  const commit = (n: number): void => {
+    written = Math.max(0, Math.min(n, maxSegments));
+    startAttr.needsUpdate = true;
+    endAttr.needsUpdate = true;
+    if (d0Attr && d1Attr) {
+      d0Attr.needsUpdate = true;
+      d1Attr.needsUpdate = true;
+    }
+    let x0 = Infinity;
+    let y0 = Infinity;
+    let z0 = Infinity;
+    let x1 = -Infinity;
+    let y1 = -Infinity;
+    let z1 = -Infinity;
+    for (let s = 0; s < written; s++) {
+      const o = 3 * per * s;
+      x0 = Math.min(x0, start[o], end[o]);
+      y0 = Math.min(y0, start[o + 1], end[o + 1]);
+      z0 = Math.min(z0, start[o + 2], end[o + 2]);
+      x1 = Math.max(x1, start[o], end[o]);
+      y1 = Math.max(y1, start[o + 1], end[o + 1]);
+      z1 = Math.max(z1, start[o + 2], end[o + 2]);
+    }
+    box.min.set(x0, y0, z0);
+    box.max.set(x1, y1, z1);
+    if (written > 0) box.getBoundingSphere(sphere);
+    else sphere.makeEmpty();
+    show(written);
+  };
+
   return {
     object,
     maxSegments,
@@ -159,24 +195,39 @@ export function createThickSegments(
         }
       }
     },
-    commit(n) {
-      written = Math.max(0, Math.min(n, maxSegments));
-      startAttr.needsUpdate = true;
-      endAttr.needsUpdate = true;
-      if (d0Attr && d1Attr) {
-        d0Attr.needsUpdate = true;
-        d1Attr.needsUpdate = true;
+    setPolyline(xyz, count) {
+      const segments = Math.max(0, Math.min(count - 1, maxSegments));
+      let along = 0;
+      for (let s = 0; s < segments; s++) {
+        const a = 3 * s;
+        const ax = xyz[a];
+        const ay = xyz[a + 1];
+        const az = xyz[a + 2];
+        const bx = xyz[a + 3];
+        const by = xyz[a + 4];
+        const bz = xyz[a + 5];
+        let o = 3 * per * s;
+        for (let v = 0; v < per; v++, o += 3) {
+          start[o] = ax;
+          start[o + 1] = ay;
+          start[o + 2] = az;
+          end[o] = bx;
+          end[o + 1] = by;
+          end[o + 2] = bz;
+        }
+        if (d0s && d1s) {
+          const d0 = along;
+          along += Math.hypot(bx - ax, by - ay, bz - az);
+          const p = per * s;
+          for (let v = 0; v < per; v++) {
+            d0s[p + v] = d0;
+            d1s[p + v] = along;
+          }
+        }
       }
-      box.makeEmpty();
-      for (let s = 0; s < written; s++) {
-        const o = 3 * per * s;
-        box.expandByPoint(_a.set(start[o], start[o + 1], start[o + 2]));
-        box.expandByPoint(_a.set(end[o], end[o + 1], end[o + 2]));
-      }
-      if (written > 0) box.getBoundingSphere(sphere);
-      else sphere.makeEmpty();
-      show(written);
+      commit(segments);
     },
+    commit,
     show,
     ends(s, a, b) {
       const o = 3 * per * s;
@@ -188,8 +239,6 @@ export function createThickSegments(
     },
   };
 }
-
-const _a = new THREE.Vector3();
 
 /**
  * Fixed segments given as pairs of points (flat ax, ay, az, bx, by, bz, ...), written once. A dashed
