@@ -1,7 +1,7 @@
 /**
  * A gimbal ring that looks like a machined part: a torus with two shafts on its pivot axis (the
  * shafts it turns on, reaching out to its parent's bearings), two bearing housings where its own
- * child's shafts enter, and its pivot axis drawn as a thick line (Line2, width in CSS pixels, dashed
+ * child's shafts enter, and its pivot axis drawn as a thick line (thick-segments.ts, width in CSS pixels, dashed
  * until highlighted, so the highlight has a second cue besides colour). `object` turns about
  * `pivotAxis` with `setAngle`; the child goes into `object`. Also `createGimbalStand`, the fixed fork
  * that holds an outer ring. Used by the gimbal scene; any scene that needs a ring may reuse it.
