@@ -291,8 +291,9 @@ const _pb = new THREE.Vector3();
 /** A path on S³ drawn in the projected frame (add `object` to `frame.group`). */
 export function createS3Trace(frame: S3Frame, options: S3TraceOptions): S3Trace {
   const maxSegments = Math.max(1, options.maxPoints - 1);
-  /** For each segment written, the index of its end point in the path. */
+  /** For each segment written, the index of its end point in the path; the segments' ends. */
   const segmentEnd = new Int32Array(maxSegments);
+  const pairs = new Float32Array(6 * maxSegments);
   let segmentCount = 0;
   const material = lineMaterial(options);
   const dashed = options.dashed ?? false;
@@ -316,7 +317,6 @@ export function createS3Trace(frame: S3Frame, options: S3TraceOptions): S3Trace 
     setPath(quats, count) {
       const n = Math.min(count, maxSegments + 1);
       let written = 0;
-      let along = 0;
       let prev: S3ProjectStatus = n > 0 ? load(quats, 0, _pa) : 'infinity';
       for (let i = 1; i < n; i++) {
         const cur = load(quats, i, _pb);
@@ -326,9 +326,13 @@ export function createS3Trace(frame: S3Frame, options: S3TraceOptions): S3Trace 
           (prev === 'clamped' && cur === 'clamped') ||
           _pa.distanceTo(_pb) > bound;
         if (!skip) {
-          const d0 = along;
-          along += _pa.distanceTo(_pb);
-          segs.set(written, _pa.x, _pa.y, _pa.z, _pb.x, _pb.y, _pb.z, d0, along);
+          const o = 6 * written;
+          pairs[o] = _pa.x;
+          pairs[o + 1] = _pa.y;
+          pairs[o + 2] = _pa.z;
+          pairs[o + 3] = _pb.x;
+          pairs[o + 4] = _pb.y;
+          pairs[o + 5] = _pb.z;
           segmentEnd[written] = i;
           written++;
         }
@@ -336,7 +340,8 @@ export function createS3Trace(frame: S3Frame, options: S3TraceOptions): S3Trace 
         prev = cur;
       }
       segmentCount = written;
-      segs.commit(written);
+      // Measured along the drawn segments (for dashes), as if they were one line.
+      segs.setPairs(pairs, written);
     },
     reveal(count) {
       // The segments are in path order: the first one whose end lies beyond `count - 1` (binary search).

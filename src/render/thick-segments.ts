@@ -13,8 +13,8 @@
  * A segment is four vertices and two triangles (the quad from start to end, as wide as the line),
  * or eight and six with `caps` (the round caps half a width past each end, as LineSegments2 has
  * them: they matter only where a wide solid line ends or turns sharply). Everything is allocated
- * once, for `maxSegments`; `set` writes a segment in place, `commit` marks what was written for
- * upload and draws the first n. Raycasting is off: the geometry's `position` is the quad's pattern,
+ * once, for `maxSegments`; `setPolyline` and `setPairs` write the segments in place and mark them
+ * for upload (`commit`), and `show` draws a prefix. Raycasting is off: the geometry's `position` is the quad's pattern,
  * not the line; the bounding box is the segments' own, kept up to date by `commit`.
  */
 import * as THREE from 'three';
@@ -45,24 +45,13 @@ export interface ThickSegments {
   readonly maxSegments: number;
   /** Segments drawn now (what the last `commit` or `show` said). */
   readonly count: number;
-  /** Segment `s` from a to b; its distances along the line d0 at a, d1 at b (dashed lines only). */
-  set(
-    s: number,
-    ax: number,
-    ay: number,
-    az: number,
-    bx: number,
-    by: number,
-    bz: number,
-    d0?: number,
-    d1?: number,
-  ): void;
   /**
-   * The segments of a polyline through the first `count` points of `xyz` (flat x, y, z, ...), each
-   * starting where the one before ended (a dashed one measured along them), then `commit`: one loop,
-   * no call a segment (a call would box its numbers).
+   * The segments of a polyline through the first `count` points of `xyz` (flat x, y, z, ...), then
+   * `commit`. A dashed line is measured along its segments, each starting where the one before ended.
    */
   setPolyline(xyz: ArrayLike<number>, count: number): void;
+  /** The first `n` segments from pairs of points (flat ax, ay, az, bx, by, bz, ...), then `commit`. */
+  setPairs(pairs: ArrayLike<number>, n: number): void;
   /** Marks the segments written for upload and draws the first `n` (their bounding box updated). */
   commit(n: number): void;
   /** Draws only the first `n` of the segments written (nothing is uploaded again). */
@@ -141,6 +130,45 @@ export function createThickSegments(
     object.layers.mask = count > 0 ? shownLayers : 0;
   };
 
+  /**
+   * Writes segments 0 … n − 1 from `src`, segment s from src[stride·s] to src[stride·s + 3] (stride 3:
+   * a polyline's points; 6: pairs), into each of their vertices, with the distances along them for
+   * a dashed line; returns how many it wrote. One loop, no call a segment (a call that V8 does not
+   * inline boxes the numbers it is given).
+   */
+  const write = (src: ArrayLike<number>, stride: number, n: number): number => {
+    const segments = Math.max(0, Math.min(n, maxSegments));
+    let along = 0;
+    for (let s = 0; s < segments; s++) {
+      const a = stride * s;
+      const ax = src[a];
+      const ay = src[a + 1];
+      const az = src[a + 2];
+      const bx = src[a + 3];
+      const by = src[a + 4];
+      const bz = src[a + 5];
+      let o = 3 * per * s;
+      for (let v = 0; v < per; v++, o += 3) {
+        start[o] = ax;
+        start[o + 1] = ay;
+        start[o + 2] = az;
+        end[o] = bx;
+        end[o + 1] = by;
+        end[o + 2] = bz;
+      }
+      if (d0s && d1s) {
+        const d0 = along;
+        along += Math.hypot(bx - ax, by - ay, bz - az);
+        const p = per * s;
+        for (let v = 0; v < per; v++) {
+          d0s[p + v] = d0;
+          d1s[p + v] = along;
+        }
+      }
+    }
+    return segments;
+  };
+
   const commit = (n: number): void => {
     written = Math.max(0, Math.min(n, maxSegments));
     startAttr.needsUpdate = true;
@@ -177,55 +205,11 @@ export function createThickSegments(
     get count() {
       return count;
     },
-    set(s, ax, ay, az, bx, by, bz, d0 = 0, d1 = 0) {
-      let o = 3 * per * s;
-      for (let v = 0; v < per; v++, o += 3) {
-        start[o] = ax;
-        start[o + 1] = ay;
-        start[o + 2] = az;
-        end[o] = bx;
-        end[o + 1] = by;
-        end[o + 2] = bz;
-      }
-      if (d0s && d1s) {
-        const p = per * s;
-        for (let v = 0; v < per; v++) {
-          d0s[p + v] = d0;
-          d1s[p + v] = d1;
-        }
-      }
-    },
     setPolyline(xyz, count) {
-      const segments = Math.max(0, Math.min(count - 1, maxSegments));
-      let along = 0;
-      for (let s = 0; s < segments; s++) {
-        const a = 3 * s;
-        const ax = xyz[a];
-        const ay = xyz[a + 1];
-        const az = xyz[a + 2];
-        const bx = xyz[a + 3];
-        const by = xyz[a + 4];
-        const bz = xyz[a + 5];
-        let o = 3 * per * s;
-        for (let v = 0; v < per; v++, o += 3) {
-          start[o] = ax;
-          start[o + 1] = ay;
-          start[o + 2] = az;
-          end[o] = bx;
-          end[o + 1] = by;
-          end[o + 2] = bz;
-        }
-        if (d0s && d1s) {
-          const d0 = along;
-          along += Math.hypot(bx - ax, by - ay, bz - az);
-          const p = per * s;
-          for (let v = 0; v < per; v++) {
-            d0s[p + v] = d0;
-            d1s[p + v] = along;
-          }
-        }
-      }
-      commit(segments);
+      commit(write(xyz, 3, count - 1));
+    },
+    setPairs(pairs, n) {
+      commit(write(pairs, 6, n));
     },
     commit,
     show,
@@ -252,13 +236,6 @@ export function fixedThickSegments(
 ): ThickSegments {
   const n = Math.floor(pairs.length / 6);
   const segs = createThickSegments(Math.max(1, n), material, options);
-  let along = 0;
-  for (let s = 0; s < n; s++) {
-    const o = 6 * s;
-    const d0 = along;
-    along += Math.hypot(pairs[o + 3] - pairs[o], pairs[o + 4] - pairs[o + 1], pairs[o + 5] - pairs[o + 2]);
-    segs.set(s, pairs[o], pairs[o + 1], pairs[o + 2], pairs[o + 3], pairs[o + 4], pairs[o + 5], d0, along);
-  }
-  segs.commit(n);
+  segs.setPairs(pairs, n);
   return segs;
 }
