@@ -69,11 +69,16 @@ export function matTex(
 }
 
 /**
- * An angle in radians shown in degrees, `{90}^\circ`: braced, so that KaTeX makes the whole number
- * the degree sign's base, one text node whatever its digits (an animation's live numbers are
- * written into it in place; unbraced, the last digit alone is the base, and `8` → `16` changes the
- * typeset structure). It looks the same.
+ * An angle given in degrees, as TeX: `{90}^\circ`, braced, so that KaTeX makes the whole number the
+ * degree sign's base, one text node whatever its digits (an animation's live numbers are written
+ * into it in place; unbraced, the last digit alone is the base, and `8` → `16` changes the typeset
+ * structure). It looks the same.
  */
+export function degreesTex(deg: number, digits = 1): string {
+  return `{${num(deg, digits)}}^\\circ`;
+}
+
+/** An angle in radians shown in degrees, as `degreesTex`. */
 export function degTex(angleRad: number, digits = 1): string {
-  return `{${num((angleRad * 180) / Math.PI, digits)}}^\\circ`;
+  return degreesTex((angleRad * 180) / Math.PI, digits);
 }

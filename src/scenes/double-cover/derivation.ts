@@ -4,7 +4,7 @@
  * table (strings.json), but for the quotient's, whose set braces {±1} the catalogue keeps for its
  * `{slot}`s. Spanish TeX writes "sen" and has no English word inside \text{}.
  */
-import { colored, matTex, num, quatTex, vecTex } from '../../app/tex';
+import { colored, degreesTex, matTex, num, quatTex, vecTex } from '../../app/tex';
 import { fill } from '../../app/format';
 import type { DerivationLine, Lang, Text } from '../../app/types';
 import { atInfinity, type DoubleCoverModel, type DoubleCoverSnapshot } from './model';
@@ -34,10 +34,6 @@ function gathered(...rows: string[]): string {
   return `\\begin{gathered}${rows.join(' \\\\ ')}\\end{gathered}`;
 }
 
-function degreesTex(deg: number): string {
-  return `{${num(deg, 4)}}^\\circ`;
-}
-
 type Keyed = DerivationLine & { readonly key: string };
 
 /**
@@ -60,7 +56,7 @@ function sinTex(lang: Lang): string {
 
 function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
   const sin = sinTex(lang);
-  const th = degreesTex(m.angleDeg);
+  const th = degreesTex(m.angleDeg, 4);
   const u = vecTex(m.u);
   const inf = atInfinity(m);
   const out: Keyed[] = [];

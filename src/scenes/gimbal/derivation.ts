@@ -3,7 +3,7 @@
  * are in strings.ts). Reads the same model as the view; never the three.js scene.
  */
 import { fill, fmt } from '../../app/format';
-import { colored, matTex, num, quatIjkTex, vecTex } from '../../app/tex';
+import { colored, degreesTex, matTex, num, quatIjkTex, vecTex } from '../../app/tex';
 import type { DerivationLine, Snapshot, Text } from '../../app/types';
 import { fromAxisAngle, rotationMatrix3, type Vec3 } from '../../math';
 import { ANGLE_SYMBOLS, ANGLE_TEX, AXIS_NAMES, DEG, lockExpression, type GimbalModel } from './model';
@@ -16,11 +16,6 @@ const UNIT: readonly Vec3[] = [
   [0, 1, 0],
   [0, 0, 1],
 ];
-
-/** An angle given in degrees, as TeX. */
-function degTex(deg: number): string {
-  return `{${num(deg, 1)}}^\\circ`;
-}
 
 /** R_x, R_y or R_z with the axis letter in its colour. */
 function rTex(axis: number): string {
@@ -58,7 +53,7 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
     .map((k) => {
       const axis = m.seq.axes[k];
       const mat = rotationMatrix3(fromAxisAngle(UNIT[axis], m.anglesRad[k]));
-      return `${rTex(axis)}(${ANGLE_TEX[k]} = ${degTex(m.anglesDeg[k])}) = ${matTex(mat, 3, 3, 2)}`;
+      return `${rTex(axis)}(${ANGLE_TEX[k]} = ${degreesTex(m.anglesDeg[k])}) = ${matTex(mat, 3, 3, 2)}`;
     })
     .join(' \\\\ ');
   lines.push({
@@ -83,7 +78,7 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   // 3. Order matters: the same angles with the other kind of axes multiply in reverse.
   lines.push({
     title: D.orderTitle,
-    tex: `M' = ${productTex(m, rTex, true)} \\;(\\text{${m.ghostOrder}}),\\qquad \\angle(M, M') = ${degTex(m.ghostAngleRad / DEG)}`,
+    tex: `M' = ${productTex(m, rTex, true)} \\;(\\text{${m.ghostOrder}}),\\qquad \\angle(M, M') = ${degreesTex(m.ghostAngleRad / DEG)}`,
     note: fillText(D.orderNote, { ghost: m.ghostOrder }),
     highlight: step === 2,
   });
@@ -105,13 +100,13 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   const o = m.seq.outer;
   const i = m.seq.inner;
   const comb = lockExpression(m, m.lockAtNearest, true);
-  const lockDeg = degTex(m.lockAngleDeg);
+  const lockDeg = degreesTex(m.lockAngleDeg);
   lines.push({
     title: D.lockTitle,
     tex:
       `\\begin{gathered}${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${rTex(m.seq.middle.axis)}(${lockDeg})\\,${rTex(i.axis)}(${ANGLE_TEX[i.angleIndex]})` +
       ` = ${rTex(o.axis)}(${comb})\\,${rTex(m.seq.middle.axis)}(${lockDeg})` +
-      (m.gimbalLock ? `,\\quad ${comb} = ${degTex(m.lock.combinationRad / DEG)}` : '') +
+      (m.gimbalLock ? `,\\quad ${comb} = ${degreesTex(m.lock.combinationRad / DEG)}` : '') +
       ` \\\\ \\ell = ${eTex(o.axis)} \\times ${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${eTex(m.seq.middle.axis)} = ${vecTex(m.lostAxis, 2)}\\end{gathered}`,
     note: fillText(D.lockNote, {
       lockDeg: fmt(m.lockAngleDeg, 0),
@@ -135,7 +130,7 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   const lockWord = m.recovered.gimbalLock ? `\\quad\\text{${D.recoveredLock[snap.lang]}}` : '';
   lines.push({
     title: D.recoveredTitle,
-    tex: `(${ANGLE_TEX.join(',')}) = (${rec.map((a) => degTex(a / DEG)).join(',\\,')})${lockWord}`,
+    tex: `(${ANGLE_TEX.join(',')}) = (${rec.map((a) => degreesTex(a / DEG)).join(',\\,')})${lockWord}`,
     note: m.recovered.gimbalLock
       ? fillText(D.recoveredNoteLock, { expr: lockExpression(m, m.lock) })
       : D.recoveredNote,
