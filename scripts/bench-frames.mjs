@@ -15,8 +15,9 @@
 // frame or 1.5x its median frame time (the goals of the frame budget).
 //
 //   node scripts/bench-frames.mjs [--seconds 4] [--only slerp] [--json out.json] [--check] [--dist built-app]
+//     [--top N] [--callers N] [--warmup MS] [--size WxH] [--profiles DIR]
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from '@playwright/test';
@@ -34,6 +35,10 @@ const jsonOut = opt('json', '');
 const check = args.includes('--check');
 /** `--top N`: also print each case's N largest allocators (function, script:line), bytes per frame. */
 const top = Math.max(0, Number(opt('top', 0)));
+/** `--callers N`: name each allocator with its N callers (a native one always with one). */
+const callers = Math.max(0, Number(opt('callers', 0)));
+/** `--profiles DIR`: also save each case's sampling profile there (a .heapprofile opens in DevTools). */
+const profilesDir = opt('profiles', '');
 /** `--warmup MS`: how long a case runs before its window (1000; a motion that ends by itself: 600). */
 const warmupOpt = Number(opt('warmup', 0)) || 0;
 /** `--size WxH`: the page's size (1280x720, the issue's). */
@@ -152,17 +157,25 @@ function sumSelf(node) {
   return s;
 }
 
-/** Self sizes summed by allocating function (name, script, line), largest first. */
+/**
+ * Self sizes summed by allocating function (name, script, line), largest first. A native function
+ * (a string's `replace`, an array's `join`) is named with its caller, which is what to look at.
+ */
 function allocators(head) {
   const by = new Map();
-  const walk = (node) => {
-    const cf = node.callFrame;
+  const where = (cf) => {
     const file = (cf.url || '').split('/').pop() || '(native)';
-    const key = `${cf.functionName || '(anonymous)'} ${file}:${cf.lineNumber + 1}:${cf.columnNumber + 1}`;
-    by.set(key, (by.get(key) ?? 0) + node.selfSize);
-    for (const c of node.children) walk(c);
+    return `${cf.functionName || '(anonymous)'} ${file}:${cf.lineNumber + 1}:${cf.columnNumber + 1}`;
   };
-  walk(head);
+  const walk = (node, stack) => {
+    const cf = node.callFrame;
+    const here = where(cf);
+    const n = cf.url ? callers : Math.max(1, callers);
+    const key = [here, ...stack.slice(-n).reverse()].join(' ← ');
+    by.set(key, (by.get(key) ?? 0) + node.selfSize);
+    for (const c of node.children) walk(c, [...stack, here]);
+  };
+  walk(head, []);
   return [...by.entries()].sort((a, b) => b[1] - a[1]);
 }
 
@@ -230,6 +243,11 @@ async function measure(browser, url, { ready, start, runMs }) {
   });
   const { profile } = await cdp.send('HeapProfiler.stopSampling');
   await context.close();
+  if (profilesDir) {
+    mkdirSync(profilesDir, { recursive: true });
+    const file = `${url.replace(/^.*[?/]/, '').replace(/[^\w=]+/g, '_') || 'page'}.heapprofile`;
+    writeFileSync(join(profilesDir, file), JSON.stringify({ ...profile, frames: counters.frames }));
+  }
   const bytes = sumSelf(profile.head);
   const gaps = [];
   for (let i = 1; i < counters.times.length; i++) gaps.push(counters.times[i] - counters.times[i - 1]);
