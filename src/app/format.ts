@@ -71,12 +71,52 @@ export function fmtDeg(angleRad: number, digits = 1, opts: FormatOptions = {}): 
   return `${fmt((angleRad * 180) / Math.PI, digits, opts)}°`;
 }
 
+/** A template cut at its slots: literal, slot name, literal, …, literal (always an odd count). */
+type Cut = readonly string[];
+/** Templates seen, cut once: they are the catalogues' strings, a bounded set (cleared if it grows). */
+const cuts = new Map<string, Cut>();
+const CUTS_MAX = 2048;
+
+/** Whether char code c is a word character (`\w`: A-Z, a-z, 0-9, _). */
+function isWord(c: number): boolean {
+  return (c >= 48 && c <= 57) || (c >= 65 && c <= 90) || (c >= 97 && c <= 122) || c === 95;
+}
+
+/** `{name}` slots (name: one or more word characters), left to right, as `/\{(\w+)\}/g` finds them. */
+function cutTemplate(template: string): Cut {
+  const out: string[] = [];
+  let from = 0;
+  for (let i = template.indexOf('{'); i >= 0; i = template.indexOf('{', i + 1)) {
+    let j = i + 1;
+    while (j < template.length && isWord(template.charCodeAt(j))) j++;
+    if (j === i + 1 || template.charCodeAt(j) !== 125) continue; // '}'
+    out.push(template.slice(from, i), template.slice(i + 1, j));
+    from = j + 1;
+    i = j;
+  }
+  out.push(template.slice(from));
+  return out;
+}
+
 /**
  * Fills `{name}` slots of a template with plain-text values (every occurrence; unknown slots are
- * left as they are). The result is text: it goes to `textContent`, never to HTML or TeX.
+ * left as they are). The result is text: it goes to `textContent`, never to HTML or TeX. A template
+ * is cut at its slots once and then joined: live sentences and derivation prose are filled several
+ * times a frame during an animation, and a regular expression with a callback per slot was a large
+ * part of what such a frame allocated.
  */
 export function fill(template: string, slots: Readonly<Record<string, string | number>> = {}): string {
-  return template.replace(/\{(\w+)\}/g, (whole, name: string) =>
-    Object.prototype.hasOwnProperty.call(slots, name) ? String(slots[name]) : whole,
-  );
+  let cut = cuts.get(template);
+  if (cut === undefined) {
+    if (cuts.size >= CUTS_MAX) cuts.clear();
+    cut = cutTemplate(template);
+    cuts.set(template, cut);
+  }
+  let out = cut[0];
+  for (let i = 1; i < cut.length; i += 2) {
+    const name = cut[i];
+    out += Object.prototype.hasOwnProperty.call(slots, name) ? String(slots[name]) : `{${name}}`;
+    out += cut[i + 1];
+  }
+  return out;
 }

@@ -25,6 +25,27 @@ describe('app/format', () => {
     expect(fill('{a} and {a}, {b}; {c}', { a: 1, b: 'x' })).toBe('1 and 1, x; {c}');
     expect(fill('no slots')).toBe('no slots');
     expect(fill('{toString}', {})).toBe('{toString}');
+    expect(fill('{{a}} {a b} {} {a}{b}', { a: 1, b: 2 })).toBe('{1} {a b} {} 12');
+  });
+  it('fill (cut once, then joined) is the regular-expression filler it replaced', () => {
+    const byRegex = (template: string, slots: Record<string, string | number>): string =>
+      template.replace(/\{(\w+)\}/g, (whole, name: string) =>
+        Object.prototype.hasOwnProperty.call(slots, name) ? String(slots[name]) : whole,
+      );
+    const piece = fc.constantFrom('{', '}', 'a', 'b', 'x_1', '9', ' ', 'é', '\\', '$', '{a}', '{b}', '{zz}');
+    const template = fc.array(piece, { maxLength: 14 }).map((p) => p.join(''));
+    const slots = fc.dictionary(
+      fc.constantFrom('a', 'b', 'x_1', '9', 'toString'),
+      fc.oneof(fc.string(), fc.integer()),
+    );
+    fc.assert(
+      fc.property(template, slots, (t, s) => {
+        // Twice: the second call takes the cut from the cache.
+        expect(fill(t, s)).toBe(byRegex(t, s));
+        expect(fill(t, s)).toBe(byRegex(t, s));
+      }),
+      { numRuns: 2000 },
+    );
   });
 });
 
