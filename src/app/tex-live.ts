@@ -13,16 +13,115 @@
  * The DOM part: `numberSlots` (after a full typeset) and `patchNumbers` (during an animation).
  */
 
-/**
- * A TeX number literal, with its sign where the minus is unary (after `=`, `(`, `,`, `{`, `&`, a
- * space or `\begin{…}`: `= -0.5`, `(-0.07,\,`, a matrix's first entry), so that a number changing
- * sign changes only the number; colours (`#D55E00`) and lengths (`4pt`, `0.5em`) are not numbers.
+/*
+ * A TeX number literal: a run of digits with at most one point inside (`589.3`, not `.5` or `1.2.3`),
+ * not followed by a length unit (`4pt`, `0.5em`), with its sign where the minus is unary (after `=`,
+ * `(`, `,`, `{`, `&`, a space or `\begin{…}`, or at the start: `= -0.5`, `(-0.07,\,`, a matrix's
+ * first entry), so that a number changing sign changes only the number. A colour (`#D55E00`: `#` and
+ * 3 to 8 hex digits) is not a number. That is the regular expression
+ *
+ *   #[0-9A-Fa-f]{3,8}|(?:(?<=^|[=(,{&\s]|\\begin\{[a-z*]+\})-)?(?<![\d.])\d+(?:\.\d+)?(?![\d.]|\s*(?:pt|em|ex|mu|px|cm|mm|bp|in)\b)
+ *
+ * scanned by hand (the unit test holds the two to the same answers): every live frame scans each
+ * changed line, and the expression's callbacks and match arrays were most of what that allocated.
  */
-const NUMBER =
-  /#[0-9A-Fa-f]{3,8}|(?:(?<=^|[=(,{&\s]|\\begin\{[a-z*]+\})-)?(?<![\d.])\d+(?:\.\d+)?(?![\d.]|\s*(?:pt|em|ex|mu|px|cm|mm|bp|in)\b)/g;
 /** KaTeX's minus sign. */
 const MINUS = '\u2212';
 const digitsOf = (n: string): string => (n[0] === '-' ? n.slice(1) : n);
+
+const isDigit = (c: number): boolean => c >= 48 && c <= 57;
+const isDigitOrPoint = (c: number): boolean => (c >= 48 && c <= 57) || c === 46;
+const isHex = (c: number): boolean => (c >= 48 && c <= 57) || (c >= 65 && c <= 70) || (c >= 97 && c <= 102);
+const isWord = (c: number): boolean =>
+  (c >= 48 && c <= 57) || (c >= 65 && c <= 90) || (c >= 97 && c <= 122) || c === 95;
+/** A regular expression's `\s`. */
+function isSpace(c: number): boolean {
+  if (c <= 32) return c === 32 || (c >= 9 && c <= 13);
+  return (
+    c === 0xa0 ||
+    c === 0x1680 ||
+    (c >= 0x2000 && c <= 0x200a) ||
+    c === 0x2028 ||
+    c === 0x2029 ||
+    c === 0x202f ||
+    c === 0x205f ||
+    c === 0x3000 ||
+    c === 0xfeff
+  );
+}
+const UNITS = ['pt', 'em', 'ex', 'mu', 'px', 'cm', 'mm', 'bp', 'in'] as const;
+
+/** Whether a length unit (then a word boundary) follows `at`, after any spaces. */
+function unitAt(tex: string, at: number): boolean {
+  let k = at;
+  while (k < tex.length && isSpace(tex.charCodeAt(k))) k++;
+  if (k + 2 < tex.length && isWord(tex.charCodeAt(k + 2))) return false;
+  for (let u = 0; u < UNITS.length; u++) if (tex.startsWith(UNITS[u], k)) return true;
+  return false;
+}
+
+/** Whether a minus at `m` is unary: at the start, or after `=(,{&`, a space or `\begin{…}`. */
+function unaryAt(tex: string, m: number): boolean {
+  if (m === 0) return true;
+  const c = tex.charCodeAt(m - 1);
+  if (c === 61 || c === 40 || c === 44 || c === 123 || c === 38 || isSpace(c)) return true; // = ( , { &
+  if (c !== 125) return false; // }
+  let k = m - 2;
+  while (k >= 0) {
+    const d = tex.charCodeAt(k);
+    if (!((d >= 97 && d <= 122) || d === 42)) break; // a-z, *
+    k--;
+  }
+  return k < m - 2 && k >= 6 && tex.startsWith('\\begin{', k - 6);
+}
+
+/** [start, end) of each number found by the last `scan`, in pairs. Grown as needed; one scan at a time. */
+let spans = new Int32Array(64);
+
+/** Finds the numbers of `tex` (with their unary minus): their spans in `spans`; returns how many. */
+function scan(tex: string): number {
+  let n = 0;
+  const len = tex.length;
+  let i = 0;
+  while (i < len) {
+    const c = tex.charCodeAt(i);
+    if (c === 35) {
+      // '#': a colour of 3 to 8 hex digits is passed over whole.
+      let k = i + 1;
+      while (k < len && k - i <= 8 && isHex(tex.charCodeAt(k))) k++;
+      i = k - i - 1 >= 3 ? k : i + 1;
+      continue;
+    }
+    if (!isDigitOrPoint(c) || (i > 0 && isDigitOrPoint(tex.charCodeAt(i - 1)))) {
+      i++;
+      continue;
+    }
+    // A run of digits and points: a number when it is digits[.digits], whole.
+    let e = i;
+    let points = 0;
+    let pointAt = -1;
+    while (e < len && isDigitOrPoint(tex.charCodeAt(e))) {
+      if (tex.charCodeAt(e) === 46) {
+        points++;
+        pointAt = e;
+      }
+      e++;
+    }
+    const ok = isDigit(c) && (points === 0 || (points === 1 && pointAt < e - 1)) && !unitAt(tex, e);
+    if (ok) {
+      if (2 * n + 2 > spans.length) {
+        const grown = new Int32Array(spans.length * 2);
+        grown.set(spans);
+        spans = grown;
+      }
+      spans[2 * n] = i > 0 && tex.charCodeAt(i - 1) === 45 && unaryAt(tex, i - 1) ? i - 1 : i;
+      spans[2 * n + 1] = e;
+      n++;
+    }
+    i = e;
+  }
+  return n;
+}
 
 export interface TexNumbers {
   /** The TeX with every shown number replaced by `#`: two lines with one skeleton differ only in numbers. */
@@ -32,13 +131,38 @@ export interface TexNumbers {
 
 /** The shown numbers of a TeX string, in source order, and what is left around them. */
 export function splitNumbers(tex: string): TexNumbers {
+  const n = scan(tex);
   const numbers: string[] = [];
-  const skeleton = tex.replace(NUMBER, (m) => {
-    if (m[0] === '#') return m;
-    numbers.push(m);
-    return '#';
-  });
-  return { skeleton, numbers };
+  let skeleton = '';
+  let from = 0;
+  for (let k = 0; k < n; k++) {
+    skeleton += `${tex.slice(from, spans[2 * k])}#`;
+    numbers.push(tex.slice(spans[2 * k], spans[2 * k + 1]));
+    from = spans[2 * k + 1];
+  }
+  return { skeleton: skeleton + tex.slice(from), numbers };
+}
+
+/** Whether `tex`, its `n` numbers (just scanned) taken out, spells `skeleton`: no string is made. */
+function hasSkeleton(tex: string, n: number, skeleton: string): boolean {
+  let j = 0;
+  let from = 0;
+  for (let k = 0; k <= n; k++) {
+    const to = k < n ? spans[2 * k] : tex.length;
+    if (j + (to - from) > skeleton.length) return false;
+    for (let i = from; i < to; i++) if (tex.charCodeAt(i) !== skeleton.charCodeAt(j++)) return false;
+    if (k === n) break;
+    if (skeleton.charCodeAt(j++) !== 35) return false; // '#'
+    from = spans[2 * k + 1];
+  }
+  return j === skeleton.length;
+}
+
+/** Whether tex[start, end) spells `s`. */
+function spells(tex: string, start: number, end: number, s: string): boolean {
+  if (end - start !== s.length) return false;
+  for (let i = 0; i < s.length; i++) if (tex.charCodeAt(start + i) !== s.charCodeAt(i)) return false;
+  return true;
 }
 
 /**
@@ -47,17 +171,23 @@ export function splitNumbers(tex: string): TexNumbers {
  * braced where it stands for an unbraced sub- or superscript (`a_0`, `S^3`).
  */
 export function probeNumbers(tex: string): { tex: string; probes: string[] } {
+  const n = scan(tex);
   const probes: string[] = [];
-  const out = tex.replace(NUMBER, (m: string, at: number) => {
-    if (m[0] === '#') return m;
-    const p = `7${String(probes.length).padStart(3, '0')}7`;
+  let out = '';
+  let from = 0;
+  for (let k = 0; k < n; k++) {
+    const at = spans[2 * k];
+    const p = `7${String(k).padStart(3, '0')}7`;
     probes.push(p);
     // The sign stays (the probe has the line's structure); `a_0` takes one digit as its
     // subscript: the probe is braced to stay whole there.
-    const sign = m[0] === '-' ? '-' : '';
-    return tex[at - 1] === '_' || tex[at - 1] === '^' ? `{${sign}${p}}` : `${sign}${p}`;
-  });
-  return { tex: out, probes };
+    const sign = tex.charCodeAt(at) === 45 ? '-' : '';
+    const before = tex[at - 1];
+    out += tex.slice(from, at);
+    out += before === '_' || before === '^' ? `{${sign}${p}}` : `${sign}${p}`;
+    from = spans[2 * k + 1];
+  }
+  return { tex: out + tex.slice(from), probes };
 }
 
 /**
@@ -230,7 +360,7 @@ function setSign(slot: SignSlot, negative: boolean): void {
   const { piece } = slot;
   if (!slot.mathml) {
     piece.cut.parts[piece.part - 1] = negative ? MINUS : '';
-    piece.cut.node.data = piece.cut.parts.join('');
+    piece.cut.node.data = joined(piece.cut.parts);
     return;
   }
   if (!slot.mo && negative) {
@@ -242,34 +372,57 @@ function setSign(slot: SignSlot, negative: boolean): void {
   if (slot.mo) slot.mo.data = negative ? MINUS : '';
 }
 
+/** A text node's text from its parts (most are one number alone, or with a sign slot before it). */
+function joined(parts: readonly string[]): string {
+  if (parts.length === 3) return parts[0] + parts[1] + parts[2];
+  let out = '';
+  for (let i = 0; i < parts.length; i++) out += parts[i];
+  return out;
+}
+
+/** Writes a number's digits into its run of pieces; false when they do not fit (see distribute). */
+function writeRun(run: readonly Piece[], value: string): boolean {
+  if (run.length === 1) {
+    const { cut, part } = run[0];
+    cut.parts[part] = value;
+    cut.node.data = joined(cut.parts);
+    return true;
+  }
+  const parts = distribute(value, run.map(textOf));
+  if (!parts) return false;
+  for (let i = 0; i < run.length; i++) {
+    run[i].cut.parts[run[i].part] = parts[i];
+    run[i].cut.node.data = joined(run[i].cut.parts);
+  }
+  return true;
+}
+
 /**
  * Writes the numbers of `tex` into a line typeset earlier. False when `tex` has another shape than
  * the slots' line (or a number too short for its pieces): the caller typesets it again, which also
- * replaces whatever was half written.
+ * replaces whatever was half written. Makes no string but the numbers that changed.
  */
 export function patchNumbers(slots: NumberSlots, tex: string): boolean {
-  const { skeleton, numbers } = splitNumbers(tex);
-  if (skeleton !== slots.skeleton || numbers.length !== slots.numbers.length) return false;
-  for (let k = 0; k < numbers.length; k++) {
-    if (numbers[k] === slots.numbers[k]) continue;
+  const n = scan(tex);
+  if (n !== slots.numbers.length || !hasSkeleton(tex, n, slots.skeleton)) return false;
+  for (let k = 0; k < n; k++) {
+    const start = spans[2 * k];
+    const end = spans[2 * k + 1];
+    if (spells(tex, start, end, slots.numbers[k])) continue;
+    const number = tex.slice(start, end);
     // A sign that changes: the typeset minus is emptied or filled again; a number typeset positive
     // gets its minus written just before its digits (and taken away again).
-    const negative = numbers[k][0] === '-';
-    const typesetNegative = slots.minus[k].length > 0;
+    const negative = number.charCodeAt(0) === 45;
+    const minus = slots.minus[k];
+    const plus = slots.plus[k];
     // (A number typeset positive whose digits do not start a text node has nowhere for a minus.)
-    if (negative && !typesetNegative && slots.plus[k].length !== slots.runs[k].length) return false;
-    for (const m of slots.minus[k]) m.data = negative ? MINUS : '';
-    for (const p of slots.plus[k]) setSign(p, negative);
-    const value = digitsOf(numbers[k]);
-    for (const run of slots.runs[k]) {
-      const parts = distribute(value, run.map(textOf));
-      if (!parts) return false;
-      run.forEach((p, i) => {
-        p.cut.parts[p.part] = parts[i];
-        p.cut.node.data = p.cut.parts.join('');
-      });
-    }
-    slots.numbers[k] = numbers[k];
+    if (negative && minus.length === 0 && plus.length !== slots.runs[k].length) return false;
+    for (let i = 0; i < minus.length; i++) minus[i].data = negative ? MINUS : '';
+    for (let i = 0; i < plus.length; i++) setSign(plus[i], negative);
+    const value = negative ? number.slice(1) : number;
+    const runs = slots.runs[k];
+    for (let r = 0; r < runs.length; r++) if (!writeRun(runs[r], value)) return false;
+    slots.numbers[k] = number;
   }
   if (slots.annotation) slots.annotation.data = tex;
   return true;

@@ -32,6 +32,43 @@ describe('splitNumbers', () => {
       ),
     );
   });
+  it('is the regular expression it was written from (scanned by hand, the same numbers and skeleton)', () => {
+    const NUMBER =
+      /#[0-9A-Fa-f]{3,8}|(?:(?<=^|[=(,{&\s]|\\begin\{[a-z*]+\})-)?(?<![\d.])\d+(?:\.\d+)?(?![\d.]|\s*(?:pt|em|ex|mu|px|cm|mm|bp|in)\b)/g;
+    const byRegex = (tex: string): { skeleton: string; numbers: string[] } => {
+      const numbers: string[] = [];
+      const skeleton = tex.replace(NUMBER, (m) => {
+        if (m[0] === '#') return m;
+        numbers.push(m);
+        return '#';
+      });
+      return { skeleton, numbers };
+    };
+    const piece = fc.constantFrom(
+      ...['0', '1', '25', '7', '.', '-', '=', '(', ',', '{', '}', '&', ' ', '\n', '\u00a0', '#'],
+      ...['a', 'F', 'e', 'm', 'p', 't', 'x', 'in', 'pt', ' em', 'mux', '_', '^', '\\', '\\begin{pmatrix}'],
+      ...['\\begin{a*}', '\\begin{}', 'begin{b}', '#D55E00', '#abc', '#12', '\\circ', '−'],
+    );
+    fc.assert(
+      fc.property(fc.array(piece, { maxLength: 24 }), (pieces) => {
+        const tex = pieces.join('');
+        const got = splitNumbers(tex);
+        const want = byRegex(tex);
+        expect(got.numbers).toEqual(want.numbers);
+        expect(got.skeleton).toBe(want.skeleton);
+      }),
+      { numRuns: 5000 },
+    );
+    for (const tex of [
+      '#1234567890',
+      '#abcdefab5',
+      '-1 = -2',
+      '\\begin{pmatrix}-1&-0.5\\end{pmatrix}',
+      '2 in',
+      '2 inch',
+    ])
+      expect(splitNumbers(tex)).toEqual(byRegex(tex));
+  });
   it('a binary minus is not a sign', () => {
     expect(splitNumbers('x - 0.5 = -0.25').numbers).toEqual(['0.5', '-0.25']);
     expect(splitNumbers('a_0 - 1').numbers).toEqual(['0', '1']);
