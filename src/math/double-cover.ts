@@ -18,12 +18,7 @@
  *
  * Every function that takes an `out` writes it and returns it; `out` may alias an input.
  */
-import * as internal from './quat-internal';
 import type { MutQuat, MutVec3, Quat, Vec3 } from './types';
-
-// Module-local bindings of the kernels' helpers: a dev-server or test transform may turn an imported
-// binding into a getter call on every use, and these run per point of a frame.
-const { rotateByUnit } = internal;
 
 /** The largest rotation angle the double-cover scene uses: two full turns, 4π, in degrees. */
 export const TWO_TURNS_DEG = 720;
@@ -289,14 +284,6 @@ export interface BeltBasis {
 /** Floats per sample that `beltCurve` writes: centre (3), across (3), normal (3). */
 export const BELT_SAMPLE_STRIDE = 9;
 
-const _f: MutQuat = [1, 0, 0, 0];
-const _n0: MutVec3 = [0, 0, 1];
-
-/** v rotated by the unit quaternion q (`rotateByUnit`), written at out[o..o + 2]. */
-function rotateUnit(q: Quat, v: Vec3, out: Float64Array, o: number): void {
-  rotateByUnit(q[0], q[1], q[2], q[3], v, out, o);
-}
-
 /**
  * Samples the belt for drawing: `samples + 1` points s = 0, 1/samples, ..., 1, each with its centre,
  * its across direction F(s) w0 and its normal F(s)(t0 × w0), F(s) the framing of `beltFrame`.
@@ -324,14 +311,31 @@ export function beltCurve(
   if (out.length < BELT_SAMPLE_STRIDE * (samples + 1)) {
     throw new RangeError('beltCurve: out is too short for the number of samples');
   }
-  const t0 = basis.along;
-  const w0 = basis.across;
-  const n0 = _n0;
-  n0[0] = t0[1] * w0[2] - t0[2] * w0[1];
-  n0[1] = t0[2] * w0[0] - t0[0] * w0[2];
-  n0[2] = t0[0] * w0[1] - t0[1] * w0[0];
-  // First pass: frames, and G(s) accumulated into the centre slots (the tangent F t0 goes into the
-  // normal slot temporarily).
+  const t0x = basis.along[0];
+  const t0y = basis.along[1];
+  const t0z = basis.along[2];
+  const w0x = basis.across[0];
+  const w0y = basis.across[1];
+  const w0z = basis.across[2];
+  const n0x = t0y * w0z - t0z * w0y;
+  const n0y = t0z * w0x - t0x * w0z;
+  const n0z = t0x * w0y - t0y * w0x;
+  // beltFrame's v (the axis the untwist swings u towards) is the same for every s.
+  const ct = Math.cos(Math.PI * tau);
+  const st = Math.sin(Math.PI * tau);
+  const u0 = u[0];
+  const u1 = u[1];
+  const u2 = u[2];
+  const v0 = ct * u0 + st * w[0];
+  const v1 = ct * u1 + st * w[1];
+  const v2 = ct * u2 + st * w[2];
+  const dot = u0 * v0 + u1 * v1 + u2 * v2;
+  const k0 = u1 * v2 - u2 * v1;
+  const k1 = u2 * v0 - u0 * v2;
+  const k2 = u0 * v1 - u1 * v0;
+  // First pass: frames, and G(s) accumulated into the centre slots. Everything is written out here,
+  // beltFrame and rotateByUnit inline: the loop runs every frame of the belt trick, and calls that
+  // take numbers box them where the engine does not inline them (about 8 kB a frame).
   let gx = 0;
   let gy = 0;
   let gz = 0;
@@ -341,11 +345,35 @@ export function beltCurve(
   const ds = 1 / samples;
   for (let i = 0; i <= samples; i++) {
     const o = BELT_SAMPLE_STRIDE * i;
-    beltFrame(u, w, angleRad, tau, i * ds, _f);
-    rotateUnit(_f, t0, out, o + 6);
-    const tx = out[o + 6];
-    const ty = out[o + 7];
-    const tz = out[o + 8];
+    // F(s) = beltFrame(u, w, angleRad, tau, s) = (c, sn u)(c, sn v), half = s θ / 4.
+    const half = (i * ds * angleRad) / 4;
+    const c = Math.cos(half);
+    const sn = Math.sin(half);
+    const ss = sn * sn;
+    const cs = c * sn;
+    const a0 = c * c - ss * dot;
+    const x1 = cs * (u0 + v0) + ss * k0;
+    const x2 = cs * (u1 + v1) + ss * k1;
+    const x3 = cs * (u2 + v2) + ss * k2;
+    // R_F t0, R_F w0, R_F n0 (rotateByUnit: v + 2 a0 (x × v) + 2 x × (x × v)).
+    let c1 = x2 * t0z - x3 * t0y;
+    let c2 = x3 * t0x - x1 * t0z;
+    let c3 = x1 * t0y - x2 * t0x;
+    const tx = t0x + 2 * (a0 * c1 + x2 * c3 - x3 * c2);
+    const ty = t0y + 2 * (a0 * c2 + x3 * c1 - x1 * c3);
+    const tz = t0z + 2 * (a0 * c3 + x1 * c2 - x2 * c1);
+    c1 = x2 * w0z - x3 * w0y;
+    c2 = x3 * w0x - x1 * w0z;
+    c3 = x1 * w0y - x2 * w0x;
+    out[o + 3] = w0x + 2 * (a0 * c1 + x2 * c3 - x3 * c2);
+    out[o + 4] = w0y + 2 * (a0 * c2 + x3 * c1 - x1 * c3);
+    out[o + 5] = w0z + 2 * (a0 * c3 + x1 * c2 - x2 * c1);
+    c1 = x2 * n0z - x3 * n0y;
+    c2 = x3 * n0x - x1 * n0z;
+    c3 = x1 * n0y - x2 * n0x;
+    out[o + 6] = n0x + 2 * (a0 * c1 + x2 * c3 - x3 * c2);
+    out[o + 7] = n0y + 2 * (a0 * c2 + x3 * c1 - x1 * c3);
+    out[o + 8] = n0z + 2 * (a0 * c3 + x1 * c2 - x2 * c1);
     if (i > 0) {
       gx += 0.5 * ds * (px + tx);
       gy += 0.5 * ds * (py + ty);
@@ -357,16 +385,14 @@ export function beltCurve(
     out[o] = gx;
     out[o + 1] = gy;
     out[o + 2] = gz;
-    rotateUnit(_f, w0, out, o + 3);
-    rotateUnit(_f, n0, out, o + 6);
   }
   // Second pass: c(s) = s t0 + bend (G(s) − s G(1)).
   for (let i = 0; i <= samples; i++) {
     const o = BELT_SAMPLE_STRIDE * i;
     const s = i * ds;
-    out[o] = s * t0[0] + bend * (out[o] - s * gx);
-    out[o + 1] = s * t0[1] + bend * (out[o + 1] - s * gy);
-    out[o + 2] = s * t0[2] + bend * (out[o + 2] - s * gz);
+    out[o] = s * t0x + bend * (out[o] - s * gx);
+    out[o + 1] = s * t0y + bend * (out[o + 1] - s * gy);
+    out[o + 2] = s * t0z + bend * (out[o + 2] - s * gz);
   }
   return out;
 }

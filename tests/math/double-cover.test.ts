@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import * as THREE from 'three';
 import {
   antipode,
   BELT_SAMPLE_STRIDE,
@@ -336,6 +337,58 @@ describe('beltCurve', () => {
         1e-12,
       );
     }
+  });
+
+  it('is beltFrame sample by sample, turned by three.js (its loop writes both out inline)', () => {
+    fc.assert(
+      fc.property(
+        finiteAxis,
+        fc.double({ min: -720, max: 720, noNaN: true }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.double({ min: 0, max: 2, noNaN: true }),
+        (axis, deg, tau, bend) => {
+          const u = unitAxis(axis);
+          const w = perpendicularTowards(u, [0, 1, 0]);
+          const angle = (deg * Math.PI) / 180;
+          const out = beltCurve(u, w, angle, tau, basis, samples, bend, buf());
+          const t0 = new THREE.Vector3(...basis.along);
+          const w0 = new THREE.Vector3(...basis.across);
+          const n0 = t0.clone().cross(w0);
+          const g: number[][] = [];
+          let sum = new THREE.Vector3();
+          let prev = new THREE.Vector3();
+          for (let i = 0; i <= samples; i++) {
+            const [a, b, c, d] = beltFrame(u, w, angle, tau, i / samples);
+            const q = new THREE.Quaternion(b, c, d, a);
+            const t = t0.clone().applyQuaternion(q);
+            if (i > 0)
+              sum = sum.add(
+                prev
+                  .clone()
+                  .add(t)
+                  .multiplyScalar(0.5 / samples),
+              );
+            prev = t;
+            g.push(sum.toArray());
+            const o = BELT_SAMPLE_STRIDE * i;
+            expect(maxDiff(out.subarray(o + 3, o + 6), w0.clone().applyQuaternion(q).toArray())).toBeLessThan(
+              1e-12,
+            );
+            expect(maxDiff(out.subarray(o + 6, o + 9), n0.clone().applyQuaternion(q).toArray())).toBeLessThan(
+              1e-12,
+            );
+          }
+          const end = g[samples];
+          for (let i = 0; i <= samples; i++) {
+            const s = i / samples;
+            const want = [0, 1, 2].map((k) => s * basis.along[k] + bend * (g[i][k] - s * end[k]));
+            const o = BELT_SAMPLE_STRIDE * i;
+            expect(maxDiff(out.subarray(o, o + 3), want)).toBeLessThan(1e-12);
+          }
+        },
+      ),
+      { numRuns: 60 },
+    );
   });
 
   it('is straight when the twist is about the belt itself', () => {
