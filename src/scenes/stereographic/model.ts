@@ -73,6 +73,38 @@ function unit(v: readonly number[]): MutVec3 {
   return l > 0 ? [v[0] / l, v[1] / l, v[2] / l] : [0, 0, 1];
 }
 
+/**
+ * The parts of the last model that depend on the circle or the base points alone, kept for the next:
+ * during an animation the shell builds a model every frame with only q (or the angle) changed, and
+ * the fibres of the base points were most of what that allocated. Shared between models, like every
+ * model's arrays they are read, never written.
+ */
+let lastCircle: { kind: Params['circle']; place: number; value: StereoModel['circle'] } | null = null;
+let lastBase: { values: readonly number[]; base: MutVec3[]; fibres: SpaceCurve[] } | null = null;
+
+function sameNumbers(a: readonly number[], b: readonly number[]): boolean {
+  if (a === b) return true;
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (!Object.is(a[i], b[i])) return false;
+  return true;
+}
+
+function circleOf(kind: Params['circle'], place: number): StereoModel['circle'] {
+  if (lastCircle && lastCircle.kind === kind && Object.is(lastCircle.place, place)) return lastCircle.value;
+  const plane = circlePlane(kind, place);
+  const value = { ...plane, image: circleImageS2(plane.normal, plane.offset) };
+  lastCircle = { kind, place, value };
+  return value;
+}
+
+function baseOf(values: readonly number[]): { base: MutVec3[]; fibres: SpaceCurve[] } {
+  if (lastBase && sameNumbers(lastBase.values, values)) return lastBase;
+  const base: MutVec3[] = [];
+  for (let i = 0; i + 2 < values.length; i += 3) base.push([values[i], values[i + 1], values[i + 2]]);
+  lastBase = { values: [...values], base, fibres: base.map((b) => fibreCurve(b)) };
+  return lastBase;
+}
+
 /** Builds the model, once per state (the shell calls it). */
 export function model(state: SceneState<Params>): StereoModel {
   const p = state.params;
@@ -82,8 +114,7 @@ export function model(state: SceneState<Params>): StereoModel {
   const atN = Math.abs(p.angle - 90) < 1e-9;
   const s1 = { angleRad, x, image: atN ? null : stereographicS1(x[0], x[1]) };
 
-  const plane = circlePlane(p.circle, p.place);
-  const circle = { ...plane, image: circleImageS2(plane.normal, plane.offset) };
+  const circle = circleOf(p.circle, p.place);
 
   const q = p.q;
   const aa = toAxisAngle(q);
@@ -103,9 +134,7 @@ export function model(state: SceneState<Params>): StereoModel {
     stereographicS2([-axis[0], -axis[1], -axis[2]]),
   ];
 
-  const base: MutVec3[] = [];
-  for (let i = 0; i + 2 < p.base.length; i += 3) base.push([p.base[i], p.base[i + 1], p.base[i + 2]]);
-  const fibres = base.map((b) => fibreCurve(b));
+  const { base, fibres } = baseOf(p.base);
 
   return {
     s1,
