@@ -280,6 +280,78 @@ export function eulerRatesFor(
   return out;
 }
 
+const _A: MutVec3 = [0, 0, 0];
+const _B: MutVec3 = [0, 0, 0];
+
+/**
+ * `eulerRatesFor` at `count` middle angles, the outer and inner angles those of `anglesRad` (its
+ * middle angle is not read): the rates for `middleRad[s]` at out[3s], out[3s + 1], out[3s + 2], in the
+ * angle list's order. The same numbers, for a curve of many samples (the gimbal scene's rate plot):
+ * what does not depend on the middle angle (e_o, m, ℓ and the two vectors n is made of) is found
+ * once, and the loop calls no function, so an engine that has not optimised it yet boxes no number.
+ * With e_inner ⊥ e_middle, n(α_m) = R_outer R_middle(α_m) e_inner = cos α_m · R_outer e_inner +
+ * sin α_m · R_outer (e_middle × e_inner) (Rodrigues' formula).
+ * @throws RangeError for a bad order, non-finite angles, or a `count` the arrays do not hold.
+ */
+export function eulerRatesAlongMiddle(
+  omega: Vec3,
+  anglesRad: Vec3,
+  order: string,
+  middleRad: ArrayLike<number>,
+  count: number,
+  out: Float64Array,
+): Float64Array {
+  const seq = parseEulerOrder(order);
+  const oi = seq.outer.angleIndex;
+  const ii = seq.inner.angleIndex;
+  if (!(Number.isFinite(anglesRad[oi]) && Number.isFinite(anglesRad[ii])))
+    throw new RangeError(
+      'eulerRatesAlongMiddle: the outer and inner angles must be finite numbers (radians)',
+    );
+  if (!Number.isInteger(count) || count < 0 || count > middleRad.length || out.length < 3 * count)
+    throw new RangeError('eulerRatesAlongMiddle: count must be a whole number the arrays hold');
+  const oa = seq.outer.axis;
+  const ao = anglesRad[oi];
+  rotateAboutAxis(oa, ao, unit(seq.middle.axis, _a), _m);
+  unit(oa, _a);
+  const lx = _a[1] * _m[2] - _a[2] * _m[1];
+  const ly = _a[2] * _m[0] - _a[0] * _m[2];
+  const lz = _a[0] * _m[1] - _a[1] * _m[0];
+  rotateAboutAxis(oa, ao, unit(seq.inner.axis, _a), _A);
+  unit(seq.middle.axis, _a);
+  unit(seq.inner.axis, _b);
+  _n[0] = _a[1] * _b[2] - _a[2] * _b[1];
+  _n[1] = _a[2] * _b[0] - _a[0] * _b[2];
+  _n[2] = _a[0] * _b[1] - _a[1] * _b[0];
+  rotateAboutAxis(oa, ao, _n, _B);
+  const wx = omega[0];
+  const wy = omega[1];
+  const wz = omega[2];
+  const wo = omega[oa];
+  const wm = wx * _m[0] + wy * _m[1] + wz * _m[2];
+  const wl = wx * lx + wy * ly + wz * lz;
+  const lostAtLock = Math.abs(wl) <= LOST_AXIS_REL * Math.hypot(wx, wy, wz) ? 0 : NaN;
+  const al = _A[0] * lx + _A[1] * ly + _A[2] * lz;
+  const bl = _B[0] * lx + _B[1] * ly + _B[2] * lz;
+  const ao_ = _A[oa];
+  const bo = _B[oa];
+  const shift = seq.proper ? 0 : Math.PI / 2;
+  for (let s = 0; s < count; s++) {
+    const am = middleRad[s];
+    if (!Number.isFinite(am))
+      throw new RangeError('eulerRatesAlongMiddle: the middle angles must be finite numbers (radians)');
+    const c = Math.cos(am);
+    const sn = Math.sin(am);
+    // isGimbalLock: within GIMBAL_LOCK_RAD of the nearest singular middle angle (nearestLockAngle).
+    const lock = shift + Math.PI * Math.round((am - shift) / Math.PI);
+    const inner = Math.abs(am - lock) <= GIMBAL_LOCK_RAD ? lostAtLock : wl / (c * al + sn * bl);
+    out[3 * s + ii] = inner;
+    out[3 * s + 1] = wm;
+    out[3 * s + oi] = wo - (c * ao_ + sn * bo) * inner;
+  }
+  return out;
+}
+
 /**
  * The lost axis: the unit world direction e_outer × R_outer e_middle, perpendicular to J's outer and
  * middle columns (which are always orthogonal unit vectors). At the lock the inner column is ±e_outer,

@@ -9,6 +9,7 @@ import {
   eulerRateDeterminant,
   eulerRateMatrix,
   eulerRateRank,
+  eulerRatesAlongMiddle,
   eulerRatesFor,
   equivalentEulerAngles,
   isGimbalLock,
@@ -253,6 +254,60 @@ describe('eulerRatesFor', () => {
     const atLock = eulerRatesFor([1, 0, 0], [0, Math.PI / 2, 0], 'xyz');
     expect(Number.isNaN(atLock[0]) && Number.isNaN(atLock[2])).toBe(true);
     expect(atLock[1]).toBe(0);
+  });
+});
+
+describe('eulerRatesAlongMiddle', () => {
+  it('is eulerRatesFor at each middle angle, the lock and its neighbourhood included', () => {
+    fc.assert(
+      fc.property(
+        triple,
+        orderArb,
+        fc.tuple(angle, angle, angle),
+        fc.array(
+          fc.oneof(angle, fc.constantFrom(0, Math.PI / 2, -Math.PI / 2, Math.PI, Math.PI / 2 + 1e-7)),
+          {
+            minLength: 1,
+            maxLength: 12,
+          },
+        ),
+        (t, order, w, mids) => {
+          const out = eulerRatesAlongMiddle(
+            w,
+            t,
+            order,
+            mids,
+            mids.length,
+            new Float64Array(3 * mids.length),
+          );
+          mids.forEach((am, s) => {
+            const want = eulerRatesFor(w, [t[0], am, t[2]], order);
+            const got = [...out.subarray(3 * s, 3 * s + 3)];
+            for (let k = 0; k < 3; k++) {
+              if (Number.isNaN(want[k])) expect(got[k]).toBeNaN();
+              // Near the lock the rates are 1/det J: compared relatively, as eulerRatesFor's own error is.
+              else expect(Math.abs(got[k] - want[k])).toBeLessThan(1e-9 * (1 + Math.abs(want[k])) ** 2);
+            }
+          });
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
+
+  it('rejects bad angles and counts the arrays do not hold', () => {
+    expect(() => eulerRatesAlongMiddle([1, 0, 0], [NaN, 0, 0], 'xyz', [0], 1, new Float64Array(3))).toThrow(
+      RangeError,
+    );
+    expect(() =>
+      eulerRatesAlongMiddle([1, 0, 0], [0, 0, 0], 'xyz', [Infinity], 1, new Float64Array(3)),
+    ).toThrow(RangeError);
+    expect(() => eulerRatesAlongMiddle([1, 0, 0], [0, 0, 0], 'xyz', [0, 1], 2, new Float64Array(3))).toThrow(
+      RangeError,
+    );
+    expect(() => eulerRatesAlongMiddle([1, 0, 0], [0, 0, 0], 'xyz', [0], 2, new Float64Array(6))).toThrow(
+      RangeError,
+    );
   });
 });
 

@@ -11,7 +11,7 @@ import { h, svg } from '../../app/dom';
 import { fill, fmt } from '../../app/format';
 import { createPlot, type Dash, type Plot, type SeriesSpec } from '../../app/plot';
 import { tr, type Lang } from '../../app/types';
-import { eulerRatesFor } from '../../math';
+import { eulerRatesAlongMiddle } from '../../math';
 import type { ColorToken } from '../../render/colors';
 import { ANGLE_SYMBOLS, AXIS_NAMES, DEG, type GimbalModel } from './model';
 import { plotTitle } from './describe';
@@ -43,22 +43,23 @@ const newSamples = (): Samples => ({
   x: new Float64Array(SAMPLES),
   y: [new Float64Array(SAMPLES), new Float64Array(SAMPLES), new Float64Array(SAMPLES)],
 });
-const _a: [number, number, number] = [0, 0, 0];
-const _r: [number, number, number] = [0, 0, 0];
+/** The middle angles of the samples (rad) and the three rates at each, in place. */
+const _mid = new Float64Array(SAMPLES);
+const _rates = new Float64Array(3 * SAMPLES);
 
 /** The rates of θ, φ, ψ for ω = e_axis over the middle angle's range; clamped to the plot, cut where they leave it far. */
 function samples(m: GimbalModel, axis: 0 | 1 | 2, x0: number, x1: number, out: Samples): Samples {
-  _a[0] = m.anglesRad[0];
-  _a[2] = m.anglesRad[2];
   for (let s = 0; s < SAMPLES; s++) {
     const deg = x0 + ((x1 - x0) * s) / (SAMPLES - 1);
-    _a[1] = deg * DEG;
-    eulerRatesFor(UNIT_OMEGA[axis], _a, m.order, _r);
     out.x[s] = deg;
-    for (let k = 0; k < 3; k++) {
-      const v = _r[k];
-      out.y[k][s] =
-        Number.isFinite(v) && Math.abs(v) <= 4 * Y_MAX ? Math.max(-Y_MAX, Math.min(Y_MAX, v)) : NaN;
+    _mid[s] = deg * DEG;
+  }
+  eulerRatesAlongMiddle(UNIT_OMEGA[axis], m.anglesRad, m.order, _mid, SAMPLES, _rates);
+  for (let k = 0; k < 3; k++) {
+    const y = out.y[k];
+    for (let s = 0; s < SAMPLES; s++) {
+      const v = _rates[3 * s + k];
+      y[s] = Number.isFinite(v) && Math.abs(v) <= 4 * Y_MAX ? Math.max(-Y_MAX, Math.min(Y_MAX, v)) : NaN;
     }
   }
   return out;
