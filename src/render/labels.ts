@@ -221,6 +221,45 @@ interface Rec {
   shown: boolean;
   /** Its leader line (hidden while the label sits at or beside its anchor). */
   leader: Leader;
+  /** Its transform as CSS Typed OM objects, made once (null where the browser has none). */
+  move: Move | null;
+}
+
+/** A label's `translate(x, y)` whose two numbers are set in place. */
+interface Move {
+  readonly x: CSSUnitValue;
+  readonly y: CSSUnitValue;
+  readonly value: CSSTransformValue;
+}
+
+/**
+ * Whether this browser has CSS Typed OM (Chromium does): a moved label then gets its two numbers set
+ * on objects made once, instead of a new `translate(…px,…px)` string (and the strings of its two
+ * numbers) a label a frame. Elsewhere the string.
+ */
+const TYPED_OM =
+  typeof CSSUnitValue === 'function' &&
+  typeof CSSTranslate === 'function' &&
+  typeof CSSTransformValue === 'function' &&
+  typeof HTMLElement !== 'undefined' &&
+  'attributeStyleMap' in HTMLElement.prototype;
+
+function createMove(): Move | null {
+  if (!TYPED_OM) return null;
+  const x = new CSSUnitValue(0, 'px');
+  const y = new CSSUnitValue(0, 'px');
+  return { x, y, value: new CSSTransformValue([new CSSTranslate(x, y)]) };
+}
+
+/** Moves a label's element to (x, y) px. */
+function writeMove(el: HTMLElement, move: Move | null, x: number, y: number): void {
+  if (!move) {
+    el.style.transform = `translate(${x}px,${y}px)`;
+    return;
+  }
+  move.x.value = x;
+  move.y.value = y;
+  el.attributeStyleMap.set('transform', move.value);
 }
 
 const _v = new THREE.Vector3();
@@ -353,7 +392,7 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
       const x = Math.round((place.cx[i] + place.dx[i] - r.w / 2) * 10) / 10;
       const y = Math.round((place.cy[i] + place.dy[i] - r.h / 2) * 10) / 10;
       if (x !== r.tx || y !== r.ty) {
-        r.el.style.transform = `translate(${x}px,${y}px)`;
+        writeMove(r.el, r.move, x, y);
         r.tx = x;
         r.ty = y;
       }
@@ -411,6 +450,7 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
         ty: NaN,
         shown: true,
         leader: createLeader(leaders),
+        move: createMove(),
       };
       rec.leader.line.style.color = div.style.color;
       recs.push(rec);
