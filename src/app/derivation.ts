@@ -91,9 +91,14 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
     return { root, title, math, note, erratum, erratumText, erratumLabel, tex: null, slots: undefined };
   }
 
+  /** What setText last wrote to each element: read back from the DOM, the text is a new string each time. */
+  const written = new WeakMap<HTMLElement, string>();
   function setText(el: HTMLElement, text: string | undefined): void {
     el.hidden = !text;
-    if ((el.textContent ?? '') !== (text ?? '')) el.textContent = text ?? '';
+    const s = text ?? '';
+    if (written.get(el) === s) return;
+    el.textContent = s;
+    written.set(el, s);
   }
 
   const panel: DerivationPanel = {
