@@ -223,6 +223,8 @@ interface Rec {
   leader: Leader;
   /** Its transform as CSS Typed OM objects, made once (null where the browser has none). */
   move: Move | null;
+  /** The text last written (a scene may set the same text every frame). */
+  text: string;
 }
 
 /** A label's `translate(x, y)` whose two numbers are set in place. */
@@ -294,8 +296,17 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
   let avoidList: readonly THREE.Object3D[] = [];
   let obstacles = new Float64Array(16);
 
+  // The host's size, kept by the observer below: read each frame, clientWidth would force a layout
+  // whenever the page changed since the last one (the live numbers of an animation do, every tick).
+  let width = host.clientWidth;
+  let height = host.clientHeight;
   const sizes = new ResizeObserver((entries) => {
     for (const e of entries) {
+      if (e.target === host) {
+        width = host.clientWidth;
+        height = host.clientHeight;
+        continue;
+      }
       const r = byObj.get((e.target as HTMLElement & { __qlabLabel?: CSS2DObject }).__qlabLabel!);
       if (!r) continue;
       const b = e.borderBoxSize?.[0];
@@ -304,6 +315,8 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
     }
     viewport.requestRender();
   });
+
+  sizes.observe(host);
 
   function resort(): void {
     recs.sort((a, b) => b.priority - a.priority || a.order - b.order);
@@ -328,8 +341,6 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
         purge();
         break;
       }
-    const width = host.clientWidth;
-    const height = host.clientHeight;
     const camera = options.camera ?? viewport.camera;
     // The bodies to keep clear of: their world boxes, projected.
     if (obstacles.length < avoidList.length * 4) obstacles = new Float64Array(avoidList.length * 8);
@@ -451,6 +462,7 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
         shown: true,
         leader: createLeader(leaders),
         move: createMove(),
+        text,
       };
       rec.leader.line.style.color = div.style.color;
       recs.push(rec);
@@ -461,6 +473,11 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
       return label;
     },
     setText(label, text) {
+      const r = byObj.get(label);
+      if (r) {
+        if (r.text === text) return;
+        r.text = text;
+      }
       writeLabelText(label.element, text);
       viewport.requestRender();
     },

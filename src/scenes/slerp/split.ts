@@ -85,10 +85,21 @@ export function createSplit(viewport: Viewport, s3Radius: number): Split {
   let lastH = -1;
   let lastMode: SplitMode | null = null;
 
+  // The view's size, kept by an observer: layout() runs every frame, and reading clientWidth there
+  // would force a layout whenever the page changed since the last frame.
+  let hostW = host.clientWidth;
+  let hostH = host.clientHeight;
+  const hostSize = new ResizeObserver(() => {
+    hostW = host.clientWidth;
+    hostH = host.clientHeight;
+    viewport.requestRender();
+  });
+  hostSize.observe(host);
+
   /** Lays out the regions for the view's size and mode (only when either changed). */
   function layout(): void {
-    const w = Math.max(1, host.clientWidth);
-    const h = Math.max(1, host.clientHeight);
+    const w = Math.max(1, hostW);
+    const h = Math.max(1, hostH);
     if (w === lastW && h === lastH && mode === lastMode) return;
     lastW = w;
     lastH = h;
@@ -166,6 +177,7 @@ export function createSplit(viewport: Viewport, s3Radius: number): Split {
     },
     dispose() {
       stopAfter();
+      hostSize.disconnect();
       labels.dispose();
       main.clearViewOffset();
       element.remove();
