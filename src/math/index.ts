@@ -27,6 +27,7 @@ export * from './stereographic';
 
 // Modules contributed by scenes:
 export * from './euler-rates';
+export * from './euler-equivalent';
 export * from './interpolation';
 export * from './double-cover';
 export * from './complex';

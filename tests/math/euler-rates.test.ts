@@ -11,18 +11,16 @@ import {
   eulerRateRank,
   eulerRatesAlongMiddle,
   eulerRatesFor,
-  equivalentEulerAngles,
   isGimbalLock,
   lockCombination,
   lockDistance,
   lostAxis,
-  nearestEulerAngles,
   nearestLockAngle,
   parseEulerOrder,
   quaternionRate,
-  wrapAngle,
   type AxisIndex,
 } from '../../src/math/euler-rates';
+import { equivalentEulerAngles, nearestEulerAngles, wrapAngle } from '../../src/math/euler-equivalent';
 import { GIMBAL_LOCK_RAD } from '../../src/math/tolerances';
 import { maxDiff } from './helpers';
 
