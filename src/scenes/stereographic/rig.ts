@@ -232,6 +232,8 @@ export function createRig(
         flat[3 * i + 2] = _x[2];
       }
       s.ghost.setPoints(flat, s.count);
+      // The sphere's picture is drawn as lifted, and turned by its object's rotation (setRotation).
+      s.sphere.setPoints(s.lifted, s.count);
     }
     setRotation(rotation);
   }
@@ -252,16 +254,11 @@ export function createRig(
           xyz[3 * i + 1] = _x[1];
           xyz[3 * i + 2] = _x[2];
         }
-        _y[0] = s.lifted[3 * i];
-        _y[1] = s.lifted[3 * i + 1];
-        _y[2] = s.lifted[3 * i + 2];
-        rotate(q, _y, _y);
-        flat[3 * i] = _y[0];
-        flat[3 * i + 1] = _y[1];
-        flat[3 * i + 2] = _y[2];
       }
       s.plane.set(xyz, ok, s.count, PLANE_R);
-      s.sphere.setPoints(flat, s.count);
+      // R_q on the sphere is a rigid turn: the object's rotation (three.js turns by q x q⁻¹ too,
+      // with the scalar last), not 1,100 points written again every frame.
+      s.sphere.object.quaternion.set(q[1], q[2], q[3], q[0]).normalize();
     }
     // The axis of q (through the sphere), its ends' images: the fixed points.
     const sn = Math.hypot(q[1], q[2], q[3]);
