@@ -98,8 +98,10 @@ function createMove(): Move | null {
   return { x, y, value: new CSSTransformValue([new CSSTranslate(x, y)]) };
 }
 
-/** Moves a label's element to (x, y) px. */
+/** Moves a label's element to (x, y) px (a position that is not a number leaves it where it is). */
 function writeMove(el: HTMLElement, move: Move | null, x: number, y: number): void {
+  // (A view of no size projects to NaN; the string form was ignored by CSS, Typed OM would throw.)
+  if (!Number.isFinite(x) || !Number.isFinite(y)) return;
   if (!move) {
     el.style.transform = `translate(${x}px,${y}px)`;
     return;
