@@ -97,6 +97,9 @@ test('the hosted page installs a service worker; offline, a reload, another scen
   // worker and is neither reloaded nor asked anything; the lab opened afresh gets the new one.
   await page.goto('./?scene=slerp&lang=en');
   await expect(page.locator('html')).toHaveAttribute('data-qlab-ready', 'slerp', { timeout: 30_000 });
+  // The page registers its own worker (sw.js) 2 s after its first frame: wait for it, or it may
+  // come in the middle of the update below and replace it (the test then saw sw.js waiting).
+  await expect(page.locator('html')).toHaveAttribute('data-qlab-pwa', 'registered', { timeout: 30_000 });
   const waiting = await page.evaluate(async () => {
     (window as unknown as { marker: number }).marker = 1;
     const reg = await navigator.serviceWorker.register('sw.js?update=2', { scope: './' });
