@@ -70,7 +70,8 @@ export function createPlaneGizmo(options: PlaneGizmoOptions): PlaneGizmo {
   group.add(disc);
 
   const rimMat = new THREE.MeshBasicMaterial({ color });
-  const rim = new THREE.Mesh(new THREE.TorusGeometry(radius, 0.012, 6, 96), rimMat);
+  // 72 segments: within 0.25 px of a circle 250 px across, a quarter fewer triangles than 96.
+  const rim = new THREE.Mesh(new THREE.TorusGeometry(radius, 0.012, 6, 72), rimMat);
   group.add(rim);
 
   const solid = new THREE.MeshStandardMaterial({ color, roughness: 0.5 });

@@ -159,9 +159,11 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
   const oneDot = new THREE.Mesh(dotGeometry, oneMaterial);
   group.add(oneDot);
 
-  // The sphere of pure unit quaternions, and its three great circles through ±i, ±j, ±k.
+  // The sphere of pure unit quaternions, and its three great circles through ±i, ±j, ±k. 40 × 26
+  // facets: a sphere 200 px across is within 0.8 px of round at its rim (software WebGL pays for
+  // each triangle every frame; 48 × 32 drew 45 % more).
   const sphere = new THREE.Mesh(
-    new THREE.SphereGeometry(1, 48, 32),
+    new THREE.SphereGeometry(1, 40, 26),
     new THREE.MeshBasicMaterial({
       color: neutral,
       transparent: true,
