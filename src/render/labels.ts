@@ -254,7 +254,10 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
         r.tx = x;
         r.ty = y;
       }
-      const lead = leaderFor(place.cx[i], place.cy[i], place.dx[i], place.dy[i], r.w, r.h, _leader);
+      // A label on its anchor (the first spot, where most labels are) never needs a leader.
+      const lead =
+        place.choice[i] !== 0 &&
+        leaderFor(place.cx[i], place.cy[i], place.dx[i], place.dy[i], r.w, r.h, _leader);
       writeLeader(r.leader, lead, _leader);
       // A shown leader takes its label's colour, also one a scene set on the element itself.
       if (lead && r.leader.line.style.color !== r.el.style.color)

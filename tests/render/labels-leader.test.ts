@@ -20,6 +20,20 @@ import {
 const out = new Float64Array(4);
 
 describe('leaderFor', () => {
+  it('draws none for a label on its anchor, whatever its size (the layer skips the call there)', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: -1e4, max: 1e4, noNaN: true }),
+        fc.double({ min: -1e4, max: 1e4, noNaN: true }),
+        fc.double({ min: 0, max: 2000, noNaN: true }),
+        fc.double({ min: 0, max: 2000, noNaN: true }),
+        (cx, cy, w, h) => {
+          expect(CANDIDATES[0]).toEqual([0, 0]);
+          expect(leaderFor(cx, cy, 0, 0, w, h, out)).toBe(false);
+        },
+      ),
+    );
+  });
   it('draws none at the anchor or on the spots beside it, for labels of usual sizes', () => {
     const beside = CANDIDATES.filter(([, ry]) => Math.abs(ry) <= 1.05);
     expect(beside.length).toBeGreaterThan(4);
