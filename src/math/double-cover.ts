@@ -206,6 +206,31 @@ export function perpendicularTowards(u: Vec3, preferred: Vec3, out: MutVec3 = [0
   return out;
 }
 
+const _t = new Float64Array(7);
+/** beltCurve's frame vectors at the wall (t0, w0, n0) and as turned at one sample. */
+const _f0 = new Float64Array(9);
+const _r = new Float64Array(9);
+
+/**
+ * What beltFrame's product needs of the untwist at τ, v(τ) = cos(πτ) u + sin(πτ) w: out = [u·v,
+ * u × v (3), u + v (3)], since (c, sn u)(c, sn v) = (c² − sn² u·v, c sn (u + v) + sn² u × v).
+ */
+function untwistTerms(u: Vec3, w: Vec3, tau: number, out: Float64Array): Float64Array {
+  const ct = Math.cos(Math.PI * tau);
+  const st = Math.sin(Math.PI * tau);
+  const v0 = ct * u[0] + st * w[0];
+  const v1 = ct * u[1] + st * w[1];
+  const v2 = ct * u[2] + st * w[2];
+  out[0] = u[0] * v0 + u[1] * v1 + u[2] * v2;
+  out[1] = u[1] * v2 - u[2] * v1;
+  out[2] = u[2] * v0 - u[0] * v2;
+  out[3] = u[0] * v1 - u[1] * v0;
+  out[4] = u[0] + v0;
+  out[5] = u[1] + v1;
+  out[6] = u[2] + v2;
+  return out;
+}
+
 /**
  * The belt's framing at parameter s ∈ [0, 1] (0 at the wall, 1 at the body), as a unit quaternion.
  *
@@ -244,21 +269,14 @@ export function beltFrame(
   const half = (s * angleRad) / 4;
   const c = Math.cos(half);
   const sn = Math.sin(half);
-  const ct = Math.cos(Math.PI * tau);
-  const st = Math.sin(Math.PI * tau);
-  const u0 = u[0];
-  const u1 = u[1];
-  const u2 = u[2];
-  const v0 = ct * u0 + st * w[0];
-  const v1 = ct * u1 + st * w[1];
-  const v2 = ct * u2 + st * w[2];
   // (c, sn u)(c, sn v) = (c² − sn² u·v, c sn (u + v) + sn² u × v)   (Hamilton's product, lecture 1.1)
+  const t = untwistTerms(u, w, tau, _t);
   const ss = sn * sn;
   const cs = c * sn;
-  out[0] = c * c - ss * (u0 * v0 + u1 * v1 + u2 * v2);
-  out[1] = cs * (u0 + v0) + ss * (u1 * v2 - u2 * v1);
-  out[2] = cs * (u1 + v1) + ss * (u2 * v0 - u0 * v2);
-  out[3] = cs * (u2 + v2) + ss * (u0 * v1 - u1 * v0);
+  out[0] = c * c - ss * t[0];
+  out[1] = cs * t[4] + ss * t[1];
+  out[2] = cs * t[5] + ss * t[2];
+  out[3] = cs * t[6] + ss * t[3];
   return out;
 }
 
@@ -311,28 +329,27 @@ export function beltCurve(
   if (out.length < BELT_SAMPLE_STRIDE * (samples + 1)) {
     throw new RangeError('beltCurve: out is too short for the number of samples');
   }
-  const t0x = basis.along[0];
-  const t0y = basis.along[1];
-  const t0z = basis.along[2];
-  const w0x = basis.across[0];
-  const w0y = basis.across[1];
-  const w0z = basis.across[2];
-  const n0x = t0y * w0z - t0z * w0y;
-  const n0y = t0z * w0x - t0x * w0z;
-  const n0z = t0x * w0y - t0y * w0x;
-  // beltFrame's v (the axis the untwist swings u towards) is the same for every s.
-  const ct = Math.cos(Math.PI * tau);
-  const st = Math.sin(Math.PI * tau);
-  const u0 = u[0];
-  const u1 = u[1];
-  const u2 = u[2];
-  const v0 = ct * u0 + st * w[0];
-  const v1 = ct * u1 + st * w[1];
-  const v2 = ct * u2 + st * w[2];
-  const dot = u0 * v0 + u1 * v1 + u2 * v2;
-  const k0 = u1 * v2 - u2 * v1;
-  const k1 = u2 * v0 - u0 * v2;
-  const k2 = u0 * v1 - u1 * v0;
+  // The wall's frame t0, w0, n0 = t0 × w0, each sample turned by F(s) into _r (see the loop).
+  const t0 = basis.along;
+  const w0 = basis.across;
+  _f0[0] = t0[0];
+  _f0[1] = t0[1];
+  _f0[2] = t0[2];
+  _f0[3] = w0[0];
+  _f0[4] = w0[1];
+  _f0[5] = w0[2];
+  _f0[6] = t0[1] * w0[2] - t0[2] * w0[1];
+  _f0[7] = t0[2] * w0[0] - t0[0] * w0[2];
+  _f0[8] = t0[0] * w0[1] - t0[1] * w0[0];
+  // beltFrame's terms of the untwist are the same for every s.
+  const terms = untwistTerms(u, w, tau, _t);
+  const dot = terms[0];
+  const k0 = terms[1];
+  const k1 = terms[2];
+  const k2 = terms[3];
+  const p0 = terms[4];
+  const p1 = terms[5];
+  const p2 = terms[6];
   // First pass: frames, and G(s) accumulated into the centre slots. Everything is written out here,
   // beltFrame and rotateByUnit inline: the loop runs every frame of the belt trick, and calls that
   // take numbers box them where the engine does not inline them (about 8 kB a frame).
@@ -352,28 +369,26 @@ export function beltCurve(
     const ss = sn * sn;
     const cs = c * sn;
     const a0 = c * c - ss * dot;
-    const x1 = cs * (u0 + v0) + ss * k0;
-    const x2 = cs * (u1 + v1) + ss * k1;
-    const x3 = cs * (u2 + v2) + ss * k2;
+    const x1 = cs * p0 + ss * k0;
+    const x2 = cs * p1 + ss * k1;
+    const x3 = cs * p2 + ss * k2;
     // R_F t0, R_F w0, R_F n0 (rotateByUnit: v + 2 a0 (x × v) + 2 x × (x × v)).
-    let c1 = x2 * t0z - x3 * t0y;
-    let c2 = x3 * t0x - x1 * t0z;
-    let c3 = x1 * t0y - x2 * t0x;
-    const tx = t0x + 2 * (a0 * c1 + x2 * c3 - x3 * c2);
-    const ty = t0y + 2 * (a0 * c2 + x3 * c1 - x1 * c3);
-    const tz = t0z + 2 * (a0 * c3 + x1 * c2 - x2 * c1);
-    c1 = x2 * w0z - x3 * w0y;
-    c2 = x3 * w0x - x1 * w0z;
-    c3 = x1 * w0y - x2 * w0x;
-    out[o + 3] = w0x + 2 * (a0 * c1 + x2 * c3 - x3 * c2);
-    out[o + 4] = w0y + 2 * (a0 * c2 + x3 * c1 - x1 * c3);
-    out[o + 5] = w0z + 2 * (a0 * c3 + x1 * c2 - x2 * c1);
-    c1 = x2 * n0z - x3 * n0y;
-    c2 = x3 * n0x - x1 * n0z;
-    c3 = x1 * n0y - x2 * n0x;
-    out[o + 6] = n0x + 2 * (a0 * c1 + x2 * c3 - x3 * c2);
-    out[o + 7] = n0y + 2 * (a0 * c2 + x3 * c1 - x1 * c3);
-    out[o + 8] = n0z + 2 * (a0 * c3 + x1 * c2 - x2 * c1);
+    for (let k = 0; k < 9; k += 3) {
+      const vx = _f0[k];
+      const vy = _f0[k + 1];
+      const vz = _f0[k + 2];
+      const c1 = x2 * vz - x3 * vy;
+      const c2 = x3 * vx - x1 * vz;
+      const c3 = x1 * vy - x2 * vx;
+      _r[k] = vx + 2 * (a0 * c1 + x2 * c3 - x3 * c2);
+      _r[k + 1] = vy + 2 * (a0 * c2 + x3 * c1 - x1 * c3);
+      _r[k + 2] = vz + 2 * (a0 * c3 + x1 * c2 - x2 * c1);
+    }
+    const tx = _r[0];
+    const ty = _r[1];
+    const tz = _r[2];
+    // across = F w0, normal = F n0.
+    for (let j = 3; j < 9; j++) out[o + j] = _r[j];
     if (i > 0) {
       gx += 0.5 * ds * (px + tx);
       gy += 0.5 * ds * (py + ty);
@@ -390,9 +405,9 @@ export function beltCurve(
   for (let i = 0; i <= samples; i++) {
     const o = BELT_SAMPLE_STRIDE * i;
     const s = i * ds;
-    out[o] = s * t0x + bend * (out[o] - s * gx);
-    out[o + 1] = s * t0y + bend * (out[o + 1] - s * gy);
-    out[o + 2] = s * t0z + bend * (out[o + 2] - s * gz);
+    out[o] = s * t0[0] + bend * (out[o] - s * gx);
+    out[o + 1] = s * t0[1] + bend * (out[o + 1] - s * gy);
+    out[o + 2] = s * t0[2] + bend * (out[o + 2] - s * gz);
   }
   return out;
 }
