@@ -77,8 +77,8 @@ type Cut = readonly string[];
 const cuts = new Map<string, Cut>();
 const CUTS_MAX = 2048;
 
-/** Whether char code c is a word character (`\w`: A-Z, a-z, 0-9, _). */
-function isWord(c: number): boolean {
+/** Whether char code c is a word character (a regular expression's `\w`: A-Z, a-z, 0-9, _). */
+export function isWordChar(c: number): boolean {
   return (c >= 48 && c <= 57) || (c >= 65 && c <= 90) || (c >= 97 && c <= 122) || c === 95;
 }
 
@@ -88,7 +88,7 @@ function cutTemplate(template: string): Cut {
   let from = 0;
   for (let i = template.indexOf('{'); i >= 0; i = template.indexOf('{', i + 1)) {
     let j = i + 1;
-    while (j < template.length && isWord(template.charCodeAt(j))) j++;
+    while (j < template.length && isWordChar(template.charCodeAt(j))) j++;
     if (j === i + 1 || template.charCodeAt(j) !== 125) continue; // '}'
     out.push(template.slice(from, i), template.slice(i + 1, j));
     from = j + 1;

@@ -13,6 +13,8 @@
  * The DOM part: `numberSlots` (after a full typeset) and `patchNumbers` (during an animation).
  */
 
+import { isWordChar } from './format';
+
 /*
  * A TeX number literal: a run of digits with at most one point inside (`589.3`, not `.5` or `1.2.3`),
  * not followed by a length unit (`4pt`, `0.5em`), with its sign where the minus is unary (after `=`,
@@ -32,8 +34,6 @@ const digitsOf = (n: string): string => (n[0] === '-' ? n.slice(1) : n);
 const isDigit = (c: number): boolean => c >= 48 && c <= 57;
 const isDigitOrPoint = (c: number): boolean => (c >= 48 && c <= 57) || c === 46;
 const isHex = (c: number): boolean => (c >= 48 && c <= 57) || (c >= 65 && c <= 70) || (c >= 97 && c <= 102);
-const isWord = (c: number): boolean =>
-  (c >= 48 && c <= 57) || (c >= 65 && c <= 90) || (c >= 97 && c <= 122) || c === 95;
 /** A regular expression's `\s`. */
 function isSpace(c: number): boolean {
   if (c <= 32) return c === 32 || (c >= 9 && c <= 13);
@@ -55,7 +55,7 @@ const UNITS = ['pt', 'em', 'ex', 'mu', 'px', 'cm', 'mm', 'bp', 'in'] as const;
 function unitAt(tex: string, at: number): boolean {
   let k = at;
   while (k < tex.length && isSpace(tex.charCodeAt(k))) k++;
-  if (k + 2 < tex.length && isWord(tex.charCodeAt(k + 2))) return false;
+  if (k + 2 < tex.length && isWordChar(tex.charCodeAt(k + 2))) return false;
   for (let u = 0; u < UNITS.length; u++) if (tex.startsWith(UNITS[u], k)) return true;
   return false;
 }
@@ -419,7 +419,7 @@ export function patchNumbers(slots: NumberSlots, tex: string): boolean {
     if (negative && minus.length === 0 && plus.length !== slots.runs[k].length) return false;
     for (let i = 0; i < minus.length; i++) minus[i].data = negative ? MINUS : '';
     for (let i = 0; i < plus.length; i++) setSign(plus[i], negative);
-    const value = negative ? number.slice(1) : number;
+    const value = digitsOf(number);
     const runs = slots.runs[k];
     for (let r = 0; r < runs.length; r++) if (!writeRun(runs[r], value)) return false;
     slots.numbers[k] = number;

@@ -282,6 +282,7 @@ export function eulerRatesFor(
 
 const _A: MutVec3 = [0, 0, 0];
 const _B: MutVec3 = [0, 0, 0];
+const _ang: MutVec3 = [0, 0, 0];
 
 /**
  * `eulerRatesFor` at `count` middle angles, the outer and inner angles those of `anglesRad` (its
@@ -312,11 +313,15 @@ export function eulerRatesAlongMiddle(
     throw new RangeError('eulerRatesAlongMiddle: count must be a whole number the arrays hold');
   const oa = seq.outer.axis;
   const ao = anglesRad[oi];
+  // ℓ depends on the outer angle alone (lostAxis reads no other).
+  _ang[0] = anglesRad[0];
+  _ang[1] = 0;
+  _ang[2] = anglesRad[2];
+  lostAxis(_ang, order, _l);
+  const lx = _l[0];
+  const ly = _l[1];
+  const lz = _l[2];
   rotateAboutAxis(oa, ao, unit(seq.middle.axis, _a), _m);
-  unit(oa, _a);
-  const lx = _a[1] * _m[2] - _a[2] * _m[1];
-  const ly = _a[2] * _m[0] - _a[0] * _m[2];
-  const lz = _a[0] * _m[1] - _a[1] * _m[0];
   rotateAboutAxis(oa, ao, unit(seq.inner.axis, _a), _A);
   unit(seq.middle.axis, _a);
   unit(seq.inner.axis, _b);

@@ -82,15 +82,16 @@ function unit(v: readonly number[]): MutVec3 {
 let lastCircle: { kind: Params['circle']; place: number; value: StereoModel['circle'] } | null = null;
 let lastBase: { values: readonly number[]; base: MutVec3[]; fibres: SpaceCurve[] } | null = null;
 
-function sameNumbers(a: readonly number[], b: readonly number[]): boolean {
+/** Whether two lists of numbers are equal, entry by entry. */
+export function sameNumbers(a: readonly number[], b: readonly number[]): boolean {
   if (a === b) return true;
   if (a.length !== b.length) return false;
-  for (let i = 0; i < a.length; i++) if (!Object.is(a[i], b[i])) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
   return true;
 }
 
 function circleOf(kind: Params['circle'], place: number): StereoModel['circle'] {
-  if (lastCircle && lastCircle.kind === kind && Object.is(lastCircle.place, place)) return lastCircle.value;
+  if (lastCircle && lastCircle.kind === kind && lastCircle.place === place) return lastCircle.value;
   const plane = circlePlane(kind, place);
   const value = { ...plane, image: circleImageS2(plane.normal, plane.offset) };
   lastCircle = { kind, place, value };

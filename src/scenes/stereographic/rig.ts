@@ -146,6 +146,9 @@ export function createRig(
 
   // ---- The picture -------------------------------------------------------------------------
   const sources: Source[] = [];
+  /** The sphere's picture, every piece drawn as lifted: R_q turns this group (setRotation). */
+  const spherePicture = new THREE.Group();
+  group.add(spherePicture);
   function addSource(zeta: Float64Array, count: number, accent: boolean): void {
     const color = accent ? COLORS.bodyAccent : COLORS.body;
     const s: Source = {
@@ -154,10 +157,12 @@ export function createRig(
       count,
       accent,
       plane: createBrokenCurve({ maxPoints: count, color, widthPx: accent ? 3 : 1.5 }),
-      ghost: createPolyline({ color, maxPoints: count, widthPx: 1, opacity: 0.35 }),
+      // Straight in the plane: drawn from its two ends (setPole).
+      ghost: createPolyline({ color, maxPoints: 2, widthPx: 1, opacity: 0.35 }),
       sphere: createPolyline({ color, maxPoints: count, widthPx: accent ? 2.5 : 1.2 }),
     };
-    group.add(s.plane.group, s.ghost.object, s.sphere.object);
+    group.add(s.plane.group, s.ghost.object);
+    spherePicture.add(s.sphere.object);
     sources.push(s);
   }
   for (const piece of samplePicture()) addSource(piece.zeta, piece.count, piece.accent);
@@ -241,7 +246,7 @@ export function createRig(
         flat[3 * e + 2] = _x[2];
       }
       s.ghost.setPoints(flat, 2);
-      // The sphere's picture is drawn as lifted, and turned by its object's rotation (setRotation).
+      // The sphere's picture is drawn as lifted, and turned as one (spherePicture, setRotation).
       s.sphere.setPoints(s.lifted, s.count);
     }
     setRotation(rotation);
@@ -265,10 +270,10 @@ export function createRig(
         }
       }
       s.plane.set(xyz, ok, s.count, PLANE_R);
-      // R_q on the sphere is a rigid turn: the object's rotation (three.js turns by q x q⁻¹ too,
-      // with the scalar last), not 1,100 points written again every frame.
-      s.sphere.object.quaternion.set(q[1], q[2], q[3], q[0]).normalize();
     }
+    // R_q on the sphere is a rigid turn: the picture's rotation (three.js turns by q x q⁻¹ too,
+    // with the scalar last), not 1,100 points written again every frame.
+    spherePicture.quaternion.set(q[1], q[2], q[3], q[0]).normalize();
     // The axis of q (through the sphere), its ends' images: the fixed points.
     const sn = Math.hypot(q[1], q[2], q[3]);
     const still = sn < 1e-12;

@@ -16,7 +16,7 @@ import { createStereoView, type StereoView } from './view';
 import './stereographic.css';
 
 export { model, derive } from './model';
-import { placeFor, round } from './model';
+import { placeFor, round, sameNumbers } from './model';
 export { derivation } from './derivation';
 export { describe } from './describe';
 
@@ -50,7 +50,7 @@ function sameParams(a: Params, b: Params): boolean {
     const x = a[k];
     const y = b[k];
     if (Array.isArray(x) && Array.isArray(y)) {
-      if (x.length !== y.length || x.some((v, i) => v !== y[i])) return false;
+      if (!sameNumbers(x, y)) return false;
     } else if (x !== y) return false;
   }
   return true;
@@ -266,11 +266,7 @@ export const mount: SceneMount<Params, StereoModel> = (host, first, ctx) => {
         to: (pre.q ?? p.q) as Quat,
         extra: step === 4 ? { pole: pre.pole ?? p.pole } : {},
       });
-    else if (pre.base && !sameBase(pre.base, p.base)) ctx.setParams({ base: [...pre.base] });
-  }
-
-  function sameBase(a: readonly number[], b: readonly number[]): boolean {
-    return a.length === b.length && a.every((x, i) => x === b[i]);
+    else if (pre.base && !sameNumbers(pre.base, p.base)) ctx.setParams({ base: [...pre.base] });
   }
 
   // ---- Drags and clicks --------------------------------------------------------------------
