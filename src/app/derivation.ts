@@ -8,7 +8,7 @@
  * gets its new digits written in place (tex-live.ts), in its HTML, its MathML and its TeX annotation.
  */
 import 'katex/dist/katex.min.css';
-import { h } from './dom';
+import { h, setAttr, setHidden, setText } from './dom';
 import { t } from './i18n';
 import { numberSlots, patchNumbers, type NumberSlots } from './tex-live';
 import { tr, type DerivationLine, type Lang } from './types';
@@ -91,14 +91,10 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
     return { root, title, math, note, erratum, erratumText, erratumLabel, tex: null, slots: undefined };
   }
 
-  /** What setText last wrote to each element: read back from the DOM, the text is a new string each time. */
-  const written = new WeakMap<HTMLElement, string>();
-  function setText(el: HTMLElement, text: string | undefined): void {
-    el.hidden = !text;
-    const s = text ?? '';
-    if (written.get(el) === s) return;
-    el.textContent = s;
-    written.set(el, s);
+  /** A line's part: its text, hidden when it has none (each written only when it changes). */
+  function setPart(el: HTMLElement, text: string | undefined): void {
+    setHidden(el, !text);
+    setText(el, text ?? '');
   }
 
   const panel: DerivationPanel = {
@@ -110,7 +106,7 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
       let current: HTMLElement | null = null;
       lines.forEach((line, i) => {
         const v = views[i];
-        setText(v.title, line.title ? tr(line.title, lang) : undefined);
+        setPart(v.title, line.title ? tr(line.title, lang) : undefined);
         if (v.tex !== line.tex) {
           // An animation's frame: write the new digits into the typeset line if only numbers moved.
           if (live && v.tex !== null) {
@@ -126,17 +122,16 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
             } else pending = { lines, lang };
           }
         }
-        setText(v.note, line.note ? tr(line.note, lang) : undefined);
+        setPart(v.note, line.note ? tr(line.note, lang) : undefined);
         if (line.erratum) {
-          v.erratum.hidden = false;
-          setText(v.erratumLabel, `${t('erratum', lang)}:`);
-          setText(v.erratumText, tr(line.erratum, lang));
-        } else v.erratum.hidden = true;
+          setHidden(v.erratum, false);
+          setPart(v.erratumLabel, `${t('erratum', lang)}:`);
+          setPart(v.erratumText, tr(line.erratum, lang));
+        } else setHidden(v.erratum, true);
+        // Written only when they change: this runs at the live rate while something moves.
         v.root.classList.toggle('is-current', !!line.highlight);
-        if (line.highlight) {
-          v.root.setAttribute('aria-current', 'step');
-          current ??= v.root;
-        } else v.root.removeAttribute('aria-current');
+        setAttr(v.root, 'aria-current', line.highlight ? 'step' : null);
+        if (line.highlight) current ??= v.root;
       });
       // Bring the highlighted line into the panel's view without scrolling the page itself.
       // (The panel scrolls as a whole; its sticky head covers the top, hence the margin.)

@@ -30,3 +30,39 @@ export function svg<K extends keyof SVGElementTagNameMap>(
   for (const c of children) if (c !== null && c !== undefined) el.append(c);
   return el;
 }
+
+// ---------- Writes that skip what is already there ----------
+// A panel updated at the live rate (10 Hz while something moves) writes mostly what it wrote last
+// time. Writing a text again replaces its node, and the browser lays out and repaints the element
+// as if it had changed; on a classroom PC or a phone that repaint is a large part of a frame. These
+// write only a difference.
+
+/** What `setText` last wrote to each node (reading `textContent` back would make a new string). */
+const textWritten = new WeakMap<Node, string>();
+
+/**
+ * Sets `el`'s text when it differs from what `setText` last wrote there. Write the element's text
+ * only through this function, or the remembered text goes stale.
+ */
+export function setText(el: Node, text: string): void {
+  if (textWritten.get(el) === text) return;
+  el.textContent = text;
+  textWritten.set(el, text);
+}
+
+/** Sets (a string) or removes (null) an attribute when that changes it. */
+export function setAttr(el: Element, name: string, value: string | null): void {
+  if (el.getAttribute(name) === value) return;
+  if (value === null) el.removeAttribute(name);
+  else el.setAttribute(name, value);
+}
+
+/** Shows or hides an element (its `hidden` attribute) when that changes it. */
+export function setHidden(el: HTMLElement, hidden: boolean): void {
+  if (el.hidden !== hidden) el.hidden = hidden;
+}
+
+/** Enables or disables a control when that changes it. */
+export function setDisabled(el: HTMLButtonElement | HTMLInputElement | HTMLSelectElement, disabled: boolean): void {
+  if (el.disabled !== disabled) el.disabled = disabled;
+}

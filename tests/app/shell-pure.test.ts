@@ -98,6 +98,35 @@ describe('protocol shapes', () => {
     expect(fn).toHaveBeenCalledTimes(3);
     vi.useRealTimers();
   });
+  it('throttle with nowWithinMs runs a call that comes late enough at once, in the caller', () => {
+    vi.useFakeTimers();
+    const fn = vi.fn();
+    const th = throttle(fn, 100, 50);
+    th();
+    expect(fn).toHaveBeenCalledTimes(1); // the first call: nothing to wait for
+    vi.advanceTimersByTime(40);
+    th(); // 60 ms to go: more than 50, so it waits for the timer
+    expect(fn).toHaveBeenCalledTimes(1);
+    vi.advanceTimersByTime(60);
+    expect(fn).toHaveBeenCalledTimes(2);
+    vi.advanceTimersByTime(55);
+    th(); // 45 ms to go: now
+    expect(fn).toHaveBeenCalledTimes(3);
+    th(); // 100 ms to go: the timer
+    expect(fn).toHaveBeenCalledTimes(3);
+    vi.advanceTimersByTime(99);
+    expect(fn).toHaveBeenCalledTimes(3);
+    vi.advanceTimersByTime(1);
+    expect(fn).toHaveBeenCalledTimes(4);
+    // Without the option every call waits for a timer, the first one too.
+    const plain = vi.fn();
+    const tp = throttle(plain, 100);
+    tp();
+    expect(plain).toHaveBeenCalledTimes(0);
+    vi.advanceTimersByTime(0);
+    expect(plain).toHaveBeenCalledTimes(1);
+    vi.useRealTimers();
+  });
 });
 
 describe('i18n', () => {

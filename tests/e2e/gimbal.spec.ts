@@ -139,3 +139,47 @@ test('angles by URL; the animations: the sweep and a small rotation at the lock,
   expect(d.anglesDeg).toEqual([10, 90, -40]);
   console.expectNone();
 });
+
+test('while the sweep plays, the side panel is written only where something changed', async ({ page }) => {
+  const console = watchConsole(page);
+  await openScene(page, 'scene=gimbal&yaw=30&pitch=90&roll=20&order=xyz&step=4', 'gimbal');
+  // Every write into the side panel (scene panel, derivation, readout) during the sweep: a text put
+  // back as it was, or an attribute set to the value it had, still costs a layout and a repaint.
+  await page.evaluate(() => {
+    const w = window as unknown as { __writes: { noop: string[]; real: number } };
+    w.__writes = { noop: [], real: 0 };
+    const where = (n: Node): string => {
+      const e = n instanceof Element ? n : n.parentElement;
+      return e ? `${e.tagName.toLowerCase()}.${e.getAttribute('class') ?? ''}` : '?';
+    };
+    new MutationObserver((list) => {
+      for (const m of list) {
+        if (m.type === 'attributes') {
+          if ((m.target as Element).getAttribute(m.attributeName!) === m.oldValue)
+            w.__writes.noop.push(`${m.attributeName} on ${where(m.target)}`);
+          else w.__writes.real++;
+        } else if (m.type === 'childList' && m.addedNodes.length === 1 && m.removedNodes.length === 1) {
+          if (m.addedNodes[0].textContent === m.removedNodes[0].textContent)
+            w.__writes.noop.push(`text of ${where(m.target)}`);
+          else w.__writes.real++;
+        } else w.__writes.real++;
+      }
+    }).observe(document.querySelector('.side')!, {
+      subtree: true,
+      childList: true,
+      characterData: true,
+      attributes: true,
+      attributeOldValue: true,
+    });
+  });
+  await page.getByRole('button', { name: /^Sweep .* together/ }).click();
+  await expect.poll(async () => (await derived(page)).anglesDeg[0], { timeout: 15_000 }).not.toBe(30);
+  const writes = await page.evaluate(
+    () => (window as unknown as { __writes: { noop: string[]; real: number } }).__writes,
+  );
+  // The angles moved: the table, the status and the derivation's numbers were written...
+  expect(writes.real).toBeGreaterThan(20);
+  // ...and nothing was written again as it stood (the fixed notes, headings, buttons, hidden parts).
+  expect([...new Set(writes.noop)]).toEqual([]);
+  console.expectNone();
+});

@@ -3,9 +3,9 @@
  * readout, which angle turns which ring, the buttons (go to the lock, sweep at the lock, small
  * rotations about x, y, z), what the last small rotation did to the angles and to q, the rate plot,
  * and two notes (what libraries return at the lock; Apollo). Built once with `h`, updated in place
- * (textContent only); styles in gimbal.css.
+ * (text and attributes, each written only when it changes); styles in gimbal.css.
  */
-import { h } from '../../app/dom';
+import { h, setAttr, setDisabled, setHidden, setText } from '../../app/dom';
 import { fill, fmt } from '../../app/format';
 import { tr, type Lang } from '../../app/types';
 import { nudgeText, plotVerdict, statusTexts, type NudgeReport } from './describe';
@@ -119,59 +119,74 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
   let last: { m: GimbalModel; view: PanelView } | null = null;
   let nudge: NudgeReport | null = null;
 
+  /** The language the fixed texts (headings, notes) were last written in: they change with it only. */
+  let fixedLang: Lang | null = null;
+
+  function writeFixed(lang: Lang): void {
+    fixedLang = lang;
+    heads.forEach((th, k) => setText(th, tr(HEADS[k], lang)));
+    setText(tableNote, tr(P.tableNote, lang));
+    setText(btnTitle, tr(P.tryTitle, lang));
+    sweepBtn.title = tr(P.sweepHelp, lang);
+    nudgeBtns.forEach((b, k) => setText(b, fill(tr(P.nudge, lang), { axis: AXIS_NAMES[k] })));
+    setText(libsSummary, tr(P.libsSummary, lang));
+    libsBody.forEach((p, k) => setText(p, tr(LIBS[k], lang)));
+    setText(howSummary, tr(P.howSummary, lang));
+    howBody.forEach((p, k) => setText(p, tr(HOW[k], lang)));
+    setText(apolloSummary, tr(P.apolloSummary, lang));
+    apolloBody.forEach((p, k) => setText(p, tr(APOLLO[k], lang)));
+  }
+
+  // Called at the live rate while the rig moves: every write below is skipped when it would put
+  // back what is there (see setText), so only what changed is laid out and repainted again.
   function update(m: GimbalModel, view: PanelView): void {
     last = { m, view };
     const { lang, busy } = view;
-    root.setAttribute('data-projector', view.projector ? '1' : '0');
-    status.setAttribute('data-state', m.gimbalLock ? 'lock' : m.nearLock ? 'near' : 'ok');
-    status.setAttribute('data-lock', m.gimbalLock ? 'true' : 'false');
+    if (lang !== fixedLang) writeFixed(lang);
+    setAttr(root, 'data-projector', view.projector ? '1' : '0');
+    setAttr(status, 'data-state', m.gimbalLock ? 'lock' : m.nearLock ? 'near' : 'ok');
+    setAttr(status, 'data-lock', m.gimbalLock ? 'true' : 'false');
     const st = statusTexts(m, lang);
-    statusBig.textContent = st.big;
-    statusDof.textContent = st.dof;
-    statusMid.textContent = st.middle;
-    statusLost.textContent = st.lost;
-    statusLost.hidden = st.lost === '';
+    setText(statusBig, st.big);
+    setText(statusDof, st.dof);
+    setText(statusMid, st.middle);
+    setText(statusLost, st.lost);
+    setHidden(statusLost, st.lost === '');
 
-    tableTitle.textContent = fill(tr(P.tableTitle, lang), { order: m.order });
-    heads.forEach((th, k) => (th.textContent = tr(HEADS[k], lang)));
+    setText(tableTitle, fill(tr(P.tableTitle, lang), { order: m.order }));
     const s = m.seq;
     rows.forEach((cells, k) => {
       const axis = s.axes[k];
       const ring = k === s.outer.angleIndex ? 0 : k === 1 ? 1 : 2;
-      cells[0].textContent = `${ANGLE_SYMBOLS[k]} = ${fmt(m.anglesDeg[k], 1)}°`;
-      cells[1].textContent = `${AXIS_NAMES[axis]} (${'ijk'[axis]})${tr(s.intrinsic ? AXES_KIND.movingShort : AXES_KIND.fixedShort, lang)}`;
-      cells[1].className = `gimbal-axis-${AXIS_NAMES[axis]}`;
-      cells[2].textContent = tr(RING_NAMES[ring], lang);
-      cells[3].textContent = LECTURE_WORD[axis];
-      cells[4].textContent = AEROSPACE_WORD[axis];
+      setText(cells[0], `${ANGLE_SYMBOLS[k]} = ${fmt(m.anglesDeg[k], 1)}°`);
+      setText(
+        cells[1],
+        `${AXIS_NAMES[axis]} (${'ijk'[axis]})${tr(s.intrinsic ? AXES_KIND.movingShort : AXES_KIND.fixedShort, lang)}`,
+      );
+      setAttr(cells[1], 'class', `gimbal-axis-${AXIS_NAMES[axis]}`);
+      setText(cells[2], tr(RING_NAMES[ring], lang));
+      setText(cells[3], LECTURE_WORD[axis]);
+      setText(cells[4], AEROSPACE_WORD[axis]);
     });
-    tableNote.textContent = tr(P.tableNote, lang);
 
-    btnTitle.textContent = tr(P.tryTitle, lang);
-    toLockBtn.textContent = fill(tr(P.toLock, lang), { sym: ANGLE_SYMBOLS[1], lock: fmt(m.lockAngleDeg, 0) });
-    toLockBtn.disabled = busy || m.gimbalLock;
-    sweepBtn.textContent = fill(tr(P.sweep, lang), {
-      o: ANGLE_SYMBOLS[s.outer.angleIndex],
-      i: ANGLE_SYMBOLS[s.inner.angleIndex],
-    });
-    sweepBtn.disabled = busy || !m.gimbalLock;
-    sweepBtn.title = tr(P.sweepHelp, lang);
+    setText(toLockBtn, fill(tr(P.toLock, lang), { sym: ANGLE_SYMBOLS[1], lock: fmt(m.lockAngleDeg, 0) }));
+    setDisabled(toLockBtn, busy || m.gimbalLock);
+    setText(
+      sweepBtn,
+      fill(tr(P.sweep, lang), {
+        o: ANGLE_SYMBOLS[s.outer.angleIndex],
+        i: ANGLE_SYMBOLS[s.inner.angleIndex],
+      }),
+    );
+    setDisabled(sweepBtn, busy || !m.gimbalLock);
     nudgeBtns.forEach((b, k) => {
-      b.textContent = fill(tr(P.nudge, lang), { axis: AXIS_NAMES[k] });
-      b.disabled = busy;
-      b.setAttribute('aria-pressed', plotAxis === k ? 'true' : 'false');
+      setDisabled(b, busy);
+      setAttr(b, 'aria-pressed', plotAxis === k ? 'true' : 'false');
     });
-    nudgeOut.textContent = nudgeText(m, nudge, lang);
+    setText(nudgeOut, nudgeText(m, nudge, lang));
 
     plot.update(m, plotAxis, lang);
-    plotNote.textContent = plotVerdict(m, plotAxis, lang);
-
-    libsSummary.textContent = tr(P.libsSummary, lang);
-    libsBody.forEach((p, k) => (p.textContent = tr(LIBS[k], lang)));
-    howSummary.textContent = tr(P.howSummary, lang);
-    howBody.forEach((p, k) => (p.textContent = tr(HOW[k], lang)));
-    apolloSummary.textContent = tr(P.apolloSummary, lang);
-    apolloBody.forEach((p, k) => (p.textContent = tr(APOLLO[k], lang)));
+    setText(plotNote, plotVerdict(m, plotAxis, lang));
   }
 
   return {

@@ -7,7 +7,7 @@
  * language), and while the outer angles move at most every REBUILD_MS; the "now" marker follows
  * the middle angle at once.
  */
-import { h, svg } from '../../app/dom';
+import { h, setAttr, setText, svg } from '../../app/dom';
 import { fill, fmt } from '../../app/format';
 import { createPlot, type Dash, type Plot, type SeriesSpec } from '../../app/plot';
 import { tr, type Lang } from '../../app/types';
@@ -154,27 +154,27 @@ export function createRatePlot(): RatePlot {
         }
       }
     }
-    heading.textContent = fill(tr(PLOT.heading, lang), { axis: AXIS_NAMES[axis] });
-    // Where we are now.
+    setText(heading, fill(tr(PLOT.heading, lang), { axis: AXIS_NAMES[axis] }));
+    // Where we are now (each attribute written only when it moves: see setAttr).
     const mid = m.anglesDeg[1];
     const inside = mid >= x0 && mid <= x1;
-    now.style.display = inside ? '' : 'none';
-    nowLabel.style.display = inside ? '' : 'none';
+    const display = inside ? '' : 'none';
+    if (now.style.display !== display) {
+      now.style.display = display;
+      nowLabel.style.display = display;
+    }
     if (inside) {
       const px = plot.px(mid);
-      for (const [a, v] of [
-        ['x1', px],
-        ['x2', px],
-        ['y1', plot.area.y0],
-        ['y2', plot.area.y1],
-      ] as const)
-        now.setAttribute(a, String(v));
-      nowLabel.setAttribute('x', String(Math.min(plot.area.x1 - 24, Math.max(plot.area.x0 + 24, px))));
-      nowLabel.setAttribute('y', String(plot.area.y0 - 6));
-      nowLabel.textContent = tr(PLOT.now, lang);
+      setAttr(now, 'x1', String(px));
+      setAttr(now, 'x2', String(px));
+      setAttr(now, 'y1', String(plot.area.y0));
+      setAttr(now, 'y2', String(plot.area.y1));
+      setAttr(nowLabel, 'x', String(Math.min(plot.area.x1 - 24, Math.max(plot.area.x0 + 24, px))));
+      setAttr(nowLabel, 'y', String(plot.area.y0 - 6));
+      setText(nowLabel, tr(PLOT.now, lang));
     }
-    plot.svg.setAttribute('aria-label', plotTitle(m, axis, lang));
-    element.setAttribute('data-axis', AXIS_NAMES[axis]);
+    setAttr(plot.svg, 'aria-label', plotTitle(m, axis, lang));
+    setAttr(element, 'data-axis', AXIS_NAMES[axis]);
   }
 
   return { element, update };

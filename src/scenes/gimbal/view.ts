@@ -167,11 +167,16 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
       return labels.add(ring.object, '', undefined, at, { priority: 1 });
     });
     labels.avoid([rig.body]);
+    coloredFor = null;
   }
+  /** The order the ring labels were coloured for (their colours follow the axes, so the order). */
+  let coloredFor: string | null = null;
   buildRingLabels();
 
   function setTexts(snap: Snapshot<Params, GimbalModel>): void {
     const { lang, model: m } = snap;
+    const recolor = coloredFor !== m.order;
+    coloredFor = m.order;
     [m.seq.outer, m.seq.middle, m.seq.inner].forEach((g, k) => {
       const l = ringLabels[k];
       labels.setText(
@@ -182,8 +187,10 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
           ring: tr(RING_NAMES[k], lang),
         }),
       );
-      l.element.style.color = cssColor(AXIS_COLORS[g.axis]);
-      l.element.style.fontWeight = '700';
+      if (recolor) {
+        l.element.style.color = cssColor(AXIS_COLORS[g.axis]);
+        l.element.style.fontWeight = '700';
+      }
     });
     labels.setText(ghostLabel, fill(tr(LABELS.ghost, lang), { order: m.ghostOrder }));
     labels.setText(twinLabel, tr(LABELS.twin, lang));
