@@ -63,6 +63,9 @@ export function setHidden(el: HTMLElement, hidden: boolean): void {
 }
 
 /** Enables or disables a control when that changes it. */
-export function setDisabled(el: HTMLButtonElement | HTMLInputElement | HTMLSelectElement, disabled: boolean): void {
+export function setDisabled(
+  el: HTMLButtonElement | HTMLInputElement | HTMLSelectElement,
+  disabled: boolean,
+): void {
   if (el.disabled !== disabled) el.disabled = disabled;
 }

@@ -155,13 +155,17 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
   // The scenes call ctx.live about every LIVE_THROTTLE_MS on their frame clock: a call with half
   // of that or less to go runs in the frame that made it, with the scene's own panel and labels
   // (one layout and paint of the page for both, not a second one from a timer a frame later).
-  const renderLive = throttle(() => {
-    if (!module) return;
-    const shown = liveSnap ?? snapshot();
-    renderDerivation(shown, liveSnap !== null);
-    describe(shown);
-    opts.onLive(shown);
-  }, LIVE_THROTTLE_MS, LIVE_THROTTLE_MS / 2);
+  const renderLive = throttle(
+    () => {
+      if (!module) return;
+      const shown = liveSnap ?? snapshot();
+      renderDerivation(shown, liveSnap !== null);
+      describe(shown);
+      opts.onLive(shown);
+    },
+    LIVE_THROTTLE_MS,
+    LIVE_THROTTLE_MS / 2,
+  );
 
   const ctx: SceneContext = {
     setParams: (patch) => store.setParams(patch, true),
