@@ -40,7 +40,10 @@ export interface LabelLayer {
   setText(label: CSS2DObject, text: string): void;
   /** Changes a label's priority. */
   setPriority(label: CSS2DObject, priority: number): void;
-  /** The objects (bodies) no label may be drawn over: their screen boxes, taken each frame. */
+  /**
+   * The objects (rigid bodies) no label may be drawn over: each one's box in its own frame is taken
+   * once, and its screen box each frame.
+   */
   avoid(objects: readonly THREE.Object3D[]): void;
   dispose(): void;
 }
@@ -112,8 +115,30 @@ function writeMove(el: HTMLElement, move: Move | null, x: number, y: number): vo
 }
 
 const _v = new THREE.Vector3();
-const _box = new THREE.Box3();
 const _leader = new Float64Array(4);
+const _m = new THREE.Matrix4();
+const _inv = new THREE.Matrix4();
+const _part = new THREE.Box3();
+
+/**
+ * The box of `o`'s geometry (its meshes', lines' and points' bounding boxes, as Box3.setFromObject
+ * takes them) in `o`'s own frame, written into `out`. The layer takes it once for each body it keeps
+ * labels off: a body is rigid, so each frame only the box's 8 corners are moved and projected, not
+ * every part's box (the aircraft has 15). Empty when `o` has no geometry.
+ */
+export function localBounds(o: THREE.Object3D, out: THREE.Box3): THREE.Box3 {
+  out.makeEmpty();
+  o.updateWorldMatrix(true, true);
+  _inv.copy(o.matrixWorld).invert();
+  o.traverse((c) => {
+    const g = (c as Partial<THREE.Mesh>).geometry;
+    if (!g) return;
+    if (!g.boundingBox) g.computeBoundingBox();
+    if (!g.boundingBox || g.boundingBox.isEmpty()) return;
+    out.union(_part.copy(g.boundingBox).applyMatrix4(_m.multiplyMatrices(_inv, c.matrixWorld)));
+  });
+  return out;
+}
 
 /** Whether an object and all its ancestors are visible. */
 function reallyVisible(o: THREE.Object3D | null): boolean {
@@ -141,6 +166,8 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
   let order = 0;
   let place = createPlacement(16);
   let avoidList: readonly THREE.Object3D[] = [];
+  /** Each avoided body's box in its own frame (localBounds), taken at its first frame. */
+  let avoidBoxes: (THREE.Box3 | null)[] = [];
   let obstacles = new Float64Array(16);
 
   // The host's size, kept by the observer below: read each frame, clientWidth would force a layout
@@ -189,24 +216,21 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
         break;
       }
     const camera = options.camera ?? viewport.camera;
-    // The bodies to keep clear of: their world boxes, projected.
+    // The bodies to keep clear of: the corners of each one's own box (taken once), moved and projected.
     if (obstacles.length < avoidList.length * 4) obstacles = new Float64Array(avoidList.length * 8);
     let nObs = 0;
     for (let k = 0; k < avoidList.length; k++) {
       const o = avoidList[k];
       if (!reallyVisible(o)) continue;
-      _box.setFromObject(o);
-      if (_box.isEmpty()) continue;
+      const box = (avoidBoxes[k] ??= localBounds(o, new THREE.Box3()));
+      if (box.isEmpty()) continue;
       let x0 = Infinity;
       let y0 = Infinity;
       let x1 = -Infinity;
       let y1 = -Infinity;
       for (let c = 0; c < 8; c++) {
-        _v.set(
-          c & 1 ? _box.max.x : _box.min.x,
-          c & 2 ? _box.max.y : _box.min.y,
-          c & 4 ? _box.max.z : _box.min.z,
-        );
+        _v.set(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y, c & 4 ? box.max.z : box.min.z);
+        _v.applyMatrix4(o.matrixWorld);
         _v.project(camera);
         const sx = (_v.x * 0.5 + 0.5) * width;
         const sy = (-_v.y * 0.5 + 0.5) * height;
@@ -340,6 +364,7 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
     },
     avoid(objects) {
       avoidList = objects.slice();
+      avoidBoxes = avoidList.map(() => null);
       viewport.requestRender();
     },
     dispose() {
