@@ -9,6 +9,7 @@
 import * as THREE from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { COLORS, MATERIAL_COLORS } from './colors';
+import { mergedMesh } from './merge';
 import { fixedThickSegments, type ThickSegments } from './thick-segments';
 
 export interface GimbalRingOptions {
@@ -103,23 +104,28 @@ export function createGimbalRing(options: GimbalRingOptions): GimbalRing {
     ringMaterial,
   );
   torus.quaternion.setFromUnitVectors(Z, normal.clone().normalize());
-  object.add(torus);
+  const ringParts: THREE.Mesh[] = [torus];
+  const metalParts: THREE.Mesh[] = [];
 
   // The shafts this ring turns on, out to the parent's bearings, with a collar at the ring.
   const shaftTo = options.shaftTo ?? radius + 0.25;
   for (const s of [1, -1]) {
     const dir = pivot.clone().multiplyScalar(s);
-    object.add(cylinderAlong(dir, radius, shaftTo, tube * 0.45, metal));
-    object.add(cylinderAlong(dir, radius - tube * 1.2, radius + tube * 1.2, tube * 1.35, ringMaterial));
+    metalParts.push(cylinderAlong(dir, radius, shaftTo, tube * 0.45, metal));
+    ringParts.push(cylinderAlong(dir, radius - tube * 1.2, radius + tube * 1.2, tube * 1.35, ringMaterial));
   }
   // Bearing housings where the child's shafts enter.
   if (options.childAxis) {
     const c = options.childAxis.clone().normalize();
     for (const s of [1, -1]) {
       const dir = c.clone().multiplyScalar(s);
-      object.add(cylinderAlong(dir, radius - tube * 1.6, radius + tube * 1.6, tube * 1.75, metal));
+      metalParts.push(cylinderAlong(dir, radius - tube * 1.6, radius + tube * 1.6, tube * 1.75, metal));
     }
   }
+  object.add(
+    mergedMesh(ringParts, ringMaterial, 'gimbal-ring-tube'),
+    mergedMesh(metalParts, metal, 'gimbal-ring-metal'),
+  );
 
   const width = options.axisWidthPx ?? 2.5;
   const ax = axisLine(pivot, options.axisLength ?? radius + 0.6, color, width);
@@ -198,11 +204,12 @@ export function createGimbalStand(options: GimbalStandOptions): { object: THREE.
   const arc = new THREE.Mesh(new THREE.TorusGeometry(radius, tube, 8, 36, Math.PI), metal);
   const basis = new THREE.Matrix4().makeBasis(a, f, new THREE.Vector3().crossVectors(a, f));
   arc.quaternion.setFromRotationMatrix(basis);
-  object.add(arc);
+  const parts: THREE.Mesh[] = [arc];
   for (const s of [1, -1]) {
     const dir = a.clone().multiplyScalar(s);
-    object.add(cylinderAlong(dir, radius - tube * 1.8, radius + tube * 1.8, tube * 1.6, metal));
+    parts.push(cylinderAlong(dir, radius - tube * 1.8, radius + tube * 1.8, tube * 1.6, metal));
   }
+  object.add(mergedMesh(parts, metal, 'gimbal-stand-metal'));
   return {
     object,
     dispose() {

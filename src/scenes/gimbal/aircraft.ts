@@ -6,6 +6,7 @@
  */
 import * as THREE from 'three';
 import { COLORS, MATERIAL_COLORS } from '../../render/colors';
+import { mergeChildrenByMaterial } from '../../render/merge';
 
 export interface AircraftOptions {
   color?: THREE.ColorRepresentation;
@@ -50,7 +51,6 @@ export function createAircraft(options: AircraftOptions = {}): THREE.Group {
   const nose = new THREE.Mesh(new THREE.ConeGeometry(r, 0.22 * L, 24), accent);
   nose.rotation.z = -Math.PI / 2;
   nose.position.x = 0.33 * L + 0.11 * L;
-  nose.name = 'nose';
   group.add(nose);
   // Tail cone at −x.
   const tail = new THREE.Mesh(new THREE.ConeGeometry(r * 0.7, 0.16 * L, 24), hull);
@@ -76,7 +76,7 @@ export function createAircraft(options: AircraftOptions = {}): THREE.Group {
   group.add(stab);
   const fin = new THREE.Mesh(new THREE.BoxGeometry(0.13 * L, 0.02 * L, 0.2 * L), accent);
   fin.position.set(-0.3 * L, 0, 0.1 * L + r * 0.5);
-  fin.name = 'fin';
   group.add(fin);
-  return group;
+  // Eight pieces in three materials: drawn as three meshes (src/render/merge.ts).
+  return mergeChildrenByMaterial(group);
 }
