@@ -6,6 +6,7 @@
  */
 import * as THREE from 'three';
 import { COLORS } from './colors';
+import { mergeChildrenByMaterial } from './merge';
 
 export interface ChiralBodyOptions {
   color?: THREE.ColorRepresentation;
@@ -14,6 +15,12 @@ export interface ChiralBodyOptions {
   /** Overall size: the F is `scale` units tall. Default 1.4. */
   scale?: number;
   wireframe?: boolean;
+  /**
+   * Keep the four pieces (three boxes and the nose) as meshes of their own, for code that reads
+   * each one (an outline's edges, points sampled on the surface). By default they are drawn as one
+   * mesh per material (src/render/merge.ts).
+   */
+  pieces?: boolean;
 }
 
 /** Boxes of the F, as [centre x, y, z, size x, y, z] in units of the letter's height (1). */
@@ -67,5 +74,5 @@ export function createChiralBody(options: ChiralBodyOptions = {}): THREE.Group {
   nose.position.set(0.1 * scale, 0.22 * scale, 0.4 * scale);
   nose.name = 'nose';
   group.add(nose);
-  return group;
+  return options.pieces ? group : mergeChildrenByMaterial(group);
 }

@@ -16,7 +16,7 @@ interface Triangle {
 
 /** `count` points (x, y, z flat) on the body's surface, the same on every load (tests, screenshots). */
 export function sampleBodySurface(count: number): Float64Array {
-  const src = createChiralBody();
+  const src = createChiralBody({ pieces: true });
   src.updateMatrixWorld(true);
   const tris: Triangle[] = [];
   const ab = new THREE.Vector3();

@@ -49,7 +49,7 @@ const _v = new THREE.Vector3();
 
 /** Outlines (edges) of the chiral body, for the q_s and q_f ghosts. */
 function createOutline(material: THREE.LineBasicMaterial): THREE.Group {
-  const src = createChiralBody();
+  const src = createChiralBody({ pieces: true });
   const group = new THREE.Group();
   src.traverse((obj) => {
     const mesh = obj as THREE.Mesh;
