@@ -4,14 +4,12 @@
  * F) and the same picture lifted onto the sphere. `setRotation(q)` turns the sphere's picture by R_q
  * and moves the plane's by the Möbius map of q seen from this pole (src/math): the plane picture is
  * always the shadow of the sphere picture. Step 2's circle C, its image and a few projecting rays
- * live here too. Everything is preallocated; updates write in place.
+ * live here too. The picture is drawn by picture-mesh.ts. Everything is preallocated; updates write
+ * in place.
  */
 import * as THREE from 'three';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import type { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import {
-  inverseStereographicS2,
-  mobiusApply,
   mobiusOfQuatFromPole,
   poleFrame,
   rotate,
@@ -24,40 +22,16 @@ import {
 } from '../../math';
 import { COLORS } from '../../render/colors';
 import { LABEL_PRIORITY, type LabelLayer } from '../../render/labels';
-import { createPolyline, lineMaterial, wantsCaps, type Polyline } from '../../render/polyline';
-import { createThickSegments, type ThickSegments } from '../../render/thick-segments';
+import { createPolyline, type Polyline } from '../../render/polyline';
 import { disposeObject } from '../../render/viewport';
 import { createBrokenCurve } from './curves';
-import { PICTURE_MAX_SAMPLES, samplePicture } from './picture';
+import { PICTURE_MAX_SAMPLES } from './picture';
+import { createPictureMesh } from './picture-mesh';
 
 /** Radius of the drawn part of the plane; the picture is clipped there. */
 export const PLANE_R = 2.4;
 const CIRCLE_SAMPLES = 181;
 const RAYS = 10;
-
-/** One line of the picture (a grid line or a stroke of the F), sampled. */
-interface Piece {
-  /** Points ζ in the plane, flat re, im. */
-  zeta: Float64Array;
-  /** The same points lifted onto the sphere by this rig's projection (flat xyz). */
-  lifted: Float64Array;
-  count: number;
-}
-
-/**
- * The pieces of one kind (the grid, or the F's strokes, drawn thicker), each of the three drawings
- * of them one mesh of segments: in the plane (only what lies inside the drawn disc), their ghosts
- * (the plane's picture where it starts) and on the sphere. One draw each instead of one a piece: the
- * picture has 21 pieces, and each object drawn costs three.js its own work every frame.
- */
-interface Batch {
-  readonly accent: boolean;
-  readonly pieces: Piece[];
-  readonly plane: ThickSegments;
-  readonly ghost: ThickSegments;
-  readonly sphere: ThickSegments;
-  readonly materials: { plane: LineMaterial; ghost: LineMaterial; sphere: LineMaterial };
-}
 
 export interface RigColors {
   grid: string;
@@ -161,48 +135,7 @@ export function createRig(
   /** The sphere's picture, every piece drawn as lifted: R_q turns this group (setRotation). */
   const spherePicture = new THREE.Group();
   group.add(spherePicture);
-  function segments(maxSegments: number, material: LineMaterial, widthPx: number): ThickSegments {
-    return createThickSegments(Math.max(1, maxSegments), material, {
-      caps: wantsCaps(false, widthPx),
-      dashed: false,
-    });
-  }
-  function createBatch(pieces: Piece[], accent: boolean): Batch {
-    const color = accent ? COLORS.bodyAccent : COLORS.body;
-    const segs = pieces.reduce((n, p) => n + p.count - 1, 0);
-    const widths = { plane: accent ? 3 : 1.5, ghost: 1, sphere: accent ? 2.5 : 1.2 };
-    const materials = {
-      plane: lineMaterial({ color, widthPx: widths.plane }),
-      // Straight in the plane: each piece's ghost is one segment, between its two ends (setPole).
-      ghost: lineMaterial({ color, widthPx: widths.ghost, opacity: 0.35 }),
-      sphere: lineMaterial({ color, widthPx: widths.sphere }),
-    };
-    const b: Batch = {
-      accent,
-      pieces,
-      plane: segments(segs, materials.plane, widths.plane),
-      ghost: segments(pieces.length, materials.ghost, widths.ghost),
-      sphere: segments(segs, materials.sphere, widths.sphere),
-      materials,
-    };
-    group.add(b.plane.object, b.ghost.object);
-    spherePicture.add(b.sphere.object);
-    return b;
-  }
-  const picture = samplePicture().map((piece) => ({
-    accent: piece.accent,
-    piece: { zeta: piece.zeta, lifted: new Float64Array(3 * piece.count), count: piece.count },
-  }));
-  const batches: Batch[] = [false, true].map((accent) =>
-    createBatch(
-      picture.filter((p) => p.accent === accent).map((p) => p.piece),
-      accent,
-    ),
-  );
-  /** Segments as pairs of points (flat ax, ay, az, bx, by, bz), for the largest drawing of a batch. */
-  const pairs = new Float32Array(
-    6 * Math.max(...batches.map((b) => b.pieces.reduce((n, p) => n + p.count - 1, 0))),
-  );
+  const picture = createPictureMesh(group, spherePicture);
   const maxCount = Math.max(PICTURE_MAX_SAMPLES, CIRCLE_SAMPLES);
   const xyz = new Float64Array(3 * maxCount);
   const ok = new Uint8Array(maxCount);
@@ -261,86 +194,14 @@ export function createRig(
     _w[0] = PLANE_R * 0.72;
     _w[1] = -PLANE_R * 0.72;
     place(planeLabel, toPlane(_w, _x));
-    for (const b of batches) {
-      let nSphere = 0;
-      let nGhost = 0;
-      for (const s of b.pieces) {
-        for (let i = 0; i < s.count; i++) {
-          _z[0] = s.zeta[2 * i];
-          _z[1] = s.zeta[2 * i + 1];
-          const l = inverseStereographicS2(_z, _y);
-          // lifted = R_r(p⁻¹(ζ)): the frame's columns e1, e2, en.
-          s.lifted[3 * i] = e1[0] * l[0] + e2[0] * l[1] + en[0] * l[2];
-          s.lifted[3 * i + 1] = e1[1] * l[0] + e2[1] * l[1] + en[1] * l[2];
-          s.lifted[3 * i + 2] = e1[2] * l[0] + e2[2] * l[1] + en[2] * l[2];
-        }
-        // The sphere's picture: the lifted points, each to the next (turned as one by setRotation).
-        for (let i = 0; i + 1 < s.count; i++, nSphere++)
-          for (let k = 0; k < 6; k++) pairs[6 * nSphere + k] = s.lifted[3 * i + k];
-      }
-      b.sphere.setPairs(pairs, nSphere);
-      // The ghosts: the picture where it starts, unmoved. Each piece is straight in the plane (and
-      // toPlane is linear): one segment between its two ends.
-      for (const s of b.pieces) {
-        for (let e = 0; e < 2; e++) {
-          const i = e === 0 ? 0 : s.count - 1;
-          _z[0] = s.zeta[2 * i];
-          _z[1] = s.zeta[2 * i + 1];
-          toPlane(_z, _x);
-          pairs[6 * nGhost + 3 * e] = _x[0];
-          pairs[6 * nGhost + 3 * e + 1] = _x[1];
-          pairs[6 * nGhost + 3 * e + 2] = _x[2];
-        }
-        nGhost++;
-      }
-      b.ghost.setPairs(pairs, nGhost);
-    }
+    picture.lift(e1, e2, en, toPlane);
     setRotation(rotation);
   }
 
   function setRotation(q: Quat): void {
     rotation = q;
     mobiusOfQuatFromPole(q, pole, _m);
-    const r2 = PLANE_R * PLANE_R;
-    for (const b of batches) {
-      // The plane's picture: a segment between two neighbouring samples that both lie in the drawn
-      // disc, unless they are farther apart than its radius (the image went through infinity).
-      let n = 0;
-      for (const s of b.pieces) {
-        let inPrev = false;
-        let px = 0;
-        let py = 0;
-        let pz = 0;
-        for (let i = 0; i < s.count; i++) {
-          _z[0] = s.zeta[2 * i];
-          _z[1] = s.zeta[2 * i + 1];
-          const w = mobiusApply(_m, _z, _w);
-          const inside = w !== null && w[0] * w[0] + w[1] * w[1] <= r2;
-          if (!inside) {
-            inPrev = false;
-            continue;
-          }
-          toPlane(w, _x);
-          const x = _x[0];
-          const y = _x[1];
-          const z = _x[2];
-          if (inPrev && (x - px) * (x - px) + (y - py) * (y - py) + (z - pz) * (z - pz) <= r2) {
-            const o = 6 * n++;
-            pairs[o] = px;
-            pairs[o + 1] = py;
-            pairs[o + 2] = pz;
-            pairs[o + 3] = x;
-            pairs[o + 4] = y;
-            pairs[o + 5] = z;
-          }
-          inPrev = true;
-          px = x;
-          py = y;
-          pz = z;
-        }
-      }
-      b.plane.setPairs(pairs, n);
-    }
+    picture.move(_m, PLANE_R, toPlane);
     // R_q on the sphere is a rigid turn: the picture's rotation (three.js turns by q x q⁻¹ too,
     // with the scalar last), not 1,100 points written again every frame.
     spherePicture.quaternion.set(q[1], q[2], q[3], q[0]).normalize();
@@ -461,29 +322,18 @@ export function createRig(
     setColors(c, w) {
       rim.setColor(c.ghost);
       unitCircle.setColor(c.ghost);
-      for (const b of batches) {
-        if (!b.accent) {
-          b.materials.plane.color.set(c.grid);
-          b.materials.sphere.color.set(c.grid);
-          b.materials.ghost.color.set(c.ghost);
-        }
-        b.materials.plane.linewidth = b.accent ? w + 1 : Math.max(1, w * 0.75);
-        b.materials.sphere.linewidth = b.accent ? w : Math.max(1, w * 0.6);
-      }
+      picture.setColors(c.grid, c.ghost, w);
       circle.setWidth(w + 1);
       image.setWidth(w + 1);
       axisLine.setWidth(w);
       planeLabel.element.style.color = c.text;
     },
     setPictureVisible(v) {
-      for (const b of batches) b.plane.object.visible = b.ghost.object.visible = b.sphere.object.visible = v;
+      picture.setVisible(v);
     },
     labels: () => all,
     dispose() {
-      for (const b of batches) {
-        for (const segs of [b.plane, b.ghost, b.sphere]) segs.dispose();
-        for (const m of Object.values(b.materials)) m.dispose();
-      }
+      picture.dispose();
       for (const r of rays) r.dispose();
       circle.dispose();
       image.dispose();
