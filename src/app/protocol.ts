@@ -77,10 +77,11 @@ export function readIncoming(data: unknown): Incoming | null {
  * A trailing-edge throttle: calls `fn` at most once per `intervalMs`, always with the last call.
  *
  * `nowWithinMs` (optional; without it every call waits for a timer): a call that comes when that
- * little or less is left of the interval runs at once, in the caller's task, instead of from a timer. For a caller that paces itself at the same
- * interval on its own clock (a scene's frame loop): its call then lands in the frame it was made in,
- * together with what the caller changed there, instead of a timer's task later (a second layout and
- * paint of the page). Calls still come at least `intervalMs - nowWithinMs` apart.
+ * little or less is left of the interval runs at once, in the caller's task, instead of from a
+ * timer. For a caller that paces itself at the same interval on its own clock (a scene's frame
+ * loop), its call then lands in the frame it was made in, together with what the caller changed
+ * there, instead of in a timer's task later (a second layout and paint of the page). Calls still
+ * come at least `intervalMs - nowWithinMs` apart.
  */
 export function throttle(
   fn: () => void,

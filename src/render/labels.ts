@@ -124,7 +124,7 @@ const _part = new THREE.Box3();
  * The box of `o`'s geometry (its meshes', lines' and points' bounding boxes, as Box3.setFromObject
  * takes them) in `o`'s own frame, written into `out`. The layer takes it once for each body it keeps
  * labels off: a body is rigid, so each frame only the box's 8 corners are moved and projected, not
- * every part's box (the aircraft has 15). Empty when `o` has no geometry.
+ * every part's box. Empty when `o` has no geometry.
  */
 export function localBounds(o: THREE.Object3D, out: THREE.Box3): THREE.Box3 {
   out.makeEmpty();
