@@ -28,16 +28,7 @@ import {
   slerpRounded,
   slerpWeights,
 } from '../../src/math/interpolation';
-
-const unitQuat = fc
-  .tuple(
-    fc.double({ min: -1, max: 1, noNaN: true }),
-    fc.double({ min: -1, max: 1, noNaN: true }),
-    fc.double({ min: -1, max: 1, noNaN: true }),
-    fc.double({ min: -1, max: 1, noNaN: true }),
-  )
-  .filter((q) => Math.hypot(...q) > 0.1)
-  .map((q) => normalize(q) as Quat);
+import { unitQuat } from '../arbitraries';
 
 const tIn01 = fc.double({ min: 0, max: 1, noNaN: true });
 

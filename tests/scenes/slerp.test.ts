@@ -5,6 +5,7 @@ import type { ParamValue, SceneState } from '../../src/app/types';
 import { validateParam } from '../../src/app/params';
 import slerpScene from '../../src/scenes/slerp/index';
 import { PARAMS, type Params } from '../../src/scenes/slerp/params';
+import { unitQuat as unitQuatArb } from '../arbitraries';
 import * as scene from '../../src/scenes/slerp/scene';
 import { derive, derivation, describe as describeScene } from '../../src/scenes/slerp/scene';
 import { createSample, pathModel, sampleAt, SAMPLES, type SlerpSnapshot } from '../../src/scenes/slerp/model';
@@ -27,15 +28,7 @@ function finiteDeep(x: unknown, path = '$'): string[] {
   return [];
 }
 
-const unitQuat = fc
-  .tuple(
-    fc.double({ min: -1, max: 1, noNaN: true }),
-    fc.double({ min: -1, max: 1, noNaN: true }),
-    fc.double({ min: -1, max: 1, noNaN: true }),
-    fc.double({ min: -1, max: 1, noNaN: true }),
-  )
-  .filter((q) => Math.hypot(...q) > 0.1)
-  .map((q) => [...normalize(q)] as number[]);
+const unitQuat = unitQuatArb.map((q) => [...q] as number[]);
 
 const neg = (q: readonly number[]): number[] => q.map((x) => -x);
 

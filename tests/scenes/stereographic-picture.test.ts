@@ -19,6 +19,7 @@ import {
 } from '../../src/math';
 import { samplePicture } from '../../src/scenes/stereographic/picture';
 import { createPictureMesh } from '../../src/scenes/stereographic/picture-mesh';
+import { unitQuat } from '../arbitraries';
 
 const R = 2.4;
 const toPlane = (w: MutComplex, out: MutVec3): MutVec3 => {
@@ -65,19 +66,6 @@ function expected(q: Quat, accent: boolean): number[][] {
   }
   return out;
 }
-
-const unitQuat = fc
-  .tuple(
-    fc.double({ min: -1, max: 1, noNaN: true }),
-    fc.double({ min: -1, max: 1, noNaN: true }),
-    fc.double({ min: -1, max: 1, noNaN: true }),
-    fc.double({ min: -1, max: 1, noNaN: true }),
-  )
-  .filter((v) => Math.hypot(...v) > 0.1)
-  .map((v) => {
-    const n = Math.hypot(...v);
-    return [v[0] / n, v[1] / n, v[2] / n, v[3] / n] as unknown as Quat;
-  });
 
 describe('the stereographic picture meshes', () => {
   const plane = new THREE.Group();
