@@ -12,6 +12,7 @@
  * reader's orbit is kept within a step.
  */
 import * as THREE from 'three';
+import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { rotatePoints, type Quat } from '../../math';
 import { toThreeQuaternion } from '../../render/adapters';
 import { createAxes } from '../../render/axes';
@@ -47,19 +48,23 @@ const VIEW_DIR = [0.09, 0.97, 0.24] as const;
 const _q = new THREE.Quaternion();
 const _v = new THREE.Vector3();
 
-/** Outlines (edges) of the chiral body, for the q_s and q_f ghosts. */
+/**
+ * Outlines (edges) of the chiral body, for the q_s and q_f ghosts: each piece's edges where the piece
+ * sits, merged into one set of line segments (one draw an outline, not one a piece).
+ */
 function createOutline(material: THREE.LineBasicMaterial): THREE.Group {
   const src = createChiralBody({ pieces: true });
-  const group = new THREE.Group();
+  const parts: THREE.BufferGeometry[] = [];
   src.traverse((obj) => {
     const mesh = obj as THREE.Mesh;
     if (!mesh.isMesh) return;
-    const edges = new THREE.LineSegments(new THREE.EdgesGeometry(mesh.geometry, 20), material);
-    edges.position.copy(mesh.position);
-    edges.quaternion.copy(mesh.quaternion);
-    group.add(edges);
+    mesh.updateMatrix();
+    parts.push(new THREE.EdgesGeometry(mesh.geometry, 20).applyMatrix4(mesh.matrix));
   });
   disposeObject(src);
+  const group = new THREE.Group();
+  group.add(new THREE.LineSegments(mergeGeometries(parts), material));
+  for (const g of parts) g.dispose();
   return group;
 }
 
