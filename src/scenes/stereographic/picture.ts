@@ -18,7 +18,10 @@ const F_STROKES: readonly (readonly [number, number, number, number])[] = [
 /** The most samples of any piece. */
 export const PICTURE_MAX_SAMPLES = Math.max(GRID_SAMPLES, F_SAMPLES);
 
-/** One piece of the picture, a straight segment of the plane (the rig draws the unmoved ghost from its two ends): `count` points ζ as (re, im) pairs; `accent` for the letter's strokes. */
+/**
+ * One piece of the picture, a straight segment of the plane (picture-mesh.ts draws its unmoved ghost
+ * from its two ends): `count` points ζ as (re, im) pairs; `accent` for the letter's strokes.
+ */
 export interface PicturePiece {
   readonly zeta: Float64Array;
   readonly count: number;

@@ -25,7 +25,6 @@ import { LABEL_PRIORITY, type LabelLayer } from '../../render/labels';
 import { createPolyline, type Polyline } from '../../render/polyline';
 import { disposeObject } from '../../render/viewport';
 import { createBrokenCurve } from './curves';
-import { PICTURE_MAX_SAMPLES } from './picture';
 import { createPictureMesh } from './picture-mesh';
 
 /** Radius of the drawn part of the plane; the picture is clipped there. */
@@ -136,10 +135,10 @@ export function createRig(
   const spherePicture = new THREE.Group();
   group.add(spherePicture);
   const picture = createPictureMesh(group, spherePicture);
-  const maxCount = Math.max(PICTURE_MAX_SAMPLES, CIRCLE_SAMPLES);
-  const xyz = new Float64Array(3 * maxCount);
-  const ok = new Uint8Array(maxCount);
-  const flat = new Float32Array(3 * maxCount);
+  // Scratch for the circle C and its image (the rim's 97 points and the axis fit in it too).
+  const xyz = new Float64Array(3 * CIRCLE_SAMPLES);
+  const ok = new Uint8Array(CIRCLE_SAMPLES);
+  const flat = new Float32Array(3 * CIRCLE_SAMPLES);
 
   // ---- Step 2: the circle C, its image and rays from N ---------------------------------------
   const circle = createPolyline({ color: COLORS.circle, maxPoints: CIRCLE_SAMPLES, widthPx: 3 });
