@@ -9,6 +9,8 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { THEME_VIEW, type ThemeName } from './colors';
 import { applyThemeShades } from './theme-shades';
+import { updateOnlyWhenMoved } from './camera-matrices';
+import { drawWithoutCulling } from './culling';
 import { boundingSphere, fitDistance, FRAME_FILL, type Box3Like } from './framing';
 
 /** Called once per animation frame with the time since the previous frame; return true to go on. */
@@ -96,7 +98,7 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
   host.appendChild(canvas);
 
   const scene = new THREE.Scene();
-  const camera = new THREE.PerspectiveCamera(options.fovDeg ?? 45, 1, 0.05, 500);
+  const camera = updateOnlyWhenMoved(new THREE.PerspectiveCamera(options.fovDeg ?? 45, 1, 0.05, 500));
   const [cx, cy, cz] = options.cameraPosition ?? [4.5, 3.2, 5.5];
   camera.position.set(cx, cy, cz);
   // The lecture's axes: k (z) up, as in a right-handed math drawing.
@@ -127,6 +129,7 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
 
   function draw(): void {
     applyThemeShades(scene, theme);
+    drawWithoutCulling(scene);
     renderer.render(scene, camera);
     frameCount++;
     for (const cb of afterRender) cb();

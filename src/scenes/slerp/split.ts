@@ -11,6 +11,8 @@
 import * as THREE from 'three';
 import { THEME_VIEW, type ThemeName } from '../../render/colors';
 import { applyThemeShades } from '../../render/theme-shades';
+import { updateOnlyWhenMoved } from '../../render/camera-matrices';
+import { drawWithoutCulling } from '../../render/culling';
 import { fitDistance } from '../../render/framing';
 import { createLabelLayer, type LabelLayer } from '../../render/labels';
 import type { Viewport } from '../../render/viewport';
@@ -74,7 +76,7 @@ export function createSplit(viewport: Viewport, s3Radius: number): Split {
   host.append(element);
 
   const scene = new THREE.Scene();
-  const camera = new THREE.PerspectiveCamera(40, 1, 0.05, 100);
+  const camera = updateOnlyWhenMoved(new THREE.PerspectiveCamera(40, 1, 0.05, 100));
   camera.up.set(0, 0, 1);
   const main = viewport.camera;
   const bodies: Rect = { x: 0, y: 0, w: 1, h: 1 };
@@ -142,6 +144,7 @@ export function createSplit(viewport: Viewport, s3Radius: number): Split {
     r.setScissor(region.x, y, region.w, region.h);
     r.setViewport(region.x, y, region.w, region.h);
     applyThemeShades(scene, shadeTheme);
+    drawWithoutCulling(scene);
     r.render(scene, camera);
     r.setScissorTest(false);
     r.setViewport(0, 0, size.x, size.y);
