@@ -6,6 +6,11 @@
  * (`textContent`). A line whose TeX did not change is not typeset again, so dragging a slider costs
  * only the lines whose numbers moved; during an animation (`live`) a line whose numbers alone moved
  * gets its new digits written in place (tex-live.ts), in its HTML, its MathML and its TeX annotation.
+ * During an animation only the lines in view are brought up to date: a line's `tex` may be a getter
+ * (the scenes' are), which the panel then does not call for a line out of the panel's view (but for
+ * the step's highlighted lines, which the stage caption copies); a line that comes into view
+ * mid-animation is brought up to date at the next live tick, and the animation's end renders every
+ * line.
  */
 import 'katex/dist/katex.min.css';
 import { h, setAttr, setHidden, setText } from './dom';
@@ -59,6 +64,8 @@ interface LineView {
   tex: string | null;
   /** Where the typeset `tex` shows its numbers (found on the first live frame; null: cannot patch). */
   slots: NumberSlots | null | undefined;
+  /** Whether any of it is in view (an IntersectionObserver says; true until it has). */
+  inView: boolean;
 }
 
 export interface DerivationPanel {
@@ -78,6 +85,16 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
   void katexReady.then(() => {
     if (pending) panel.render(pending.lines, pending.lang);
   });
+  const byRoot = new WeakMap<Element, LineView>();
+  const seen =
+    typeof IntersectionObserver === 'function'
+      ? new IntersectionObserver((entries) => {
+          for (const e of entries) {
+            const v = byRoot.get(e.target);
+            if (v) v.inView = e.isIntersecting;
+          }
+        })
+      : null;
 
   function makeLine(): LineView {
     const title = h('h3', { class: 'deriv-title' });
@@ -88,7 +105,43 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
     const erratum = h('p', { class: 'deriv-erratum' }, erratumLabel, ' ', erratumText);
     const root = h('li', { class: 'deriv-line' }, title, math, note, erratum);
     list.appendChild(root);
-    return { root, title, math, note, erratum, erratumText, erratumLabel, tex: null, slots: undefined };
+    const v: LineView = {
+      root,
+      title,
+      math,
+      note,
+      erratum,
+      erratumText,
+      erratumLabel,
+      tex: null,
+      slots: undefined,
+      inView: true,
+    };
+    byRoot.set(root, v);
+    seen?.observe(root);
+    return v;
+  }
+
+  /**
+   * Shows `tex` in a line: typeset, or in an animation its digits written in place. False: KaTeX is
+   * not in yet.
+   */
+  function setFormula(v: LineView, tex: string, live: boolean): boolean {
+    if (v.tex === tex) return true;
+    // An animation's frame: write the new digits into the typeset line if only numbers moved.
+    if (live && v.tex !== null) {
+      if (v.slots === undefined) v.slots = numberSlots(v.math, v.tex, typesetInto);
+      if (v.slots && patchNumbers(v.slots, tex)) {
+        v.tex = tex;
+        return true;
+      }
+    }
+    if (!renderTex(v.math, tex)) return false;
+    v.tex = tex;
+    // New nodes: find them again on the next live frame (a line whose numbers could not be told
+    // apart is not tried again until the motion ends).
+    if (v.slots !== null || !live) v.slots = undefined;
+    return true;
   }
 
   /** A line's part: its text, hidden when it has none (each written only when it changes). */
@@ -102,26 +155,19 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
     render(lines, lang, live = false) {
       pending = null;
       while (views.length < lines.length) views.push(makeLine());
-      while (views.length > lines.length) views.pop()!.root.remove();
+      while (views.length > lines.length) {
+        const gone = views.pop()!;
+        seen?.unobserve(gone.root);
+        gone.root.remove();
+      }
       let current: HTMLElement | null = null;
       lines.forEach((line, i) => {
         const v = views[i];
         setPart(v.title, line.title ? tr(line.title, lang) : undefined);
-        if (v.tex !== line.tex) {
-          // An animation's frame: write the new digits into the typeset line if only numbers moved.
-          if (live && v.tex !== null) {
-            if (v.slots === undefined) v.slots = numberSlots(v.math, v.tex, typesetInto);
-            if (v.slots && patchNumbers(v.slots, line.tex)) v.tex = line.tex;
-          }
-          if (v.tex !== line.tex) {
-            if (renderTex(v.math, line.tex)) {
-              v.tex = line.tex;
-              // New nodes: find them again on the next live frame (a line whose numbers could not
-              // be told apart is not tried again until the motion ends).
-              if (v.slots !== null || !live) v.slots = undefined;
-            } else pending = { lines, lang };
-          }
-        }
+        // Out of view in an animation: its TeX is not even built (a getter), until it comes into view.
+        // The step's own lines are always kept up to date: the stage caption shows a copy of one.
+        const skip = live && !v.inView && !line.highlight && v.tex !== null;
+        if (!skip && !setFormula(v, line.tex, live)) pending = { lines, lang };
         setPart(v.note, line.note ? tr(line.note, lang) : undefined);
         if (line.erratum) {
           setHidden(v.erratum, false);
@@ -148,6 +194,7 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
     },
     clear() {
       pending = null;
+      seen?.disconnect();
       for (const v of views) v.root.remove();
       views.length = 0;
     },

@@ -55,6 +55,54 @@ for (const step of [1, 2, 3, 4, 5, 6]) {
   });
 }
 
+test('while the loop plays, a derivation line out of view waits, and is brought up to date when scrolled into view', async ({
+  page,
+}) => {
+  const consoleWatch = watchConsole(page);
+  await openScene(page, 'scene=double-cover&step=4&angle=0&lang=en', 'double-cover', PATIENT);
+  // The θ of each line that shows it (the theorem's first, scrolled out of view above the loop's).
+  const lines = () =>
+    page.evaluate(() => {
+      const side = document.querySelector('.side')!.getBoundingClientRect();
+      return [...document.querySelectorAll<HTMLElement>('.deriv-line')].map((li) => {
+        const r = li.getBoundingClientRect();
+        const tex = li.querySelector('annotation')?.textContent ?? '';
+        const m = /\\theta = \{(-?[\d.]+)\}\^\\circ/.exec(tex);
+        return {
+          inView: r.bottom > side.top && r.top < side.bottom,
+          current: li.classList.contains('is-current'),
+          deg: m ? Number(m[1]) : NaN,
+        };
+      });
+    });
+  const before = await lines();
+  const theorem = before.findIndex((l) => Number.isFinite(l.deg));
+  expect(theorem).toBeGreaterThanOrEqual(0);
+  expect(before[theorem]).toMatchObject({ inView: false, current: false, deg: 0 });
+  await page.getByRole('button', { name: /Play θ/ }).click();
+  const liveDeg = async () =>
+    Number(/θ = ([\d.]+)°/.exec((await page.locator('.dc-live').textContent()) ?? '')?.[1] ?? NaN);
+  await expect.poll(liveDeg, PATIENT).toBeGreaterThan(40);
+  // Out of view and not the step's: still the θ of before the loop, its TeX never built.
+  expect((await lines())[theorem].deg).toBe(0);
+  // Scrolled into view, it shows the frame's θ within a frame or two (the loop turns 80°/s).
+  await page
+    .locator('.deriv-line')
+    .nth(theorem)
+    .evaluate((li) => li.scrollIntoView({ block: 'center' }));
+  await expect.poll(async () => (await lines())[theorem].deg).toBeGreaterThan(40);
+  const shown = (await lines())[theorem].deg;
+  expect(Math.abs(shown - (await liveDeg()))).toBeLessThanOrEqual(0.15 * 80 + 8);
+  expectAsTypeset(await readDerivation(page));
+  // Paused, every line (in view or not) has the stored angle.
+  await page.getByRole('button', { name: 'Pause', exact: true }).first().click();
+  await expect.poll(async () => (await getState(page)).params.angle).toBeGreaterThan(0);
+  const stored = (await getState(page)).params.angle as number;
+  await expect.poll(async () => (await lines())[theorem].deg).toBeCloseTo(stored, 1);
+  expectAsTypeset(await readDerivation(page));
+  consoleWatch.expectNone();
+});
+
 test('while the loop plays, the panel, the derivation and qlab:state follow the frame', async ({ page }) => {
   const consoleWatch = watchConsole(page);
   await openScene(page, 'scene=double-cover&angle=0&lang=en', 'double-cover', PATIENT);

@@ -34,7 +34,8 @@ function gathered(...rows: string[]): string {
   return `\\begin{gathered}${rows.join(' \\\\ ')}\\end{gathered}`;
 }
 
-type Keyed = DerivationLine & { readonly key: string };
+/** A line with its key (what the steps highlight by); its `tex` is a getter, built only when read. */
+type Keyed = Omit<DerivationLine, 'highlight'> & { readonly key: string; highlight?: boolean };
 
 /**
  * `text` with its `{slot}`s filled in each language: a number or a string goes into both, a `Text`
@@ -64,10 +65,12 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
   out.push({
     key: 'theorem',
     title: DERIV.theoremTitle,
-    tex: gathered(
-      `\\theta = ${th},\\quad \\mathbf u = ${u}`,
-      `${Q} = \\left(\\cos\\tfrac{\\theta}{2},\\ ${sin}\\tfrac{\\theta}{2}\\,\\mathbf u\\right) = ${colored('q', quatTex(m.q))}`,
-    ),
+    get tex() {
+      return gathered(
+        `\\theta = ${th},\\quad \\mathbf u = ${u}`,
+        `${Q} = \\left(\\cos\\tfrac{\\theta}{2},\\ ${sin}\\tfrac{\\theta}{2}\\,\\mathbf u\\right) = ${colored('q', quatTex(m.q))}`,
+      );
+    },
     note: DERIV.theoremNote,
     erratum: DERIV.theoremErratum,
   });
@@ -75,16 +78,21 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
   out.push({
     key: 'antipode',
     title: DERIV.antipodeTitle,
-    tex:
-      `${MQ} = \\left(\\cos\\tfrac{\\theta + 2\\pi}{2},\\ ${sin}\\tfrac{\\theta + 2\\pi}{2}\\,\\mathbf u\\right) = ` +
-      colored('minusQ', quatTex(m.minusQ)),
+    get tex() {
+      return (
+        `${MQ} = \\left(\\cos\\tfrac{\\theta + 2\\pi}{2},\\ ${sin}\\tfrac{\\theta + 2\\pi}{2}\\,\\mathbf u\\right) = ` +
+        colored('minusQ', quatTex(m.minusQ))
+      );
+    },
     note: DERIV.antipodeNote,
   });
 
   out.push({
     key: 'sameMatrix',
     title: DERIV.sameMatrixTitle,
-    tex: `R_{${Q}} = ${matTex(m.R, 3, 3)}\\qquad R_{${MQ}} = ${matTex(m.RMinus, 3, 3)}`,
+    get tex() {
+      return `R_{${Q}} = ${matTex(m.R, 3, 3)}\\qquad R_{${MQ}} = ${matTex(m.RMinus, 3, 3)}`;
+    },
     note: filled(DERIV.sameMatrixNote, {
       agree:
         m.matrixDiff === 0
@@ -96,10 +104,12 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
   out.push({
     key: 'quotient',
     title: { en: 'SO(3) ≅ S³/{±1} ≅ ℝP³', es: 'SO(3) ≅ S³/{±1} ≅ ℝP³' },
-    tex: gathered(
-      `S^3 \\to SO(3),\\ q \\mapsto R_q\\ \\text{${lang === 'es' ? 'sobreyectiva' : 'onto'}},\\quad \\ker = \\{1, -1\\}`,
-      `\\Longrightarrow\\ SO(3) \\cong S^3/\\{\\pm 1\\} \\cong \\mathbb{R}P^3`,
-    ),
+    get tex() {
+      return gathered(
+        `S^3 \\to SO(3),\\ q \\mapsto R_q\\ \\text{${lang === 'es' ? 'sobreyectiva' : 'onto'}},\\quad \\ker = \\{1, -1\\}`,
+        `\\Longrightarrow\\ SO(3) \\cong S^3/\\{\\pm 1\\} \\cong \\mathbb{R}P^3`,
+      );
+    },
     note: {
       en: 'Onto: every rotation has an axis and an angle (Euler’s rotation theorem), and Theorem 2.1 gives a q for them. Kernel: R_q = I only for real q, so q = ±1 on S³. A rotation is a pair {q, −q} of antipodal points: as a manifold SO(3) is ℝP³, as a group S³/{±1}.',
       es: 'Sobreyectividad: todo giro tiene eje y ángulo (teorema de rotación de Euler), y el teorema 2.1 da un q para ellos. Núcleo: R_q = I solo para q real, así que q = ±1 en S³. Un giro es un par {q, −q} de puntos antípodas: como variedad SO(3) es ℝP³, como grupo S³/{±1}.',
@@ -114,13 +124,14 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
   out.push({
     key: 'projection',
     title: DERIV.projectionTitle,
-    tex:
-      pq === null
+    get tex() {
+      return pq === null
         ? `${PQ} = \\frac{\\mathbf x}{1 + a_0}:\\quad ${Q} = -1,\\ \\ 1 + a_0 = 0 \\ \\Rightarrow\\ ${PQ} = \\infty`
         : gathered(
             `${PQ} = \\frac{\\mathbf x}{1 + a_0} = \\tan\\tfrac{\\theta}{4}\\,\\mathbf u`,
             `= \\frac{${vecTex(m.q.slice(1))}}{${num(m.partsQ.onePlusA0, 6)}} = ${colored('q', vecTex(pq))}`,
-          ),
+          );
+    },
     note: DERIV.projectionNote,
   });
 
@@ -128,37 +139,42 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
   out.push({
     key: 'projectionAccurate',
     title: DERIV.projectionAccurateTitle,
-    tex: gathered(
-      `1 + a_0 = ${num(parts.onePlusA0, 9)},\\quad |\\mathbf x|^2 = ${num(parts.xNormSq, 9)},\\quad 1 - a_0 = ${num(parts.oneMinusA0, 9)}`,
-      pq === null
-        ? `\\mathbf x = 0:\\ ${PQ} = \\infty`
-        : `${PQ} = \\frac{\\mathbf x\\,(1 - a_0)}{|\\mathbf x|^2} = ${colored('q', vecTex(pq, 6))}`,
-    ),
+    get tex() {
+      return gathered(
+        `1 + a_0 = ${num(parts.onePlusA0, 9)},\\quad |\\mathbf x|^2 = ${num(parts.xNormSq, 9)},\\quad 1 - a_0 = ${num(parts.oneMinusA0, 9)}`,
+        pq === null
+          ? `\\mathbf x = 0:\\ ${PQ} = \\infty`
+          : `${PQ} = \\frac{\\mathbf x\\,(1 - a_0)}{|\\mathbf x|^2} = ${colored('q', vecTex(pq, 6))}`,
+      );
+    },
     note: DERIV.projectionAccurateNote,
   });
 
   out.push({
     key: 'antipodeLine',
     title: DERIV.antipodeLineTitle,
-    tex:
-      inf === null
+    get tex() {
+      return inf === null
         ? gathered(
             `${PMQ} = -\\frac{${PQ}}{|${PQ}|^2} = ${colored('minusQ', pointTex(m.pMinus))}`,
             `|${PQ}|\\,|${PMQ}| = ${num(m.pNorm ?? 0, 4)} \\times ${num(m.pMinusNorm ?? 0, 4)} = ${num(m.normProduct ?? 0, 12)}`,
           )
         : inf === 'q'
           ? `${Q} = -1:\\ ${PQ} = \\infty,\\quad ${MQ} = 1:\\ ${PMQ} = ${colored('minusQ', pointTex(m.pMinus))}`
-          : `${Q} = 1:\\ ${PQ} = ${colored('q', pointTex(m.p))},\\quad ${MQ} = -1:\\ ${PMQ} = \\infty`,
+          : `${Q} = 1:\\ ${PQ} = ${colored('q', pointTex(m.p))},\\quad ${MQ} = -1:\\ ${PMQ} = \\infty`;
+    },
     note: DERIV.antipodeLineNote,
   });
 
   out.push({
     key: 'loop',
     title: DERIV.loopTitle,
-    tex: gathered(
-      `${Q}(0) = 1,\\quad ${Q}(2\\pi) = -1,\\quad ${Q}(4\\pi) = 1;\\qquad R_{${Q}(2\\pi)} = R_{${Q}(4\\pi)} = I`,
-      `${Q}(${th}) = ${colored('q', quatTex(m.q))}`,
-    ),
+    get tex() {
+      return gathered(
+        `${Q}(0) = 1,\\quad ${Q}(2\\pi) = -1,\\quad ${Q}(4\\pi) = 1;\\qquad R_{${Q}(2\\pi)} = R_{${Q}(4\\pi)} = I`,
+        `${Q}(${th}) = ${colored('q', quatTex(m.q))}`,
+      );
+    },
     note: DERIV.loopNote,
   });
 
@@ -166,10 +182,12 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
   out.push({
     key: 'belt',
     title: DERIV.beltTitle,
-    tex: gathered(
-      `F_\\tau(s) = R(2\\pi s, \\mathbf u)\\,R(2\\pi s, \\mathbf v_\\tau),\\quad \\mathbf v_\\tau = \\cos(\\pi\\tau)\\,\\mathbf u + ${sin}(\\pi\\tau)\\,\\mathbf w`,
-      `\\tau = ${num(tau, 2)}:\\quad f_\\tau(1) = (\\cos\\pi, ${sin}\\pi\\,\\mathbf u)(\\cos\\pi, ${sin}\\pi\\,\\mathbf v_\\tau) = (-1)(-1) = 1`,
-    ),
+    get tex() {
+      return gathered(
+        `F_\\tau(s) = R(2\\pi s, \\mathbf u)\\,R(2\\pi s, \\mathbf v_\\tau),\\quad \\mathbf v_\\tau = \\cos(\\pi\\tau)\\,\\mathbf u + ${sin}(\\pi\\tau)\\,\\mathbf w`,
+        `\\tau = ${num(tau, 2)}:\\quad f_\\tau(1) = (\\cos\\pi, ${sin}\\pi\\,\\mathbf u)(\\cos\\pi, ${sin}\\pi\\,\\mathbf v_\\tau) = (-1)(-1) = 1`,
+      );
+    },
     note: filled(DERIV.beltNote, {
       now: !m.untwistable
         ? filled(DERIV.beltNowStuck, { deg: num(m.angleDeg, 4) })
@@ -185,8 +203,8 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
 /** The derivation panel's lines for a state, the current step's lines highlighted. */
 export function derivation(snap: DoubleCoverSnapshot): DerivationLine[] {
   const marks = STEP_HIGHLIGHT[Math.min(STEP_HIGHLIGHT.length, Math.max(1, snap.step)) - 1];
-  return lines(snap.model, snap.lang).map(({ key, ...line }) => ({
-    ...line,
-    highlight: marks.includes(key),
-  }));
+  // Marked in place: a copy (`{ ...line }`) would call every line's TeX getter.
+  const out = lines(snap.model, snap.lang);
+  for (const line of out) line.highlight = marks.includes(line.key);
+  return out;
 }

@@ -49,16 +49,18 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   const kind = m.seq.intrinsic ? AXES_KIND.movingLong : AXES_KIND.fixedLong;
 
   // 1. The three elementary rotations, with the live angles.
-  const elementary = [0, 1, 2]
-    .map((k) => {
-      const axis = m.seq.axes[k];
-      const mat = rotationMatrix3(fromAxisAngle(UNIT[axis], m.anglesRad[k]));
-      return `${rTex(axis)}(${ANGLE_TEX[k]} = ${degreesTex(m.anglesDeg[k])}) = ${matTex(mat, 3, 3, 2)}`;
-    })
-    .join(' \\\\ ');
   lines.push({
     title: D.elementaryTitle,
-    tex: `\\begin{gathered}${elementary}\\end{gathered}`,
+    get tex() {
+      const elementary = [0, 1, 2]
+        .map((k) => {
+          const axis = m.seq.axes[k];
+          const mat = rotationMatrix3(fromAxisAngle(UNIT[axis], m.anglesRad[k]));
+          return `${rTex(axis)}(${ANGLE_TEX[k]} = ${degreesTex(m.anglesDeg[k])}) = ${matTex(mat, 3, 3, 2)}`;
+        })
+        .join(' \\\\ ');
+      return `\\begin{gathered}${elementary}\\end{gathered}`;
+    },
     note: D.elementaryNote,
     erratum: D.elementaryErratum,
     highlight: step === 1,
@@ -70,7 +72,9 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
       en: fill(D.productTitle.en, { order: m.order, kind: kind.en }),
       es: fill(D.productTitle.es, { order: m.order, kind: kind.es }),
     },
-    tex: `M = ${productTex(m, rTex)} = ${matTex(m.matrix3, 3, 3)}`,
+    get tex() {
+      return `M = ${productTex(m, rTex)} = ${matTex(m.matrix3, 3, 3)}`;
+    },
     note: D.productNote,
     highlight: step === 1 || step === 2,
   });
@@ -78,7 +82,9 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   // 3. Order matters: the same angles with the other kind of axes multiply in reverse.
   lines.push({
     title: D.orderTitle,
-    tex: `M' = ${productTex(m, rTex, true)} \\;(\\text{${m.ghostOrder}}),\\qquad \\angle(M, M') = ${degreesTex(m.ghostAngleRad / DEG)}`,
+    get tex() {
+      return `M' = ${productTex(m, rTex, true)} \\;(\\text{${m.ghostOrder}}),\\qquad \\angle(M, M') = ${degreesTex(m.ghostAngleRad / DEG)}`;
+    },
     note: fillText(D.orderNote, { ghost: m.ghostOrder }),
     highlight: step === 2,
   });
@@ -90,7 +96,9 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   const detFormula = `${negative ? '-' : ''}${m.seq.proper ? sin : '\\cos'} ${ANGLE_TEX[1]}`;
   lines.push({
     title: D.rateTitle,
-    tex: `\\omega = J\\,(${c0}, ${c1}, ${c2})^{\\mathsf T},\\quad \\det J = ${detFormula} = ${num(m.determinant)},\\quad \\operatorname{rank} J = ${m.rank}`,
+    get tex() {
+      return `\\omega = J\\,(${c0}, ${c1}, ${c2})^{\\mathsf T},\\quad \\det J = ${detFormula} = ${num(m.determinant)},\\quad \\operatorname{rank} J = ${m.rank}`;
+    },
     note: D.rateNote,
     erratum: D.rateErratum,
     highlight: step === 3,
@@ -103,11 +111,14 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   const lockDeg = degreesTex(m.lockAngleDeg);
   lines.push({
     title: D.lockTitle,
-    tex:
-      `\\begin{gathered}${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${rTex(m.seq.middle.axis)}(${lockDeg})\\,${rTex(i.axis)}(${ANGLE_TEX[i.angleIndex]})` +
-      ` = ${rTex(o.axis)}(${comb})\\,${rTex(m.seq.middle.axis)}(${lockDeg})` +
-      (m.gimbalLock ? `,\\quad ${comb} = ${degreesTex(m.lock.combinationRad / DEG)}` : '') +
-      ` \\\\ \\ell = ${eTex(o.axis)} \\times ${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${eTex(m.seq.middle.axis)} = ${vecTex(m.lostAxis, 2)}\\end{gathered}`,
+    get tex() {
+      return (
+        `\\begin{gathered}${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${rTex(m.seq.middle.axis)}(${lockDeg})\\,${rTex(i.axis)}(${ANGLE_TEX[i.angleIndex]})` +
+        ` = ${rTex(o.axis)}(${comb})\\,${rTex(m.seq.middle.axis)}(${lockDeg})` +
+        (m.gimbalLock ? `,\\quad ${comb} = ${degreesTex(m.lock.combinationRad / DEG)}` : '') +
+        ` \\\\ \\ell = ${eTex(o.axis)} \\times ${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${eTex(m.seq.middle.axis)} = ${vecTex(m.lostAxis, 2)}\\end{gathered}`
+      );
+    },
     note: fillText(D.lockNote, {
       lockDeg: fmt(m.lockAngleDeg, 0),
       expr: lockExpression(m),
@@ -120,7 +131,9 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   // 6. The quaternion and its R_q.
   lines.push({
     title: D.quatTitle,
-    tex: `\\begin{gathered}q = ${productTex(m, qTex)} = ${quatIjkTex(m.quaternion)} \\\\ R_q = ${matTex(m.rq, 3, 3)} = M\\end{gathered}`,
+    get tex() {
+      return `\\begin{gathered}q = ${productTex(m, qTex)} = ${quatIjkTex(m.quaternion)} \\\\ R_q = ${matTex(m.rq, 3, 3)} = M\\end{gathered}`;
+    },
     note: D.quatNote,
     highlight: step === 5,
   });
@@ -130,7 +143,9 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   const lockWord = m.recovered.gimbalLock ? `\\quad\\text{${D.recoveredLock[snap.lang]}}` : '';
   lines.push({
     title: D.recoveredTitle,
-    tex: `(${ANGLE_TEX.join(',')}) = (${rec.map((a) => degreesTex(a / DEG)).join(',\\,')})${lockWord}`,
+    get tex() {
+      return `(${ANGLE_TEX.join(',')}) = (${rec.map((a) => degreesTex(a / DEG)).join(',\\,')})${lockWord}`;
+    },
     note: m.recovered.gimbalLock
       ? fillText(D.recoveredNoteLock, { expr: lockExpression(m, m.lock) })
       : D.recoveredNote,

@@ -62,7 +62,9 @@ export function derivation(snap: SlerpSnapshot): DerivationLine[] {
   // Step 1: the two orientations.
   lines.push({
     title: DERIV.endsTitle,
-    tex: `q_s = ${quatTex(params.qs)},\\quad q_f = ${quatTex(params.qf)}`,
+    get tex() {
+      return `q_s = ${quatTex(params.qs)},\\quad q_f = ${quatTex(params.qf)}`;
+    },
     note: filled(DERIV.endsNote, { deg: deg(path.rotationBetween) }),
     highlight: step === 1,
   });
@@ -71,7 +73,9 @@ export function derivation(snap: SlerpSnapshot): DerivationLine[] {
   const flipTex = arc.flipped ? '(-q_f)' : 'q_f';
   lines.push({
     title: DERIV.angleTitle,
-    tex: `\\cos\\theta = q_s\\cdot ${flipTex} = ${num(arc.flipped ? -arc.dot : arc.dot, 4)},\\qquad \\theta = ${degTex(arc.theta, 2)}`,
+    get tex() {
+      return `\\cos\\theta = q_s\\cdot ${flipTex} = ${num(arc.flipped ? -arc.dot : arc.dot, 4)},\\qquad \\theta = ${degTex(arc.theta, 2)}`;
+    },
     note: filled(DERIV.angleNote, { turn: deg(2 * arc.theta) }),
     highlight: step === 2,
   });
@@ -84,44 +88,53 @@ export function derivation(snap: SlerpSnapshot): DerivationLine[] {
   if (arc.regime === 'antipodal') {
     lines.push({
       title: DERIV.antipodalTitle,
-      tex: `q_f = -q_s:\\quad q_t = \\cos(\\pi t)\\,q_s + ${sin}(\\pi t)\\,q_s\\mathbf{i} = ${quatTex(m.sample.slerp)}`,
+      get tex() {
+        return `q_f = -q_s:\\quad q_t = \\cos(\\pi t)\\,q_s + ${sin}(\\pi t)\\,q_s\\mathbf{i} = ${quatTex(m.sample.slerp)}`;
+      },
       note: DERIV.antipodalNote,
       highlight: step === 2,
     });
   } else {
     lines.push({
       title: filled(DERIV.weightsTitle, { t: fmtT }),
-      tex: `\\alpha(t) = \\frac{${sin}((1-t)\\theta)}{${sin}\\theta} = ${num(m.alpha, 4)},\\qquad \\mu(t) = \\frac{${sin}(t\\theta)}{${sin}\\theta} = ${num(m.mu, 4)}`,
+      get tex() {
+        return `\\alpha(t) = \\frac{${sin}((1-t)\\theta)}{${sin}\\theta} = ${num(m.alpha, 4)},\\qquad \\mu(t) = \\frac{${sin}(t\\theta)}{${sin}\\theta} = ${num(m.mu, 4)}`;
+      },
       note: arc.regime === 'near-equal' ? DERIV.nearEqualNote : undefined,
       highlight: step === 2,
     });
     lines.push({
       title: DERIV.pointTitle,
-      tex: `q_t = \\alpha\\,q_s + \\mu\\,${flipTex} = ${colored('slerp', quatTex(m.sample.slerp))}`,
+      get tex() {
+        return `q_t = \\alpha\\,q_s + \\mu\\,${flipTex} = ${colored('slerp', quatTex(m.sample.slerp))}`;
+      },
       highlight: step === 2,
     });
   }
   lines.push({
     title: DERIV.normTitle,
-    tex:
-      arc.regime === 'antipodal'
+    get tex() {
+      return arc.regime === 'antipodal'
         ? `|q_t|^2 = \\cos^2(\\pi t) + ${sin}^2(\\pi t) = ${num(m.normIdentity, 6)},\\qquad |q_t| = ${num(m.norm, 12)}`
-        : `|q_t|^2 = \\alpha\\cos(t\\theta) + \\mu\\cos((1-t)\\theta) = \\frac{${sin}\\theta}{${sin}\\theta} = ${num(m.normIdentity, 6)},\\qquad |q_t| = ${num(m.norm, 12)}`,
+        : `|q_t|^2 = \\alpha\\cos(t\\theta) + \\mu\\cos((1-t)\\theta) = \\frac{${sin}\\theta}{${sin}\\theta} = ${num(m.normIdentity, 6)},\\qquad |q_t| = ${num(m.norm, 12)}`;
+    },
     note: filled(DERIV.normNote, { err: sciText(m.norm - 1) }),
     highlight: step === 2,
   });
 
   // Step 3: constant speed.
-  const parts = [
-    `|\\omega_{\\mathrm{SLERP}}| = 2|\\dot q_t| = 2\\theta = ${colored('slerp', num(m.speeds.slerp, 3))}`,
-  ];
-  if (showsNlerp(params.compare))
-    parts.push(`|\\omega_{\\mathrm{NLERP}}| = ${colored('nlerp', num(m.speeds.nlerp, 3))}`);
-  if (showsEuler(params.compare))
-    parts.push(`|\\omega_{\\mathrm{Euler}}| = ${colored('euler', num(m.speeds.euler, 3))}`);
   lines.push({
     title: filled(DERIV.speedTitle, { t: fmtT }),
-    tex: parts.join(',\\quad '),
+    get tex() {
+      const parts = [
+        `|\\omega_{\\mathrm{SLERP}}| = 2|\\dot q_t| = 2\\theta = ${colored('slerp', num(m.speeds.slerp, 3))}`,
+      ];
+      if (showsNlerp(params.compare))
+        parts.push(`|\\omega_{\\mathrm{NLERP}}| = ${colored('nlerp', num(m.speeds.nlerp, 3))}`);
+      if (showsEuler(params.compare))
+        parts.push(`|\\omega_{\\mathrm{Euler}}| = ${colored('euler', num(m.speeds.euler, 3))}`);
+      return parts.join(',\\quad ');
+    },
     note: filled(DERIV.speedNote, {
       slerp: deg(path.totals.slerp),
       nlerp: deg(path.totals.nlerp),
@@ -133,17 +146,18 @@ export function derivation(snap: SlerpSnapshot): DerivationLine[] {
 
   // Step 4: the short arc.
   const d = arc.dot;
-  const shortTex = params.shortest
-    ? d < 0
-      ? `q_s\\cdot q_f = ${num(d, 4)} < 0 \\;\\Rightarrow\\; q_f \\to ${colored('minusQ', '-q_f')} = ${quatTex(path.qfEnd)}`
-      : d === 0
-        ? `q_s\\cdot q_f = 0:\\ ${textTex(DERIV.tie, lang)}`
-        : `q_s\\cdot q_f = ${num(d, 4)} \\ge 0:\\ q_f\\ ${textTex(DERIV.kept, lang)}`
-    : `${textTex(DERIV.raw, lang)} q_s\\cdot q_f = ${num(d, 4)},\\quad 2\\theta = ${degTex(2 * arc.theta, 1)}`;
   const long = 2 * arc.theta > Math.PI + 1e-12;
   lines.push({
     title: DERIV.shortTitle,
-    tex: shortTex,
+    get tex() {
+      return params.shortest
+        ? d < 0
+          ? `q_s\\cdot q_f = ${num(d, 4)} < 0 \\;\\Rightarrow\\; q_f \\to ${colored('minusQ', '-q_f')} = ${quatTex(path.qfEnd)}`
+          : d === 0
+            ? `q_s\\cdot q_f = 0:\\ ${textTex(DERIV.tie, lang)}`
+            : `q_s\\cdot q_f = ${num(d, 4)} \\ge 0:\\ q_f\\ ${textTex(DERIV.kept, lang)}`
+        : `${textTex(DERIV.raw, lang)} q_s\\cdot q_f = ${num(d, 4)},\\quad 2\\theta = ${degTex(2 * arc.theta, 1)}`;
+    },
     note: {
       en: fill(DERIV.shortNote.en, { turn: deg(2 * arc.theta), long: long ? DERIV.longWay.en : '' }),
       es: fill(DERIV.shortNote.es, { turn: deg(2 * arc.theta), long: long ? DERIV.longWay.es : '' }),
@@ -166,7 +180,9 @@ export function derivation(snap: SlerpSnapshot): DerivationLine[] {
   const body = params.precision === '32';
   lines.push({
     title: DERIV.precisionTitle,
-    tex: `\\begin{gathered}\\varepsilon(q_t,\\ \\text{f32}) \\le ${sciTex(direct)}\\ \\text{rad} \\\\ \\varepsilon(q\\leftarrow q\\,dq,\\ \\text{f32}) = ${sciTex(acc32)}\\ \\text{rad} \\\\ \\varepsilon(q\\leftarrow q\\,dq,\\ \\text{f64}) = ${sciTex(acc64)}\\ \\text{rad}\\end{gathered}`,
+    get tex() {
+      return `\\begin{gathered}\\varepsilon(q_t,\\ \\text{f32}) \\le ${sciTex(direct)}\\ \\text{rad} \\\\ \\varepsilon(q\\leftarrow q\\,dq,\\ \\text{f32}) = ${sciTex(acc32)}\\ \\text{rad} \\\\ \\varepsilon(q\\leftarrow q\\,dq,\\ \\text{f64}) = ${sciTex(acc64)}\\ \\text{rad}\\end{gathered}`;
+    },
     note: {
       en: fill(DERIV.precisionNote.en, {
         frames: FRAMES.en,

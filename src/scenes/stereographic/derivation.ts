@@ -18,7 +18,8 @@ const STEP_HIGHLIGHT: readonly (readonly string[])[] = [
   ['hopf', 'fibre'],
 ];
 
-type Keyed = DerivationLine & { readonly key: string };
+/** A line with its key (what the steps highlight by); its `tex` is a getter, built only when read. */
+type Keyed = Omit<DerivationLine, 'highlight'> & { readonly key: string; highlight?: boolean };
 
 function gathered(...rows: string[]): string {
   return `\\begin{gathered}${rows.join(' \\\\ ')}\\end{gathered}`;
@@ -62,11 +63,13 @@ function lines(m: StereoModel, lang: Lang): Keyed[] {
   out.push({
     key: 'ladder',
     title: DERIV.ladderTitle,
-    tex: gathered(
-      `S^1 \\to \\mathbb R:\\quad (x_1, x_2) \\mapsto \\dfrac{x_1}{1 - x_2}`,
-      `S^2 \\to \\mathbb C:\\quad (x_1, x_2, x_3) \\mapsto \\dfrac{x_1 + i\\,x_2}{1 - x_3}`,
-      `S^3 \\to \\mathbb R^3:\\quad (a_0, \\mathbf x) \\mapsto \\dfrac{\\mathbf x}{1 + a_0}`,
-    ),
+    get tex() {
+      return gathered(
+        `S^1 \\to \\mathbb R:\\quad (x_1, x_2) \\mapsto \\dfrac{x_1}{1 - x_2}`,
+        `S^2 \\to \\mathbb C:\\quad (x_1, x_2, x_3) \\mapsto \\dfrac{x_1 + i\\,x_2}{1 - x_3}`,
+        `S^3 \\to \\mathbb R^3:\\quad (a_0, \\mathbf x) \\mapsto \\dfrac{\\mathbf x}{1 + a_0}`,
+      );
+    },
     note: DERIV.ladderNote,
   });
 
@@ -74,20 +77,24 @@ function lines(m: StereoModel, lang: Lang): Keyed[] {
   out.push({
     key: 's1',
     title: DERIV.s1Title,
-    tex: gathered(
-      `x = (\\cos\\varphi,\\ ${sin}\\varphi) = (${num(m.s1.x[0])},\\ ${num(m.s1.x[1])})`,
-      `p(x) = \\dfrac{x_1}{1 - x_2} = ${t === null ? '\\infty' : num(t)}`,
-    ),
+    get tex() {
+      return gathered(
+        `x = (\\cos\\varphi,\\ ${sin}\\varphi) = (${num(m.s1.x[0])},\\ ${num(m.s1.x[1])})`,
+        `p(x) = \\dfrac{x_1}{1 - x_2} = ${t === null ? '\\infty' : num(t)}`,
+      );
+    },
     note: DERIV.s1Note,
   });
 
   out.push({
     key: 's2',
     title: DERIV.s2Title,
-    tex: gathered(
-      `z = p(x) = \\dfrac{x_1 + i\\,x_2}{1 - x_3}`,
-      `x = p^{-1}(z) = \\dfrac{(2\\operatorname{Re} z,\\ 2\\operatorname{Im} z,\\ |z|^2 - 1)}{|z|^2 + 1}`,
-    ),
+    get tex() {
+      return gathered(
+        `z = p(x) = \\dfrac{x_1 + i\\,x_2}{1 - x_3}`,
+        `x = p^{-1}(z) = \\dfrac{(2\\operatorname{Re} z,\\ 2\\operatorname{Im} z,\\ |z|^2 - 1)}{|z|^2 + 1}`,
+      );
+    },
     note: DERIV.s2Note,
   });
 
@@ -95,35 +102,41 @@ function lines(m: StereoModel, lang: Lang): Keyed[] {
   out.push({
     key: 'circle',
     title: DERIV.circleTitle,
-    tex: gathered(
-      `C = \\{x \\in S^2 : \\mathbf n\\cdot x = d\\},\\quad \\mathbf n = ${vecTex(n)},\\ d = ${num(m.circle.offset)}`,
-      `(n_3 - d)\\,|z|^2 + 2(n_1 \\operatorname{Re} z + n_2 \\operatorname{Im} z) - (n_3 + d) = 0`,
-      `p(C):\\quad ${curveTex(m.circle.image, lang)}`,
-    ),
+    get tex() {
+      return gathered(
+        `C = \\{x \\in S^2 : \\mathbf n\\cdot x = d\\},\\quad \\mathbf n = ${vecTex(n)},\\ d = ${num(m.circle.offset)}`,
+        `(n_3 - d)\\,|z|^2 + 2(n_1 \\operatorname{Re} z + n_2 \\operatorname{Im} z) - (n_3 + d) = 0`,
+        `p(C):\\quad ${curveTex(m.circle.image, lang)}`,
+      );
+    },
     note: DERIV.circleNote,
   });
 
   out.push({
     key: 'c2',
     title: DERIV.c2Title,
-    tex: gathered(
-      `q = ${quatTex(q)} = z + w\\,j`,
-      `z = a_0 + a_3\\,k = ${cTex(a, 3, 'k')}`,
-      `w = a_2 - a_1\\,k = ${cTex([q[2], -q[1]], 3, 'k')}`,
-    ),
+    get tex() {
+      return gathered(
+        `q = ${quatTex(q)} = z + w\\,j`,
+        `z = a_0 + a_3\\,k = ${cTex(a, 3, 'k')}`,
+        `w = a_2 - a_1\\,k = ${cTex([q[2], -q[1]], 3, 'k')}`,
+      );
+    },
     note: DERIV.c2Note,
   });
 
   out.push({
     key: 'mobius',
     title: DERIV.mobiusTitle,
-    tex: gathered(
-      `M_q(\\zeta) = \\dfrac{a\\zeta + b}{c\\zeta + d} = \\dfrac{z\\,\\zeta - w}{\\bar w\\,\\zeta + \\bar z}`,
-      `M_q(p(x)) = p(R_q\\,x)`,
-      `a = ${cTex(a)},\\quad b = ${cTex(b)}`,
-      `c = -\\bar b = ${cTex(c)},\\quad d = \\bar a = ${cTex(d)}`,
-      `ad - bc = |a|^2 + |b|^2 = ${num(a[0] ** 2 + a[1] ** 2 + b[0] ** 2 + b[1] ** 2, 6)}`,
-    ),
+    get tex() {
+      return gathered(
+        `M_q(\\zeta) = \\dfrac{a\\zeta + b}{c\\zeta + d} = \\dfrac{z\\,\\zeta - w}{\\bar w\\,\\zeta + \\bar z}`,
+        `M_q(p(x)) = p(R_q\\,x)`,
+        `a = ${cTex(a)},\\quad b = ${cTex(b)}`,
+        `c = -\\bar b = ${cTex(c)},\\quad d = \\bar a = ${cTex(d)}`,
+        `ad - bc = |a|^2 + |b|^2 = ${num(a[0] ** 2 + a[1] ** 2 + b[0] ** 2 + b[1] ** 2, 6)}`,
+      );
+    },
     note: DERIV.mobiusNote,
   });
 
@@ -131,21 +144,25 @@ function lines(m: StereoModel, lang: Lang): Keyed[] {
   out.push({
     key: 'fixed',
     title: DERIV.fixedTitle,
-    tex: fp
-      ? `\\mathbf u = ${vecTex(m.axis)},\\quad p(\\mathbf u) = ${cTex(m.axisImages[0])},\\quad p(-\\mathbf u) = ${cTex(m.axisImages[1])}`
-      : `q = \\pm 1:\\ M_q = \\mathrm{id}`,
+    get tex() {
+      return fp
+        ? `\\mathbf u = ${vecTex(m.axis)},\\quad p(\\mathbf u) = ${cTex(m.axisImages[0])},\\quad p(-\\mathbf u) = ${cTex(m.axisImages[1])}`
+        : `q = \\pm 1:\\ M_q = \\mathrm{id}`;
+    },
     note: DERIV.fixedNote,
   });
 
   out.push({
     key: 'anyCentre',
     title: DERIV.anyCentreTitle,
-    tex: gathered(
-      `b = 0 \\iff \\mathbf u = \\pm N \\iff M_q(\\zeta) = a^2\\,\\zeta`,
-      `b = ${cTex(b)}:\\ ${m.euclidean ? (es ? '\\text{giro en torno a } 0' : '\\text{a rotation about } 0') : es ? '\\text{no es un giro euclídeo}' : '\\text{not a Euclidean rotation}'}`,
-      `\\zeta \\mapsto e^{i\\alpha}(\\zeta - c) + c\\ \\text{${es ? 'fija' : 'fixes'}}\\ c\\ \\text{${es ? 'y' : 'and'}}\\ \\infty = p(N)`,
-      `c \\ne 0 \\implies p^{-1}(c) \\ne -N`,
-    ),
+    get tex() {
+      return gathered(
+        `b = 0 \\iff \\mathbf u = \\pm N \\iff M_q(\\zeta) = a^2\\,\\zeta`,
+        `b = ${cTex(b)}:\\ ${m.euclidean ? (es ? '\\text{giro en torno a } 0' : '\\text{a rotation about } 0') : es ? '\\text{no es un giro euclídeo}' : '\\text{not a Euclidean rotation}'}`,
+        `\\zeta \\mapsto e^{i\\alpha}(\\zeta - c) + c\\ \\text{${es ? 'fija' : 'fixes'}}\\ c\\ \\text{${es ? 'y' : 'and'}}\\ \\infty = p(N)`,
+        `c \\ne 0 \\implies p^{-1}(c) \\ne -N`,
+      );
+    },
     note: DERIV.anyCentreNote,
     erratum: DERIV.anyCentreErratum,
   });
@@ -154,21 +171,25 @@ function lines(m: StereoModel, lang: Lang): Keyed[] {
   out.push({
     key: 'pole',
     title: DERIV.poleTitle,
-    tex: gathered(
-      `P = ${vecTex(m.pole)},\\quad \\mathbf u = ${vecTex(m.axis)}`,
-      `M^P_q(\\zeta) = \\dfrac{a_P\\,\\zeta + b_P}{c_P\\,\\zeta + d_P}`,
-      `a_P = ${cTex(coef(pm, 0))},\\quad b_P = ${cTex(coef(pm, 1))}`,
-    ),
+    get tex() {
+      return gathered(
+        `P = ${vecTex(m.pole)},\\quad \\mathbf u = ${vecTex(m.axis)}`,
+        `M^P_q(\\zeta) = \\dfrac{a_P\\,\\zeta + b_P}{c_P\\,\\zeta + d_P}`,
+        `a_P = ${cTex(coef(pm, 0))},\\quad b_P = ${cTex(coef(pm, 1))}`,
+      );
+    },
     note: m.poleEuclidean ? DERIV.poleOnAxisNote : DERIV.poleOffAxisNote,
   });
 
   out.push({
     key: 'hopf',
     title: DERIV.hopfTitle,
-    tex: gathered(
-      `h(q) = q\\,i\\,\\bar q = R_q(i) \\in S^2`,
-      `h^{-1}(\\mathbf b) = \\{\\, q_0 (\\cos\\varphi + i\\,${sin}\\varphi) \\,\\},\\quad h(q_0) = \\mathbf b`,
-    ),
+    get tex() {
+      return gathered(
+        `h(q) = q\\,i\\,\\bar q = R_q(i) \\in S^2`,
+        `h^{-1}(\\mathbf b) = \\{\\, q_0 (\\cos\\varphi + i\\,${sin}\\varphi) \\,\\},\\quad h(q_0) = \\mathbf b`,
+      );
+    },
     note: DERIV.hopfNote,
   });
 
@@ -176,9 +197,11 @@ function lines(m: StereoModel, lang: Lang): Keyed[] {
   out.push({
     key: 'fibre',
     title: DERIV.fibreTitle,
-    tex: f0
-      ? gathered(`\\mathbf b = ${vecTex(m.base[0])}`, spaceCurveTex(f0, lang))
-      : `\\text{${es ? 'ningún punto base' : 'no base point'}}`,
+    get tex() {
+      return f0
+        ? gathered(`\\mathbf b = ${vecTex(m.base[0])}`, spaceCurveTex(f0, lang))
+        : `\\text{${es ? 'ningún punto base' : 'no base point'}}`;
+    },
     note: DERIV.fibreNote,
   });
   return out;
@@ -187,5 +210,8 @@ function lines(m: StereoModel, lang: Lang): Keyed[] {
 /** The derivation panel's lines for this state, the step's own highlighted. */
 export function derivation(snap: StereoSnapshot): readonly DerivationLine[] {
   const hl = STEP_HIGHLIGHT[snap.step - 1] ?? [];
-  return lines(snap.model, snap.lang).map(({ key, ...line }) => ({ ...line, highlight: hl.includes(key) }));
+  // Marked in place: a copy (`{ ...line }`) would call every line's TeX getter.
+  const out = lines(snap.model, snap.lang);
+  for (const line of out) line.highlight = hl.includes(line.key);
+  return out;
 }
