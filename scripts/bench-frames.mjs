@@ -15,7 +15,7 @@
 // frame or 1.5x its median frame time (the goals of the frame budget).
 //
 //   node scripts/bench-frames.mjs [--seconds 4] [--only slerp] [--json out.json] [--check] [--dist built-app]
-//     [--top N] [--callers N] [--warmup MS] [--size WxH] [--profiles DIR]
+//     [--top N] [--callers N] [--warmup MS] [--size WxH] [--profiles DIR] [--second-play]
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -41,6 +41,13 @@ const callers = Math.max(0, Number(opt('callers', 0)));
 const profilesDir = opt('profiles', '');
 /** `--warmup MS`: how long a case runs before its window (1000; a motion that ends by itself: 600). */
 const warmupOpt = Number(opt('warmup', 0)) || 0;
+/**
+ * `--second-play`: a motion that ends by itself is played through once, then started again, and
+ * measured in its second play. Its first play runs much of its per-frame code in V8's first tiers
+ * (where every arithmetic result is a new heap number), as a lecturer's first click does; the
+ * second shows what the same frames cost once that code is optimised. Continuous cases are as ever.
+ */
+const secondPlay = args.includes('--second-play');
 /** `--size WxH`: the page's size (1280x720, the issue's). */
 const [sizeW, sizeH] = opt('size', '1280x720').split('x').map(Number);
 const SIZE = { width: sizeW || 1280, height: sizeH || 720 };
@@ -211,6 +218,10 @@ async function measure(browser, url, { ready, start, runMs }) {
       return { error: `no button named ${start}` };
     }
     await button.click();
+    if (secondPlay && runMs) {
+      await page.waitForTimeout(runMs + 800); // the first play, to its end
+      await button.click();
+    }
   }
   await page.waitForTimeout(warmupMs); // warm-up: the JIT and the caches settle
   const cdp = await context.newCDPSession(page);
@@ -314,7 +325,7 @@ try {
       ? x.toLocaleString('en-US', { maximumFractionDigits: d, minimumFractionDigits: d })
       : '–';
   const lines = [
-    `Frames at ${SIZE.width}x${SIZE.height}, ${seconds} s per case after a 1 s warm-up, or inside a motion that ends by itself (software WebGL; ratios to the reference of this run)`,
+    `Frames at ${SIZE.width}x${SIZE.height}, ${seconds} s per case after a 1 s warm-up, or inside a motion that ends by itself${secondPlay ? ' (its second play)' : ''} (software WebGL; ratios to the reference of this run)`,
     '',
     '| page, while animating | frames | bytes / frame | × ref | median ms | p95 ms | × ref (median) | draw calls | triangles |',
     '|---|---:|---:|---:|---:|---:|---:|---:|---:|',
