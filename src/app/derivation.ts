@@ -9,8 +9,8 @@
  * During an animation only the lines in view are brought up to date: a line's `tex` may be a getter
  * (the scenes' are), which the panel then does not call for a line out of the panel's view (but for
  * the step's highlighted lines, which the stage caption copies); a line that comes into view
- * mid-animation is brought up to date at the next live tick, and the animation's end renders every
- * line.
+ * mid-animation is brought up to date at the next live tick, and the animation's end (or printing
+ * the page mid-animation) renders every line.
  */
 import 'katex/dist/katex.min.css';
 import { h, setAttr, setHidden, setText } from './dom';
@@ -85,6 +85,26 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
   void katexReady.then(() => {
     if (pending) panel.render(pending.lines, pending.lang);
   });
+  /** The last live render's lines: printing mid-animation brings the lines out of view up to date. */
+  let lastLive: { lines: readonly DerivationLine[]; lang: Lang } | null = null;
+  /** Set while a render must write every line (a print of the page as it is, mid-animation). */
+  let everyLine = false;
+  const printAll = (): void => {
+    if (!lastLive) return;
+    everyLine = true;
+    try {
+      panel.render(lastLive.lines, lastLive.lang, true);
+    } catch (err) {
+      console.error(err); // a scene's TeX getter, run here outside the shell's render
+    } finally {
+      everyLine = false;
+    }
+  };
+  if (typeof window !== 'undefined') {
+    window.addEventListener('beforeprint', printAll);
+    // A PDF export switches to print media without beforeprint (see print.ts).
+    window.matchMedia?.('print').addEventListener?.('change', (e) => e.matches && printAll());
+  }
   const byRoot = new WeakMap<Element, LineView>();
   const seen =
     typeof IntersectionObserver === 'function'
@@ -154,6 +174,7 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
     element: list,
     render(lines, lang, live = false) {
       pending = null;
+      lastLive = live ? { lines, lang } : null;
       while (views.length < lines.length) views.push(makeLine());
       while (views.length > lines.length) {
         const gone = views.pop()!;
@@ -166,7 +187,7 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
         setPart(v.title, line.title ? tr(line.title, lang) : undefined);
         // Out of view in an animation: its TeX is not even built (a getter), until it comes into view.
         // The step's own lines are always kept up to date: the stage caption shows a copy of one.
-        const skip = live && !v.inView && !line.highlight && v.tex !== null;
+        const skip = live && !everyLine && !v.inView && !line.highlight && v.tex !== null;
         if (!skip && !setFormula(v, line.tex, live)) pending = { lines, lang };
         setPart(v.note, line.note ? tr(line.note, lang) : undefined);
         if (line.erratum) {

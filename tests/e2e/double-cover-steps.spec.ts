@@ -103,6 +103,38 @@ test('while the loop plays, a derivation line out of view waits, and is brought 
   consoleWatch.expectNone();
 });
 
+test('printed mid-loop, the derivation lines out of view show the frame too', async ({ page }) => {
+  const consoleWatch = watchConsole(page);
+  await openScene(page, 'scene=double-cover&step=4&angle=0&lang=en', 'double-cover', PATIENT);
+  // The theorem line's θ (out of view above the loop's line at this step).
+  const theoremDeg = () =>
+    page.evaluate(() => {
+      const tex = document.querySelector('.deriv-line annotation')?.textContent ?? '';
+      const m = /\\theta = \{(-?[\d.]+)\}\^\\circ/.exec(tex);
+      return m ? Number(m[1]) : NaN;
+    });
+  expect(await theoremDeg()).toBe(0);
+  await page.getByRole('button', { name: /Play θ/ }).click();
+  await expect
+    .poll(
+      async () => Number(/θ = ([\d.]+)°/.exec((await page.locator('.dc-live').textContent()) ?? '')?.[1]),
+      PATIENT,
+    )
+    .toBeGreaterThan(40);
+  expect(await theoremDeg()).toBe(0);
+  // Printing starts (beforeprint, then the page is laid out for paper at once, before any frame):
+  // every line is written as it is now, in that same task.
+  const printed = await page.evaluate(() => {
+    window.dispatchEvent(new Event('beforeprint'));
+    const tex = document.querySelector('.deriv-line annotation')?.textContent ?? '';
+    const m = /\\theta = \{(-?[\d.]+)\}\^\\circ/.exec(tex);
+    return m ? Number(m[1]) : NaN;
+  });
+  expect(printed).toBeGreaterThan(40);
+  expectAsTypeset(await readDerivation(page));
+  consoleWatch.expectNone();
+});
+
 test('while the loop plays, the panel, the derivation and qlab:state follow the frame', async ({ page }) => {
   const consoleWatch = watchConsole(page);
   await openScene(page, 'scene=double-cover&angle=0&lang=en', 'double-cover', PATIENT);

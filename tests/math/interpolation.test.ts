@@ -64,13 +64,19 @@ describe('slerpArc and slerpWeights', () => {
         const dEff = arc.flipped ? -d : d;
         if (Math.abs(dEff) < 0.99) expect(arc.theta).toBeCloseTo(Math.acos(dEff), 10);
         // Below sin θ = 1e-8 slerp renormalises (the weights are huge and cancel): compare above it.
+        // Near the long way round (θ near π) sin((1 − t)θ) is known to about 1e-16 absolutely while
+        // sin θ is small, so each weight carries an error of about 1e-16 / sin θ: the tolerance grows
+        // so (fast-check found [−1, 0, 0, 0] to [1 − 8e-15, 0, −1.3e-7, 0], 5.0e-10 apart).
         if (arc.regime === 'general' && arc.sinTheta > 1e-7) {
           const [a, m] = slerpWeights(arc, t);
           const sg = arc.flipped ? -1 : 1;
           const q = slerp(qs, qf, t, { shortestArc });
-          for (let i = 0; i < 4; i++) expect(a * qs[i] + m * sg * qf[i]).toBeCloseTo(q[i], 9);
+          const tol = 5e-10 + 1e-15 / arc.sinTheta;
+          for (let i = 0; i < 4; i++)
+            expect(Math.abs(a * qs[i] + m * sg * qf[i] - q[i])).toBeLessThanOrEqual(tol);
         }
       }),
+      { examples: [[[-1, 0, 0, 0], [0.999999999999992, 0, -1.272021103644248e-7, 0], 0, false]] },
     );
   });
 
