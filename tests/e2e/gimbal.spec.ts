@@ -174,11 +174,12 @@ test('while the sweep plays, the side panel is written only where something chan
   });
   await page.getByRole('button', { name: /^Sweep .* together/ }).click();
   await expect.poll(async () => (await derived(page)).anglesDeg[0], { timeout: 15_000 }).not.toBe(30);
-  const writes = await page.evaluate(
-    () => (window as unknown as { __writes: { noop: string[]; real: number } }).__writes,
-  );
-  // The angles moved: the table, the status and the derivation's numbers were written...
-  expect(writes.real).toBeGreaterThan(20);
+  const read = () =>
+    page.evaluate(() => (window as unknown as { __writes: { noop: string[]; real: number } }).__writes);
+  // The angles moved: the table, the status and the numbers of the derivation lines in view were
+  // written (a few live ticks' worth; the sweep lasts 3.2 s at ten ticks a second)...
+  await expect.poll(async () => (await read()).real, { timeout: 15_000 }).toBeGreaterThan(20);
+  const writes = await read();
   // ...and nothing was written again as it stood (the fixed notes, headings, buttons, hidden parts).
   expect([...new Set(writes.noop)]).toEqual([]);
   console.expectNone();
