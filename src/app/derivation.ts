@@ -86,18 +86,15 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
     if (pending) panel.render(pending.lines, pending.lang);
   });
   /** The last live render's lines: printing mid-animation brings the lines out of view up to date. */
-  let lastLive: { lines: readonly DerivationLine[]; lang: Lang } | null = null;
-  /** Set while a render must write every line (a print of the page as it is, mid-animation). */
-  let everyLine = false;
+  let lastLive: readonly DerivationLine[] | null = null;
+  /** Printing mid-animation: the formulas a live render passed by (the rest of each line is current). */
   const printAll = (): void => {
-    if (!lastLive) return;
-    everyLine = true;
+    const lines = lastLive;
+    if (!lines) return;
     try {
-      panel.render(lastLive.lines, lastLive.lang, true);
+      for (let i = 0; i < lines.length && i < views.length; i++) setFormula(views[i], lines[i].tex, true);
     } catch (err) {
       console.error(err); // a scene's TeX getter, run here outside the shell's render
-    } finally {
-      everyLine = false;
     }
   };
   if (typeof window !== 'undefined') {
@@ -174,7 +171,7 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
     element: list,
     render(lines, lang, live = false) {
       pending = null;
-      lastLive = live ? { lines, lang } : null;
+      lastLive = live ? lines : null;
       while (views.length < lines.length) views.push(makeLine());
       while (views.length > lines.length) {
         const gone = views.pop()!;
@@ -187,7 +184,7 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
         setPart(v.title, line.title ? tr(line.title, lang) : undefined);
         // Out of view in an animation: its TeX is not even built (a getter), until it comes into view.
         // The step's own lines are always kept up to date: the stage caption shows a copy of one.
-        const skip = live && !everyLine && !v.inView && !line.highlight && v.tex !== null;
+        const skip = live && !v.inView && !line.highlight && v.tex !== null;
         if (!skip && !setFormula(v, line.tex, live)) pending = { lines, lang };
         setPart(v.note, line.note ? tr(line.note, lang) : undefined);
         if (line.erratum) {
