@@ -184,3 +184,53 @@ test('while the sweep plays, the side panel is written only where something chan
   expect([...new Set(writes.noop)]).toEqual([]);
   console.expectNone();
 });
+
+test('while the sweep plays, the panel out of view waits; scrolled into view it shows the frame', async ({
+  page,
+}) => {
+  const console = watchConsole(page);
+  await openScene(page, 'scene=gimbal&yaw=30&pitch=90&roll=20&order=xyz&step=4', 'gimbal');
+  const cell = page.locator('.gimbal-table tbody tr').first().locator('td').first();
+  /** The angle the panel's table shows for θ (degrees). */
+  const shown = async () => Number(/(-?[\d.]+)°/.exec((await cell.textContent()) ?? '')?.[1]);
+  expect(await shown()).toBe(30);
+  const plotPaths = () =>
+    page.evaluate(() =>
+      [...document.querySelectorAll('.gimbal-plot polyline')].map((p) => p.getAttribute('points')).join('|'),
+    );
+  const before = await plotPaths();
+  expect(before.length).toBeGreaterThan(100); // three curves' points
+  // The panel's scroller at its top (the panel below the derivation, out of view), and the sweep
+  // started from the page without scrolling to its button (as the presenter's key does).
+  await page.evaluate(() => {
+    let s: HTMLElement | null = document.querySelector('.scene-panel');
+    while (s && !(s.scrollHeight > s.clientHeight && /auto|scroll/.test(getComputedStyle(s).overflowY)))
+      s = s.parentElement;
+    if (!s) throw new Error('no scroller above the scene panel');
+    s.scrollTop = 0;
+    const panel = document.querySelector('.scene-panel')!.getBoundingClientRect();
+    if (panel.top < s.getBoundingClientRect().bottom) throw new Error('the scene panel is still in view');
+    const sweep = [...document.querySelectorAll('button')].find((b) =>
+      /^Sweep .* together/.test(b.textContent ?? ''),
+    );
+    sweep!.click();
+  });
+  // The frame's angle has moved (qlab:state follows the frame)...
+  await expect.poll(async () => (await derived(page)).anglesDeg[0], { timeout: 15_000 }).not.toBe(30);
+  // ...and the panel out of view still shows the angle it had, its curves as they were.
+  expect(await shown()).toBe(30);
+  expect(await plotPaths()).toBe(before);
+  // Scrolled into view mid-sweep, it shows the frame: an angle between the start and the end.
+  await page.locator('.gimbal-plot').scrollIntoViewIfNeeded();
+  await expect
+    .poll(async () => {
+      const deg = await shown();
+      return deg > 30.05 && deg < 149.95 ? 'mid-sweep' : deg;
+    })
+    .toBe('mid-sweep');
+  expect(await plotPaths()).not.toBe(before);
+  // The end shows the stored state.
+  await expect.poll(async () => (await derived(page)).anglesDeg[0], { timeout: 15_000 }).toBe(150);
+  await expect.poll(shown).toBe(150);
+  console.expectNone();
+});

@@ -26,6 +26,11 @@ export interface PanelView {
   readonly projector: boolean;
   /** An animation is playing: the buttons wait. */
   readonly busy: boolean;
+  /**
+   * An animation's frame (the live tick): a panel out of view waits, and so does the rate plot, until
+   * it is scrolled into view or the animation's end shows the stored state.
+   */
+  readonly live?: boolean;
 }
 
 export interface GimbalPanel {
@@ -117,6 +122,18 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
 
   let plotAxis: 0 | 1 | 2 = 0;
   let last: { m: GimbalModel; view: PanelView } | null = null;
+
+  /** Whether the panel is in view (an IntersectionObserver says; true until it has); a live update waited. */
+  let inView = true;
+  let waited = false;
+  const seen =
+    typeof IntersectionObserver === 'function'
+      ? new IntersectionObserver((entries) => {
+          inView = entries[entries.length - 1].isIntersecting;
+          if (inView && waited && last) update(last.m, last.view);
+        })
+      : null;
+  seen?.observe(root);
   let nudge: NudgeReport | null = null;
 
   /** The language the fixed texts (headings, notes) were last written in: they change with it only. */
@@ -141,6 +158,8 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
   // back what is there (see setText), so only what changed is laid out and repainted again.
   function update(m: GimbalModel, view: PanelView): void {
     last = { m, view };
+    waited = view.live === true && !inView;
+    if (waited) return;
     const { lang, busy } = view;
     if (lang !== fixedLang) writeFixed(lang);
     setAttr(root, 'data-projector', view.projector ? '1' : '0');
@@ -185,7 +204,7 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
     });
     setText(nudgeOut, nudgeText(m, nudge, lang));
 
-    plot.update(m, plotAxis, lang);
+    plot.update(m, plotAxis, lang, view.live === true);
     setText(plotNote, plotVerdict(m, plotAxis, lang));
   }
 
@@ -197,6 +216,7 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
       if (last) update(last.m, last.view);
     },
     dispose() {
+      seen?.disconnect();
       root.remove();
     },
   };

@@ -5,7 +5,9 @@
  * part of ω along the lost axis grow near the lock; the others are flat and finite to the edge.
  * Rebuilt only when what the curves depend on changes (order, outer and inner angles, axis,
  * language), and while the outer angles move at most every REBUILD_MS; the "now" marker follows
- * the middle angle at once.
+ * the middle angle at once. While an animation plays and the plot is out of view (an
+ * IntersectionObserver says), it waits: it catches up as soon as it is scrolled into view, and the
+ * animation's end brings it up to date in any case (the panel is not printed).
  */
 import { h, setAttr, setText, svg } from '../../app/dom';
 import { fill, fmt } from '../../app/format';
@@ -31,7 +33,8 @@ const UNIT_OMEGA = [
 
 export interface RatePlot {
   readonly element: HTMLElement;
-  update(m: GimbalModel, axis: 0 | 1 | 2, lang: Lang): void;
+  /** Shows `m`; `live` (an animation's frame): a plot out of view waits until it is in view. */
+  update(m: GimbalModel, axis: 0 | 1 | 2, lang: Lang, live?: boolean): void;
 }
 
 /** The curves' points, written in place: x the middle angle (degrees), y the three rates. */
@@ -118,9 +121,27 @@ export function createRatePlot(): RatePlot {
   let builtAt = -Infinity;
   let kind = '';
   let waiting: ReturnType<typeof setTimeout> | null = null;
-  let latest: [GimbalModel, 0 | 1 | 2, Lang] | null = null;
+  let latest: [GimbalModel, 0 | 1 | 2, Lang, boolean] | null = null;
 
-  function update(m: GimbalModel, axis: 0 | 1 | 2, lang: Lang): void {
+  /** Whether the plot is in view (true until the observer has said); a live update that waited. */
+  let inView = true;
+  let deferred: [GimbalModel, 0 | 1 | 2, Lang] | null = null;
+  if (typeof IntersectionObserver === 'function')
+    new IntersectionObserver((entries) => {
+      inView = entries[entries.length - 1].isIntersecting;
+      if (inView && deferred) {
+        const d = deferred;
+        deferred = null;
+        update(d[0], d[1], d[2], true);
+      }
+    }).observe(element);
+
+  function update(m: GimbalModel, axis: 0 | 1 | 2, lang: Lang, live = false): void {
+    if (live && !inView && plot) {
+      deferred = [m, axis, lang];
+      return;
+    }
+    deferred = null;
     const x0 = m.seq.proper ? 0 : -90;
     const x1 = x0 + 180;
     const k = `${m.order}|${m.anglesRad[0]}|${m.anglesRad[2]}|${axis}|${lang}`;
@@ -130,7 +151,7 @@ export function createRatePlot(): RatePlot {
       // While the outer angles move (a sweep, a drag) the curves are drawn again in place, at most
       // every REBUILD_MS, the last state always; the order, the axis or the language: a new plot.
       if (plot && kindNow === kind && nowMs - builtAt < REBUILD_MS) {
-        latest = [m, axis, lang];
+        latest = [m, axis, lang, live];
         waiting ??= setTimeout(
           () => {
             waiting = null;

@@ -120,7 +120,12 @@ export const mount: SceneMount<Params, GimbalModel> = (host, initial, ctx) => {
     },
   });
 
-  const panelView = (busy: boolean) => ({ lang: snap.lang, projector: snap.theme === 'projector', busy });
+  const panelView = (busy: boolean, live = false) => ({
+    lang: snap.lang,
+    projector: snap.theme === 'projector',
+    busy,
+    live,
+  });
 
   /** Advances the running animation to progress u in [0, 1]; writes `live` (degrees), and `liveQ` for a nudge. */
   function advance(a: Anim, u: number): void {
@@ -157,9 +162,12 @@ export const mount: SceneMount<Params, GimbalModel> = (host, initial, ctx) => {
   function showLive(): void {
     const patch = { yaw: live[0], pitch: live[1], roll: live[2] };
     // A model of the frame's state, not the stored one (built once, by the shell, for the derivation
-    // too): the panel's numbers follow the animation.
+    // too): the panel's numbers follow the animation (a panel out of view waits: see panel.ts).
     const shown = ctx.live(patch);
-    panel.update(shown?.model ?? model({ ...snap, params: { ...snap.params, ...patch } }), panelView(true));
+    panel.update(
+      shown?.model ?? model({ ...snap, params: { ...snap.params, ...patch } }),
+      panelView(true, true),
+    );
   }
 
   function start(a: Anim, durationMs: number): void {
