@@ -57,7 +57,6 @@ const _w: MutComplex = [0, 0];
 const _x: MutVec3 = [0, 0, 0];
 const _y: MutVec3 = [0, 0, 0];
 const _m: number[] = [1, 0, 0, 0, 0, 0, 1, 0];
-const _r: MutQuat = [1, 0, 0, 0];
 const ID: Quat = [1, 0, 0, 0];
 
 export function createRig(
@@ -69,6 +68,8 @@ export function createRig(
   const e2: MutVec3 = [0, 1, 0];
   const en: MutVec3 = [0, 0, 1];
   let pole: MutVec3 = [0, 0, 1];
+  /** The rotation that carries N to the pole (poleFrame), kept with it. */
+  const poleR: MutQuat = [1, 0, 0, 0];
 
   // The glass sphere seen from both sides: its back faces, then its front faces, as two meshes. This
   // is what three.js's own transparent DoubleSide draws, but three.js does it by flipping `side` and
@@ -181,7 +182,7 @@ export function createRig(
 
   function setPole(p: Vec3): void {
     pole = [p[0], p[1], p[2]];
-    const r = poleFrame(pole, _r);
+    const r = poleFrame(pole, poleR);
     rotate(r, [1, 0, 0], e1);
     rotate(r, [0, 1, 0], e2);
     rotate(r, [0, 0, 1], en);
@@ -224,21 +225,22 @@ export function createRig(
     axisLine.setPoints(flat, 2);
     uLabel.visible = true;
     place(uLabel, _y, 0.52 * _y[0], 0.52 * _y[1], 0.52 * _y[2] + 0.08);
-    for (const [sign, mesh, label] of [
-      [1, fixA, fixALabel],
-      [-1, fixB, fixBLabel],
-    ] as const) {
-      _x[0] = sign * _y[0];
-      _x[1] = sign * _y[1];
-      _x[2] = sign * _y[2];
-      const z = stereographicFromPole(poleFrame(pole, _r), _x, _z);
-      if (z === null || z[0] * z[0] + z[1] * z[1] > PLANE_R * PLANE_R) continue;
-      toPlane(z, _x);
-      mesh.position.set(_x[0], _x[1], _x[2]);
-      mesh.visible = true;
-      label.visible = true;
-      place(label, _x, 0.1, 0, sign > 0 ? 0.2 : -0.22);
-    }
+    placeFixedPoint(1, fixA, fixALabel);
+    placeFixedPoint(-1, fixB, fixBLabel);
+  }
+
+  /** The image of the axis's end sign·u (in `_y`), where it falls inside the drawn disc. */
+  function placeFixedPoint(sign: 1 | -1, mesh: THREE.Object3D, label: CSS2DObject): void {
+    _x[0] = sign * _y[0];
+    _x[1] = sign * _y[1];
+    _x[2] = sign * _y[2];
+    const z = stereographicFromPole(poleR, _x, _z);
+    if (z === null || z[0] * z[0] + z[1] * z[1] > PLANE_R * PLANE_R) return;
+    toPlane(z, _x);
+    mesh.position.set(_x[0], _x[1], _x[2]);
+    mesh.visible = true;
+    label.visible = true;
+    place(label, _x, 0.1, 0, sign > 0 ? 0.2 : -0.22);
   }
 
   function setCircle(n: Vec3 | null, d: number): void {
