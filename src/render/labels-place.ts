@@ -31,6 +31,13 @@ export interface Placement {
   choice: Int16Array;
   dx: Float64Array;
   dy: Float64Array;
+  /**
+   * Scratch of `placeLabels`: the view's width and height, then the box being tried (x0, y0, x1, y1).
+   * The helpers below read their numbers from here, not from arguments: a double passed to a call
+   * that V8 has not inlined (code still in its first tiers, a motion's first seconds) is boxed, a
+   * new heap number per argument, and placing a dozen labels past two bodies makes hundreds of calls.
+   */
+  scratch: Float64Array;
 }
 
 export function createPlacement(capacity: number): Placement {
@@ -44,22 +51,20 @@ export function createPlacement(capacity: number): Placement {
     choice: new Int16Array(capacity).fill(0),
     dx: new Float64Array(capacity),
     dy: new Float64Array(capacity),
+    scratch: new Float64Array(6),
   };
 }
 
 /** Overlap allowed between two boxes (px): a touch is not a collision. */
 const SLACK = 1;
 
-function hits(
-  p: Placement,
-  upTo: number,
-  x0: number,
-  y0: number,
-  x1: number,
-  y1: number,
-  obstacles: Float64Array,
-  obstacleCount: number,
-): boolean {
+/** Whether the box in `p.scratch[2..5]` overlaps a label placed before slot `upTo`, or an obstacle. */
+function hits(p: Placement, upTo: number, obstacles: Float64Array, obstacleCount: number): boolean {
+  const b = p.scratch;
+  const x0 = b[2];
+  const y0 = b[3];
+  const x1 = b[4];
+  const y1 = b[5];
   for (let j = 0; j < upTo; j++) {
     if (p.choice[j] < 0 || !p.want[j]) continue;
     const ax0 = p.cx[j] + p.dx[j] - p.w[j] / 2;
@@ -83,12 +88,11 @@ function tryCandidate(
   p: Placement,
   i: number,
   c: number,
-  width: number,
-  height: number,
   obstacles: Float64Array,
   obstacleCount: number,
   useObstacles: boolean,
 ): boolean {
+  const b = p.scratch;
   const w = p.w[i];
   const h = p.h[i];
   let ox: number;
@@ -112,8 +116,12 @@ function tryCandidate(
   const x0 = p.cx[i] + ox - w / 2;
   const y0 = p.cy[i] + oy - h / 2;
   // The anchor's own spot may run off the edge; a moved label must stay inside.
-  if (c !== 0 && (x0 < 0 || y0 < 0 || x0 + w > width || y0 + h > height)) return false;
-  if (hits(p, i, x0, y0, x0 + w, y0 + h, obstacles, useObstacles ? obstacleCount : 0)) return false;
+  if (c !== 0 && (x0 < 0 || y0 < 0 || x0 + w > b[0] || y0 + h > b[1])) return false;
+  b[2] = x0;
+  b[3] = y0;
+  b[4] = x0 + w;
+  b[5] = y0 + h;
+  if (hits(p, i, obstacles, useObstacles ? obstacleCount : 0)) return false;
   p.dx[i] = ox;
   p.dy[i] = oy;
   return true;
@@ -134,23 +142,21 @@ export function placeLabels(
   obstacleCount: number,
 ): void {
   const total = CANDIDATES.length + 4 * obstacleCount;
+  p.scratch[0] = width;
+  p.scratch[1] = height;
   for (let i = 0; i < p.count; i++) {
     const prev = p.choice[i];
     p.choice[i] = -1;
     if (!p.want[i]) continue;
     for (let pass = 0; pass < 2 && p.choice[i] < 0; pass++) {
       const useObstacles = pass === 0;
-      if (tryCandidate(p, i, 0, width, height, obstacles, obstacleCount, useObstacles)) p.choice[i] = 0;
-      else if (
-        prev > 0 &&
-        prev < total &&
-        tryCandidate(p, i, prev, width, height, obstacles, obstacleCount, useObstacles)
-      )
+      if (tryCandidate(p, i, 0, obstacles, obstacleCount, useObstacles)) p.choice[i] = 0;
+      else if (prev > 0 && prev < total && tryCandidate(p, i, prev, obstacles, obstacleCount, useObstacles))
         p.choice[i] = prev;
       else
         for (let c = 1; c < total; c++) {
           if (c === prev) continue;
-          if (tryCandidate(p, i, c, width, height, obstacles, obstacleCount, useObstacles)) {
+          if (tryCandidate(p, i, c, obstacles, obstacleCount, useObstacles)) {
             p.choice[i] = c;
             break;
           }

@@ -157,4 +157,97 @@ describe('placeLabels', () => {
       }),
     );
   });
+  it('property: with bodies to avoid, each label takes the first free spot of the documented order', () => {
+    // A plain reading of placeLabels' rule, as an oracle: in slot order, first keeping clear of the
+    // labels already placed and of the bodies, then of the labels only; the anchor's spot, last
+    // frame's spot, the spots around the anchor, then just outside each body (above, below, right,
+    // left); a moved label stays inside the view; with no spot at all, hidden.
+    const W = 640;
+    const H = 480;
+    const SLACK = 1;
+    const GAP = 3;
+    function oracle(p: Placement, bodies: number[][], prev: number[]): number[][] {
+      const placed: { x0: number; y0: number; x1: number; y1: number }[] = [];
+      const out: number[][] = [];
+      const total = CANDIDATES.length + 4 * bodies.length;
+      for (let i = 0; i < p.count; i++) {
+        const [cx, cy, w, h] = [p.cx[i], p.cy[i], p.w[i], p.h[i]];
+        const offset = (c: number): [number, number] | null => {
+          if (c < CANDIDATES.length) return [CANDIDATES[c][0] * w, CANDIDATES[c][1] * h];
+          const [bx0, by0, bx1, by1] = bodies[(c - CANDIDATES.length) >> 2];
+          const side = (c - CANDIDATES.length) & 3;
+          if (side === 0) return [0, by0 - GAP - h / 2 - cy];
+          if (side === 1) return [0, by1 + GAP + h / 2 - cy];
+          if (side === 2) return [bx1 + GAP + w / 2 - cx, 0];
+          return [bx0 - GAP - w / 2 - cx, 0];
+        };
+        const free = (c: number, withBodies: boolean): [number, number] | null => {
+          const o = offset(c);
+          if (!o) return null;
+          const x0 = cx + o[0] - w / 2;
+          const y0 = cy + o[1] - h / 2;
+          if (c !== 0 && (x0 < 0 || y0 < 0 || x0 + w > W || y0 + h > H)) return null;
+          const [x1, y1] = [x0 + w, y0 + h];
+          for (const b of placed)
+            if (x0 < b.x1 - SLACK && x1 > b.x0 + SLACK && y0 < b.y1 - SLACK && y1 > b.y0 + SLACK) return null;
+          if (withBodies)
+            for (const [bx0, by0, bx1, by1] of bodies)
+              if (x0 < bx1 && x1 > bx0 && y0 < by1 && y1 > by0) return null;
+          return o;
+        };
+        const order = [0, ...(prev[i] > 0 && prev[i] < total ? [prev[i]] : [])];
+        for (let c = 1; c < total; c++) if (c !== prev[i]) order.push(c);
+        let got: number[] = [-1, 0, 0];
+        for (const withBodies of [true, false]) {
+          const c = order.find((k) => free(k, withBodies) !== null);
+          if (c !== undefined) {
+            const o = free(c, withBodies)!;
+            got = [c, o[0], o[1]];
+            break;
+          }
+        }
+        out.push(got);
+        if (got[0] >= 0)
+          placed.push({
+            x0: cx + got[1] - w / 2,
+            y0: cy + got[2] - h / 2,
+            x1: cx + got[1] + w / 2,
+            y1: cy + got[2] + h / 2,
+          });
+      }
+      return out;
+    }
+    const box = fc.tuple(
+      fc.integer({ min: 0, max: W }),
+      fc.integer({ min: 0, max: H }),
+      fc.integer({ min: 8, max: 120 }),
+      fc.integer({ min: 8, max: 30 }),
+    );
+    const body = fc
+      .tuple(
+        fc.integer({ min: 0, max: W }),
+        fc.integer({ min: 0, max: H }),
+        fc.integer({ min: 10, max: 300 }),
+        fc.integer({ min: 10, max: 300 }),
+      )
+      .map(([x, y, w, h]) => [x, y, x + w, y + h]);
+    fc.assert(
+      fc.property(
+        fc.array(box, { minLength: 1, maxLength: 14 }),
+        fc.array(body, { maxLength: 3 }),
+        fc.array(fc.integer({ min: -1, max: 30 }), { minLength: 14, maxLength: 14 }),
+        (boxes, bodies, prev) => {
+          const p = createPlacement(16);
+          fill(p, boxes);
+          for (let i = 0; i < p.count; i++) p.choice[i] = prev[i];
+          placeLabels(p, W, H, new Float64Array(bodies.flat()), bodies.length);
+          const want = oracle(p, bodies, prev);
+          for (let i = 0; i < p.count; i++) {
+            expect(p.choice[i]).toBe(want[i][0]);
+            if (want[i][0] >= 0) expect([p.dx[i], p.dy[i]]).toEqual([want[i][1], want[i][2]]);
+          }
+        },
+      ),
+    );
+  });
 });
