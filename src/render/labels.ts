@@ -114,6 +114,21 @@ function writeMove(el: HTMLElement, move: Move | null, x: number, y: number): vo
   el.attributeStyleMap.set('transform', move.value);
 }
 
+/** Every layer's labels, by object: setLabelColor finds a label's leader here. */
+const recOf = new WeakMap<CSS2DObject, Rec>();
+
+/**
+ * Sets a label's colour (any CSS colour), and its leader line's with it. Scenes use this, not
+ * `label.element.style.color`: the layer does not read a label's colour back every frame (reading
+ * `style.color` builds a new string each time: about 6 kB a frame of the gimbal's sweep, for
+ * labels whose colour never changed). A label that no layer made just gets the colour.
+ */
+export function setLabelColor(label: CSS2DObject, css: string): void {
+  label.element.style.color = css;
+  const r = recOf.get(label);
+  if (r) r.leader.line.style.color = label.element.style.color;
+}
+
 const _v = new THREE.Vector3();
 const _leader = new Float64Array(4);
 const _m = new THREE.Matrix4();
@@ -283,9 +298,6 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
         place.choice[i] !== 0 &&
         leaderFor(place.cx[i], place.cy[i], place.dx[i], place.dy[i], r.w, r.h, _leader);
       writeLeader(r.leader, lead, _leader);
-      // A shown leader takes its label's colour, also one a scene set on the element itself.
-      if (lead && r.leader.line.style.color !== r.el.style.color)
-        r.leader.line.style.color = r.el.style.color;
     }
   };
   const stop = viewport.onAfterRender(frame);
@@ -306,6 +318,7 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
     r.el.remove();
     r.leader.line.remove();
     byObj.delete(r.obj);
+    recOf.delete(r.obj);
   }
 
   return {
@@ -341,6 +354,7 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
       rec.leader.line.style.color = div.style.color;
       recs.push(rec);
       byObj.set(label, rec);
+      recOf.set(label, rec);
       sizes.observe(div);
       resort();
       viewport.requestRender();

@@ -29,7 +29,7 @@ import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js
 import { stereographic } from '../math';
 import type { MutVec3, Quat } from '../math/types';
 import { COLORS } from './colors';
-import { LABEL_PRIORITY, type LabelLayer } from './labels';
+import { LABEL_PRIORITY, type LabelLayer, setLabelColor } from './labels';
 import { lineMaterial, wantsCaps } from './polyline';
 import { createThickSegments, fixedThickSegments } from './thick-segments';
 import { disposeObject } from './viewport';
@@ -238,8 +238,8 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
       (sphere.material as THREE.MeshBasicMaterial).color.set(neutral);
       circles.lineMaterial.color.set(neutral);
       const css = labelColor ?? `#${neutral.getHexString()}`;
-      if (oneLabel) oneLabel.element.style.color = css;
-      if (infinityLabel) infinityLabel.element.style.color = css;
+      if (oneLabel) setLabelColor(oneLabel, css);
+      if (infinityLabel) setLabelColor(infinityLabel, css);
     },
     dispose() {
       for (const l of labels) {

@@ -234,3 +234,43 @@ test('while the sweep plays, the panel out of view waits; scrolled into view it 
   await expect.poll(shown).toBe(150);
   console.expectNone();
 });
+
+test.describe('leader lines', () => {
+  test.use({ viewport: { width: 1280, height: 720 } });
+
+  test('a shown leader line has its label’s colour, also after the theme changes the label’s colour', async ({
+    page,
+  }) => {
+    const console = watchConsole(page);
+    await openScene(page, 'scene=gimbal&yaw=30&pitch=90&roll=20&order=xyz&step=4&theme=light', 'gimbal');
+    /** Each shown leader: its label's text, the line's colour and the label's colour (computed). */
+    const leaders = () =>
+      page.evaluate(() => {
+        const out: [string, string, string][] = [];
+        for (const layer of document.querySelectorAll('.qlab-labels')) {
+          // A layer's lines and labels are made in the same order, one line per label.
+          const lines = [...layer.querySelectorAll('.qlab-leaders line')];
+          const labels = [...layer.querySelectorAll(':scope > .qlab-label')];
+          lines.forEach((l, i) => {
+            if (l.getAttribute('visibility') === 'visible')
+              out.push([
+                labels[i].textContent ?? '',
+                getComputedStyle(l).color,
+                getComputedStyle(labels[i]).color,
+              ]);
+          });
+        }
+        return out;
+      });
+    // The projector theme (key P) recolours the ring labels (the scene sets their colour) and moves
+    // the inner ring's label off its spot, with a leader.
+    await page.locator('body').press('p');
+    await expect(page.locator('html')).toHaveAttribute('data-theme', 'projector');
+    await expect.poll(async () => (await leaders()).map(([text]) => text)).toContain('θ (x) inner');
+    const shown = await leaders();
+    for (const [text, line, label] of shown) expect(line, text).toBe(label);
+    const inner = shown.find(([text]) => text === 'θ (x) inner')!;
+    expect(inner[2]).not.toBe('rgb(27, 27, 27)'); // the ring's own colour, not the text's
+    console.expectNone();
+  });
+});

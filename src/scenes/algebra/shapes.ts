@@ -8,6 +8,7 @@ import { vec3Cross, vec3Length } from '../../math';
 import type { MutVec3, Vec3 } from '../../math/types';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { cssColor } from '../../render/colors';
+import { setLabelColor } from '../../render/labels';
 
 const _up = new THREE.Vector3(0, 1, 0);
 const _dir = new THREE.Vector3();
@@ -66,7 +67,7 @@ export class MeshArrow {
 
   paint(color: string): void {
     this.material.color.set(color);
-    this.label.element.style.color = cssColor(color);
+    setLabelColor(this.label, cssColor(color));
   }
 }
 

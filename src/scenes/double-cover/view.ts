@@ -14,7 +14,7 @@ import { toThreeQuaternion } from '../../render/adapters';
 import { createChiralBody } from '../../render/chiral-body';
 import { COLORS, THEME_VIEW, type ThemeName } from '../../render/colors';
 import type { Box3Like } from '../../render/framing';
-import { LABEL_PRIORITY, type LabelLayer } from '../../render/labels';
+import { LABEL_PRIORITY, type LabelLayer, setLabelColor } from '../../render/labels';
 import { createPolyline } from '../../render/polyline';
 import { createS3Frame, createS3Trace, type S3ProjectStatus } from '../../render/s3-frame';
 import { disposeObject, type Viewport } from '../../render/viewport';
@@ -370,7 +370,7 @@ export function createDoubleCoverView(
     widthPx = THEME_VIEW[t].lineWidthPx;
     frame.setLineWidth(widthPx);
     frame.setNeutralColor(COLORS.body, THEME_VIEW[t].text);
-    lineLabel.element.style.color = THEME_VIEW[t].text;
+    setLabelColor(lineLabel, THEME_VIEW[t].text);
     uLine.setWidth(Math.max(1, widthPx / 2));
     axisLine.setWidth(widthPx);
     qLoop.setWidth(widthPx + 2);

@@ -20,7 +20,7 @@ import {
 import { toThreeQuaternion } from '../../render/adapters';
 import { createAxes } from '../../render/axes';
 import { COLORS, cssColor, THEME_VIEW } from '../../render/colors';
-import { createLabelLayer, LABEL_PRIORITY } from '../../render/labels';
+import { createLabelLayer, LABEL_PRIORITY, setLabelColor } from '../../render/labels';
 import type { Viewport } from '../../render/viewport';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { createAircraft } from './aircraft';
@@ -188,7 +188,7 @@ export function createGimbalView(viewport: Viewport, initial: Snapshot<Params, G
         }),
       );
       if (recolor) {
-        l.element.style.color = cssColor(AXIS_COLORS[g.axis]);
+        setLabelColor(l, cssColor(AXIS_COLORS[g.axis]));
         l.element.style.fontWeight = '700';
       }
     });

@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import { fibrePoint, hopfLift, type MutQuat, type Vec3 } from '../../math';
 import { COLORS } from '../../render/colors';
-import type { LabelLayer } from '../../render/labels';
+import { setLabelColor, type LabelLayer } from '../../render/labels';
 import { createS3Frame, type S3Frame } from '../../render/s3-frame';
 import { disposeObject } from '../../render/viewport';
 import { createBrokenCurve, type BrokenCurve } from './curves';
@@ -119,7 +119,7 @@ export function createHopfFigure(
     },
     setNeutral(color) {
       frame.setNeutralColor(color);
-      baseLabel.element.style.color = color;
+      setLabelColor(baseLabel, color);
     },
     setInfinityText(t) {
       frame.setInfinityText(t);

@@ -21,7 +21,7 @@ import {
   type Vec3,
 } from '../../math';
 import { COLORS } from '../../render/colors';
-import { LABEL_PRIORITY, type LabelLayer } from '../../render/labels';
+import { LABEL_PRIORITY, type LabelLayer, setLabelColor } from '../../render/labels';
 import { createPolyline, type Polyline } from '../../render/polyline';
 import { disposeObject } from '../../render/viewport';
 import { createBrokenCurve } from './curves';
@@ -327,7 +327,7 @@ export function createRig(
       circle.setWidth(w + 1);
       image.setWidth(w + 1);
       axisLine.setWidth(w);
-      planeLabel.element.style.color = c.text;
+      setLabelColor(planeLabel, c.text);
     },
     setPictureVisible(v) {
       picture.setVisible(v);

@@ -5,7 +5,7 @@
  */
 import * as THREE from 'three';
 import { COLORS } from '../../render/colors';
-import { LABEL_PRIORITY, type LabelLayer } from '../../render/labels';
+import { LABEL_PRIORITY, type LabelLayer, setLabelColor } from '../../render/labels';
 import { createPolyline } from '../../render/polyline';
 import { disposeObject } from '../../render/viewport';
 
@@ -92,7 +92,7 @@ export function createS1Figure(
       circle.setWidth(w);
       line.setWidth(w);
       ray.setWidth(w);
-      lineLabel.element.style.color = textColor;
+      setLabelColor(lineLabel, textColor);
     },
     dispose() {
       for (const l of labels) {

@@ -8,7 +8,7 @@ import type { Lang } from '../../app/types';
 import type { MutVec3, Quat, Vec3 } from '../../math';
 import { THEME_VIEW, type ThemeName } from '../../render/colors';
 import type { Box3Like } from '../../render/framing';
-import type { LabelLayer } from '../../render/labels';
+import { setLabelColor, type LabelLayer } from '../../render/labels';
 import type { Viewport } from '../../render/viewport';
 import { BASE_CENTRE, BASE_RADIUS, createHopfFigure, S3_BOUND } from './hopf-view';
 import { createRig } from './rig';
@@ -124,8 +124,8 @@ export function createStereoView(
     s1.setColors(v.text, v.lineWidthPx);
     hopf.setWidth(v.lineWidthPx);
     hopf.setNeutral(v.text);
-    captionA.element.style.color = v.text;
-    captionB.element.style.color = v.text;
+    setLabelColor(captionA, v.text);
+    setLabelColor(captionB, v.text);
     viewport.requestRender();
   }
   applyTheme(theme);
