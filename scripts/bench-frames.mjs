@@ -10,8 +10,16 @@
 // - draw calls and triangles per frame, counted by wrapping the WebGL2 draw calls (the same wrapper on
 //   every page, with fixed arity, so it allocates nothing itself).
 //
+// A motion that ends by itself (a few seconds from a click) runs in code that V8 has barely seen, in
+// its first tiers, where every arithmetic result is a new heap number; the reference, measured after a
+// second of animation for four seconds, runs warm. So each such motion's first play is also measured
+// beside the reference measured the same way: the reference page opened afresh, its window opening as
+// long after its first frame as the motion's does after the click, and as long (the "cold" reference).
+// Its goal is checked against that one; `--second-play` measures the motion with its code warm, against
+// the warm reference. Both ratios are printed.
+//
 // Speed on this machine is software WebGL on 2 cores: compare within one run only, as ratios. This is
-// a measurement, not a test: `--check` exits 1 when a case is over 1.25x the reference's bytes per
+// a measurement, not a test: `--check` exits 1 when a case is over 1.25x its reference's bytes per
 // frame or 1.5x its median frame time (the goals of the frame budget).
 //
 //   node scripts/bench-frames.mjs [--seconds 4] [--only slerp] [--json out.json] [--check] [--dist built-app]
@@ -199,8 +207,8 @@ function windowOf(runMs) {
   return { warmupMs, windowMs: Math.min(seconds * 1000, runMs - warmupMs - 300) };
 }
 
-async function measure(browser, url, { ready, start, runMs }) {
-  const { warmupMs, windowMs } = windowOf(runMs);
+async function measure(browser, url, { ready, start, runMs, timing }) {
+  const { warmupMs, windowMs } = timing ?? windowOf(runMs);
   const context = await browser.newContext({
     viewport: SIZE,
     serviceWorkers: 'block',
@@ -267,6 +275,7 @@ async function measure(browser, url, { ready, start, runMs }) {
   // The motion ended inside the window when no frame drew in its last 300 ms.
   const lastFrame = counters.times[counters.times.length - 1] ?? t0;
   return {
+    warmupMs,
     windowMs,
     endedEarly: counters.now - lastFrame > 300,
     frames: counters.frames,
@@ -291,6 +300,11 @@ const browser = await chromium.launch({ executablePath: exe, args: CHROMIUM_ARGS
 const appReady = (id) => ({ fn: (want) => document.documentElement.dataset.qlabReady === want, arg: id });
 const refCase = { name: 'reference three.js page', url: `${ref.base}reference.html` };
 const refOpts = { ready: { fn: () => window.__frames > 10, arg: null } };
+/** The reference measured like a motion's first play: its window as long after its first frame. */
+const coldRefOpts = (r) => ({
+  ready: { fn: () => window.__frames >= 1, arg: null },
+  timing: { warmupMs: r.warmupMs, windowMs: r.windowMs },
+});
 
 const rows = [];
 try {
@@ -304,7 +318,11 @@ try {
         start: c.start,
         runMs: c.runMs,
       });
-      rows.push({ ...c, ...r });
+      const row = { ...c, ...r };
+      // (If the cold reference cannot be measured, the case is held to the warm one: the stricter.)
+      if (c.runMs && !secondPlay && r.frames > 0)
+        row.coldRef = await measure(browser, refCase.url, coldRefOpts(r)).catch(() => null);
+      rows.push(row);
     } catch (err) {
       rows.push({ ...c, error: `did not open: ${String(err).split('\n')[0]}` });
     }
@@ -327,24 +345,33 @@ try {
   const lines = [
     `Frames at ${SIZE.width}x${SIZE.height}, ${seconds} s per case after a 1 s warm-up, or inside a motion that ends by itself${secondPlay ? ' (its second play)' : ''} (software WebGL; ratios to the reference of this run)`,
     '',
-    '| page, while animating | frames | bytes / frame | × ref | median ms | p95 ms | × ref (median) | draw calls | triangles |',
-    '|---|---:|---:|---:|---:|---:|---:|---:|---:|',
-    `| ${reference.name} (mean of first and last run) | ${fmt(reference.frames)} | ${fmt(reference.bytesPerFrame)} | 1.00 | ${fmt(reference.medianMs, 1)} | ${fmt(reference.p95Ms, 1)} | 1.00 | ${fmt(reference.drawCalls)} | ${fmt(reference.triangles)} |`,
+    '| page, while animating | frames | bytes / frame | × ref | × cold ref | median ms | p95 ms | × ref (median) | × cold ref (median) | draw calls | triangles |',
+    '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
+    `| ${reference.name} (mean of first and last run) | ${fmt(reference.frames)} | ${fmt(reference.bytesPerFrame)} | 1.00 | | ${fmt(reference.medianMs, 1)} | ${fmt(reference.p95Ms, 1)} | 1.00 | | ${fmt(reference.drawCalls)} | ${fmt(reference.triangles)} |`,
   ];
   let over = 0;
   for (const r of rows) {
     if (r.error || !(r.frames > 0)) {
-      lines.push(`| ${r.name} | ${r.error ?? 'no frames drawn: not animating'} | | | | | | | |`);
+      lines.push(`| ${r.name} | ${r.error ?? 'no frames drawn: not animating'} | | | | | | | | | |`);
       over++;
       continue;
     }
     const ra = r.bytesPerFrame / reference.bytesPerFrame;
     const rf = r.medianMs / reference.medianMs;
-    if (ra > ALLOC_GOAL || rf > FRAME_GOAL) over++;
+    const cold = r.coldRef?.frames > 0 ? r.coldRef : null;
+    const rac = cold ? r.bytesPerFrame / cold.bytesPerFrame : NaN;
+    const rfc = cold ? r.medianMs / cold.medianMs : NaN;
+    r.ratios = { bytes: ra, median: rf, bytesCold: rac, medianCold: rfc };
+    // A motion's first play against the reference measured the same way (cold); the rest warm.
+    if ((cold ? rac : ra) > ALLOC_GOAL || (cold ? rfc : rf) > FRAME_GOAL) over++;
     const name = `${r.name}${r.runMs ? ` [${(r.windowMs / 1000).toFixed(1)} s]` : ''}${r.endedEarly ? ' (the motion ended inside the window)' : ''}`;
     lines.push(
-      `| ${name} | ${fmt(r.frames)} | ${fmt(r.bytesPerFrame)} | ${fmt(ra, 2)} | ${fmt(r.medianMs, 1)} | ${fmt(r.p95Ms, 1)} | ${fmt(rf, 2)} | ${fmt(r.drawCalls)} | ${fmt(r.triangles)} |`,
+      `| ${name} | ${fmt(r.frames)} | ${fmt(r.bytesPerFrame)} | ${fmt(ra, 2)} | ${cold ? fmt(rac, 2) : ''} | ${fmt(r.medianMs, 1)} | ${fmt(r.p95Ms, 1)} | ${fmt(rf, 2)} | ${cold ? fmt(rfc, 2) : ''} | ${fmt(r.drawCalls)} | ${fmt(r.triangles)} |`,
     );
+    if (cold)
+      lines.push(
+        `|   the reference, cold (${(cold.warmupMs / 1000).toFixed(1)} s after its first frame) | ${fmt(cold.frames)} | ${fmt(cold.bytesPerFrame)} | ${fmt(cold.bytesPerFrame / reference.bytesPerFrame, 2)} | 1.00 | ${fmt(cold.medianMs, 1)} | ${fmt(cold.p95Ms, 1)} | ${fmt(cold.medianMs / reference.medianMs, 2)} | 1.00 | ${fmt(cold.drawCalls)} | ${fmt(cold.triangles)} |`,
+      );
     for (const e of r.errors) lines.push(`  page error in ${r.name}: ${e}`);
   }
   if (top > 0) {
@@ -356,7 +383,7 @@ try {
   }
   lines.push(
     '',
-    `Goals: at most ${ALLOC_GOAL}x the reference's bytes per frame and ${FRAME_GOAL}x its median frame time.`,
+    `Goals: at most ${ALLOC_GOAL}x the reference's bytes per frame and ${FRAME_GOAL}x its median frame time: a motion's first play against the reference measured the same way (cold), the rest against the warm reference.`,
   );
   console.log(lines.join('\n'));
   if (jsonOut) writeFileSync(jsonOut, JSON.stringify({ seconds, reference, rows }, null, 2));
