@@ -83,6 +83,23 @@ export default tseslint.config(
     rules: { '@typescript-eslint/no-restricted-imports': restrict(SCENE_RULES) },
   },
   {
+    // A label's colour goes through the label layer, which gives its leader line the colour too (it
+    // does not read the element's colour back each frame).
+    files: ['src/**/*.ts'],
+    ignores: ['src/render/labels.ts'],
+    rules: {
+      'no-restricted-syntax': [
+        'error',
+        {
+          selector:
+            "AssignmentExpression > MemberExpression.left[property.name='color'][object.property.name='style'][object.object.property.name='element']",
+          message:
+            "A label's colour: setLabelColor(label, css) from src/render/labels.ts (its leader follows).",
+        },
+      ],
+    },
+  },
+  {
     // A scene's 3D view: three.js only, no DOM panel (a label's content may be built with app/dom's h).
     files: ['src/scenes/*/view.ts'],
     rules: {
