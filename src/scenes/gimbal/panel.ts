@@ -217,6 +217,7 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
     },
     dispose() {
       seen?.disconnect();
+      plot.dispose();
       root.remove();
     },
   };

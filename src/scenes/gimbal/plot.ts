@@ -35,6 +35,8 @@ export interface RatePlot {
   readonly element: HTMLElement;
   /** Shows `m`; `live` (an animation's frame): a plot out of view waits until it is in view. */
   update(m: GimbalModel, axis: 0 | 1 | 2, lang: Lang, live?: boolean): void;
+  /** Stops watching whether the plot is in view, and drops a rebuild still waiting. */
+  dispose(): void;
 }
 
 /** The curves' points, written in place: x the middle angle (degrees), y the three rates. */
@@ -126,15 +128,18 @@ export function createRatePlot(): RatePlot {
   /** Whether the plot is in view (true until the observer has said); a live update that waited. */
   let inView = true;
   let deferred: [GimbalModel, 0 | 1 | 2, Lang] | null = null;
-  if (typeof IntersectionObserver === 'function')
-    new IntersectionObserver((entries) => {
-      inView = entries[entries.length - 1].isIntersecting;
-      if (inView && deferred) {
-        const d = deferred;
-        deferred = null;
-        update(d[0], d[1], d[2], true);
-      }
-    }).observe(element);
+  const seen =
+    typeof IntersectionObserver === 'function'
+      ? new IntersectionObserver((entries) => {
+          inView = entries[entries.length - 1].isIntersecting;
+          if (inView && deferred) {
+            const d = deferred;
+            deferred = null;
+            update(d[0], d[1], d[2], true);
+          }
+        })
+      : null;
+  seen?.observe(element);
 
   function update(m: GimbalModel, axis: 0 | 1 | 2, lang: Lang, live = false): void {
     if (live && !inView && plot) {
@@ -198,5 +203,13 @@ export function createRatePlot(): RatePlot {
     setAttr(element, 'data-axis', AXIS_NAMES[axis]);
   }
 
-  return { element, update };
+  function dispose(): void {
+    seen?.disconnect();
+    if (waiting) clearTimeout(waiting);
+    waiting = null;
+    latest = null;
+    deferred = null;
+  }
+
+  return { element, update, dispose };
 }
