@@ -69,3 +69,32 @@ export function setDisabled(
 ): void {
   if (el.disabled !== disabled) el.disabled = disabled;
 }
+
+/** Whether an element is in view, as `watchInView` keeps it. */
+export interface InView {
+  readonly inView: boolean;
+  dispose(): void;
+}
+
+/**
+ * Keeps whether `element` is in view (an IntersectionObserver says; true until it has, and always
+ * where the browser has none), and calls `onEnter` each time it comes into view. What waits while
+ * it is out of sight (a live update during an animation) catches up in `onEnter`.
+ */
+export function watchInView(element: Element, onEnter: () => void): InView {
+  let inView = true;
+  const seen =
+    typeof IntersectionObserver === 'function'
+      ? new IntersectionObserver((entries) => {
+          inView = entries[entries.length - 1].isIntersecting;
+          if (inView) onEnter();
+        })
+      : null;
+  seen?.observe(element);
+  return {
+    get inView() {
+      return inView;
+    },
+    dispose: () => seen?.disconnect(),
+  };
+}

@@ -5,7 +5,7 @@
  * and two notes (what libraries return at the lock; Apollo). Built once with `h`, updated in place
  * (text and attributes, each written only when it changes); styles in gimbal.css.
  */
-import { h, setAttr, setDisabled, setHidden, setText } from '../../app/dom';
+import { h, setAttr, setDisabled, setHidden, setText, watchInView } from '../../app/dom';
 import { fill, fmt } from '../../app/format';
 import { tr, type Lang } from '../../app/types';
 import { nudgeText, plotVerdict, statusTexts, type NudgeReport } from './describe';
@@ -123,17 +123,11 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
   let plotAxis: 0 | 1 | 2 = 0;
   let last: { m: GimbalModel; view: PanelView } | null = null;
 
-  /** Whether the panel is in view (an IntersectionObserver says; true until it has); a live update waited. */
-  let inView = true;
+  /** Whether the panel is in view; a live update that waited while it was not. */
   let waited = false;
-  const seen =
-    typeof IntersectionObserver === 'function'
-      ? new IntersectionObserver((entries) => {
-          inView = entries[entries.length - 1].isIntersecting;
-          if (inView && waited && last) update(last.m, last.view);
-        })
-      : null;
-  seen?.observe(root);
+  const seen = watchInView(root, () => {
+    if (waited && last) update(last.m, last.view);
+  });
   let nudge: NudgeReport | null = null;
 
   /** The language the fixed texts (headings, notes) were last written in: they change with it only. */
@@ -158,7 +152,7 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
   // back what is there (see setText), so only what changed is laid out and repainted again.
   function update(m: GimbalModel, view: PanelView): void {
     last = { m, view };
-    waited = view.live === true && !inView;
+    waited = view.live === true && !seen.inView;
     if (waited) return;
     const { lang, busy } = view;
     if (lang !== fixedLang) writeFixed(lang);
@@ -216,7 +210,7 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
       if (last) update(last.m, last.view);
     },
     dispose() {
-      seen?.disconnect();
+      seen.dispose();
       plot.dispose();
       root.remove();
     },

@@ -9,7 +9,7 @@
  * IntersectionObserver says), it waits: it catches up as soon as it is scrolled into view, and the
  * animation's end brings it up to date in any case (the panel is not printed).
  */
-import { h, setAttr, setText, svg } from '../../app/dom';
+import { h, setAttr, setText, svg, watchInView } from '../../app/dom';
 import { fill, fmt } from '../../app/format';
 import { createPlot, type Dash, type Plot, type SeriesSpec } from '../../app/plot';
 import { tr, type Lang } from '../../app/types';
@@ -125,24 +125,17 @@ export function createRatePlot(): RatePlot {
   let waiting: ReturnType<typeof setTimeout> | null = null;
   let latest: [GimbalModel, 0 | 1 | 2, Lang, boolean] | null = null;
 
-  /** Whether the plot is in view (true until the observer has said); a live update that waited. */
-  let inView = true;
+  /** Whether the plot is in view; a live update that waited while it was not. */
   let deferred: [GimbalModel, 0 | 1 | 2, Lang] | null = null;
-  const seen =
-    typeof IntersectionObserver === 'function'
-      ? new IntersectionObserver((entries) => {
-          inView = entries[entries.length - 1].isIntersecting;
-          if (inView && deferred) {
-            const d = deferred;
-            deferred = null;
-            update(d[0], d[1], d[2], true);
-          }
-        })
-      : null;
-  seen?.observe(element);
+  const seen = watchInView(element, () => {
+    if (!deferred) return;
+    const d = deferred;
+    deferred = null;
+    update(d[0], d[1], d[2], true);
+  });
 
   function update(m: GimbalModel, axis: 0 | 1 | 2, lang: Lang, live = false): void {
-    if (live && !inView && plot) {
+    if (live && !seen.inView && plot) {
       deferred = [m, axis, lang];
       return;
     }
@@ -204,7 +197,7 @@ export function createRatePlot(): RatePlot {
   }
 
   function dispose(): void {
-    seen?.disconnect();
+    seen.dispose();
     if (waiting) clearTimeout(waiting);
     waiting = null;
     latest = null;
