@@ -2,16 +2,21 @@ import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
 
-// The layers (README, "Code layout"): src/math imports nothing of the app, three.js or the DOM;
-// src/render imports no scene and no app code (type-only imports of the app's contract allowed);
+// The layers (docs/architecture.md): src/math imports nothing of the app, three.js or the DOM;
+// src/kit (the scene contract and the helpers every scene uses) imports no shell and no scene code;
+// src/render imports no scene and no shell code; the scenes import the kit, never the shell (src/app);
 // no scene imports another scene; a scene's view.ts touches no DOM panel, its panel.ts no three.js.
 const THREE = ['three', 'three/*', 'three/**'];
 /** Any other scene's folder, from inside a scene: `../other/x` (one level up, not `../../`) or `…/scenes/…`. */
 const OTHER_SCENE = {
   regex: '^\\.\\./(?!\\.\\./)|(^|/)scenes/',
-  message: 'No scene imports another scene: move what two scenes share to src/render or src/app.',
+  message: 'No scene imports another scene: move what two scenes share to src/render or src/kit.',
 };
-const SCENE_RULES = [OTHER_SCENE];
+const NO_SHELL = {
+  group: ['**/app', '**/app/*'],
+  message: 'A scene imports the kit (src/kit), never the shell (src/app).',
+};
+const SCENE_RULES = [OTHER_SCENE, NO_SHELL];
 const restrict = (patterns) => ['error', { patterns }];
 
 export default tseslint.config(
@@ -65,16 +70,22 @@ export default tseslint.config(
     },
   },
   {
-    // The three.js layer shared by the scenes: no scene code, and of the app only its types.
+    // The three.js layer shared by the scenes: no scene code, no shell code.
     files: ['src/render/**/*.ts'],
     rules: {
       '@typescript-eslint/no-restricted-imports': restrict([
         { group: ['**/scenes/**'], message: 'src/render imports no scene code.' },
-        {
-          group: ['**/app', '**/app/*'],
-          allowTypeImports: true,
-          message: 'src/render imports no app code (type-only imports of the contract are allowed).',
-        },
+        { group: ['**/app', '**/app/*'], message: 'src/render imports no shell code (src/app).' },
+      ]),
+    },
+  },
+  {
+    // The kit: the scene contract and the helpers every scene uses; the shell and scenes build on it.
+    files: ['src/kit/**/*.ts'],
+    rules: {
+      '@typescript-eslint/no-restricted-imports': restrict([
+        { group: ['**/scenes/**'], message: 'src/kit imports no scene code.' },
+        { group: ['**/app', '**/app/*'], message: 'src/kit imports no shell code (src/app).' },
       ]),
     },
   },
@@ -100,7 +111,7 @@ export default tseslint.config(
     },
   },
   {
-    // A scene's 3D view: three.js only, no DOM panel (a label's content may be built with app/dom's h).
+    // A scene's 3D view: three.js only, no DOM panel (a label's content may be built with kit/dom's h).
     files: ['src/scenes/*/view.ts'],
     rules: {
       '@typescript-eslint/no-restricted-imports': restrict([

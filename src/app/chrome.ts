@@ -9,14 +9,14 @@ import type { ThemeName } from '../render/colors';
 import { createControls, type ControlsPanel } from './controls';
 import { createDerivationPanel, type DerivationPanel } from './derivation';
 import type { DialogKind, Dialogs } from './dialogs';
-import { h } from './dom';
+import { h } from '../kit/dom';
 import { t, type UiKey } from './i18n';
 import type { NoticeArea } from './notices';
 import { LANGS, setPageParam, THEMES, type Notice } from './params';
 import { installPresenterKeys } from './presenter';
 import { SCENES } from './registry';
 import type { Change, Store, StoreState } from './store';
-import { tr, type Lang } from './types';
+import { tr, type Lang } from '../kit/types';
 
 export interface Chrome {
   /** The element the viewport's canvas goes into. */

@@ -4,9 +4,9 @@
  * labelled (with its unit), keyboard-operable (native inputs: arrows step by `step`), and sends its
  * value to the shell, which validates it like a URL value. Labels are plain text.
  */
-import { h } from './dom';
+import { h } from '../kit/dom';
 import { formatNumber, parseNumber } from './params';
-import { tr, type Lang, type ParamSpec, type ParamValue, type SceneDefinition } from './types';
+import { tr, type Lang, type ParamSpec, type ParamValue, type SceneDefinition } from '../kit/types';
 
 export interface ControlsOptions {
   /** A control changed; `live` is true while a slider is being dragged. */

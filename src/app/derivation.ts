@@ -13,10 +13,10 @@
  * the page mid-animation) renders every line.
  */
 import 'katex/dist/katex.min.css';
-import { h, setAttr, setHidden, setText } from './dom';
+import { h, setAttr, setHidden, setText } from '../kit/dom';
 import { t } from './i18n';
 import { numberSlots, patchNumbers, type NumberSlots } from './tex-live';
-import { tr, type DerivationLine, type Lang } from './types';
+import { tr, type DerivationLine, type Lang } from '../kit/types';
 
 const KATEX_OPTIONS = {
   displayMode: true,

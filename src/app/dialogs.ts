@@ -4,9 +4,9 @@
  * values, never HTML. The text itself is in dialogs.json (the translators' file).
  */
 import type { ColorToken } from '../render/colors';
-import { h } from './dom';
+import { h } from '../kit/dom';
 import strings from './dialogs.json' with { type: 'json' };
-import type { Lang, Texts } from './types';
+import type { Lang, Texts } from '../kit/types';
 
 /** The dialogs' strings in both languages (a unit test checks every entry). */
 export const DIALOG_TEXT: Texts<keyof typeof strings.DIALOG_TEXT> = strings.DIALOG_TEXT;

@@ -8,9 +8,10 @@
 import type { Lifecycle } from './lifecycle';
 import { paramsForMessage } from './params';
 import { createMessageQueue } from './messages';
-import { readIncoming, throttle, type StateMessage } from './protocol';
+import { readIncoming, type StateMessage } from './protocol';
+import { throttle } from '../kit/throttle';
 import type { Store, StoreState, Change } from './store';
-import type { Snapshot } from './types';
+import type { Snapshot } from '../kit/types';
 
 /** How long an embed may stay off-screen before it gives its WebGL context back. */
 const RELEASE_AFTER_MS = 1500;

@@ -4,9 +4,9 @@
  * both languages (a unit test checks it); strings are plain text and reach the page through
  * `textContent`, never as HTML.
  */
-import { fill } from './format';
+import { fill } from '../kit/format';
 import strings from './i18n.json' with { type: 'json' };
-import type { Lang, Texts } from './types';
+import type { Lang, Texts } from '../kit/types';
 
 /** The chrome's words and sentences. */
 export const UI: Texts<keyof typeof strings.UI> = strings.UI;

@@ -20,8 +20,8 @@ import {
   type SceneModule,
   type SceneState,
   type Snapshot,
-} from './types';
-import { throttle } from './protocol';
+} from '../kit/types';
+import { throttle } from '../kit/throttle';
 
 /** The aria-live summary waits for the reader to pause. */
 const ANNOUNCE_DELAY_MS = 700;

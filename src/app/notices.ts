@@ -3,10 +3,10 @@
  * the notice carries a parameter's name, shortened, never its value. Its own chunk: loaded only when
  * there is something to say. The text itself is in notices.json (the translators' file).
  */
-import { h } from './dom';
-import { fill } from './format';
+import { h } from '../kit/dom';
+import { fill } from '../kit/format';
 import strings from './notices.json' with { type: 'json' };
-import type { Lang, Texts } from './types';
+import type { Lang, Texts } from '../kit/types';
 
 /** The notices' strings in both languages; `{name}` and the reason's slots are filled as text. */
 export const NOTICE_TEXT: Texts<keyof typeof strings.NOTICE_TEXT> = strings.NOTICE_TEXT;

@@ -11,7 +11,7 @@
 import { normalize } from '../math/quat';
 import type { ThemeName } from '../render/colors';
 import type { Notice, NoticeKey } from './notices';
-import type { Lang, ParamSpec, ParamValue, SceneDefinition, Vec3ListParam } from './types';
+import type { Lang, ParamSpec, ParamValue, SceneDefinition, Vec3ListParam } from '../kit/types';
 
 export type { Notice };
 

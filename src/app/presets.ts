@@ -8,7 +8,7 @@
  * Preset values are validated like any other value. Pure.
  */
 import { validateParam, type Notice } from './params';
-import type { ParamValue, SceneDefinition } from './types';
+import type { ParamValue, SceneDefinition } from '../kit/types';
 
 type Params = Readonly<Record<string, ParamValue>>;
 

@@ -5,11 +5,11 @@
  * taken when printing starts (`beforeprint`, or the print media query turning on: a PDF export
  * emulates it) and removed afterwards.
  */
-import { h } from './dom';
+import { h } from '../kit/dom';
 import { t } from './i18n';
 import type { Lifecycle } from './lifecycle';
 import type { Store } from './store';
-import { tr } from './types';
+import { tr } from '../kit/types';
 
 export function installPrint(root: HTMLElement, store: Store, lifecycle: Lifecycle): void {
   let sheet: HTMLElement | null = null;

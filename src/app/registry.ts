@@ -3,7 +3,7 @@
  * this module finds them all at build time, so adding a scene touches no shared file. Only the small
  * definitions are in the main chunk; each scene's `load()` brings its own chunk on demand.
  */
-import type { SceneDefinition } from './types';
+import type { SceneDefinition } from '../kit/types';
 
 const found = import.meta.glob<{ default: SceneDefinition }>('../scenes/*/index.ts', { eager: true });
 

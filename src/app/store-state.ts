@@ -5,7 +5,7 @@
  */
 import { applyRaw, defaultParams, validateParam, type Common, type Notice, type ParsedQuery } from './params';
 import { setsNoSceneParam, withStepPreset } from './presets';
-import type { ParamValue, SceneDefinition } from './types';
+import type { ParamValue, SceneDefinition } from '../kit/types';
 
 export type Params = Readonly<Record<string, ParamValue>>;
 

@@ -12,7 +12,7 @@
  * pure steps that make the next one (validation included) are in store-state.ts.
  */
 import { serializeQuery, type Notice } from './params';
-import { throttle } from './protocol';
+import { throttle } from '../kit/throttle';
 import {
   chosen,
   merge,
@@ -26,7 +26,7 @@ import {
   type Mutation,
   type StoreState,
 } from './store-state';
-import type { Lang, ParamValue, SceneDefinition } from './types';
+import type { Lang, ParamValue, SceneDefinition } from '../kit/types';
 import type { ThemeName } from '../render/colors';
 
 export { initialState, NO_CHANGE, type Change, type Params, type StoreState } from './store-state';

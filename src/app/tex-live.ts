@@ -13,7 +13,7 @@
  * The DOM part: `numberSlots` (after a full typeset) and `patchNumbers` (during an animation).
  */
 
-import { isWordChar } from './format';
+import { isWordChar } from '../kit/format';
 
 /*
  * A TeX number literal: a run of digits with at most one point inside (`589.3`, not `.5` or `1.2.3`),

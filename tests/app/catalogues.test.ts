@@ -25,7 +25,7 @@ const CATALOGUES = new Map(
   ]),
 );
 
-/** The `{slot}` names of a template (the syntax of `fill`, src/app/format.ts), sorted. */
+/** The `{slot}` names of a template (the syntax of `fill`, src/kit/format.ts), sorted. */
 const slots = (s: string): string[] => (s.match(/\{\w+\}/g) ?? []).sort();
 /** A tag, a closing tag, a comment or a character reference: text set as text would show it raw. */
 const MARKUP = /<[/!?a-zA-Z]|&(#\d+|#x[0-9a-fA-F]+|[a-zA-Z]+);/;

@@ -2,7 +2,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { MAX_LIST_CHARS, formatParam, parseQuery, serializeQuery, validateParam } from '../../src/app/params';
-import { defineScene, type ParamSpec, type SceneDefinition } from '../../src/app/types';
+import { defineScene, type ParamSpec, type SceneDefinition } from '../../src/kit/types';
 
 const label = { en: 'b', es: 'b' };
 const unitList: ParamSpec = { kind: 'vec3list', default: [0, 0, 1], maxCount: 4, normalize: true, label };

@@ -13,7 +13,7 @@ import {
   serializeQuery,
   validateParam,
 } from '../../src/app/params';
-import { defineScene, type ParamSpec, type SceneDefinition } from '../../src/app/types';
+import { defineScene, type ParamSpec, type SceneDefinition } from '../../src/kit/types';
 import { noticeText } from '../../src/app/notices';
 
 const label = { en: 'x', es: 'x' };

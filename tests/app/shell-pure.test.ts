@@ -4,7 +4,8 @@ import { DIALOG_TEXT } from '../../src/app/dialogs';
 import { browserLang, t, UI } from '../../src/app/i18n';
 import { NOTICE_TEXT } from '../../src/app/notices';
 import { keyAction } from '../../src/app/presenter';
-import { readIncoming, throttle } from '../../src/app/protocol';
+import { readIncoming } from '../../src/app/protocol';
+import { throttle } from '../../src/kit/throttle';
 import { buildRegistry, SCENES } from '../../src/app/registry';
 
 describe('presenter keys', () => {

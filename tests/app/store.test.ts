@@ -14,7 +14,7 @@ import {
   type StoreState,
   type StoreSinks,
 } from '../../src/app/store';
-import { defineScene, type SceneDefinition } from '../../src/app/types';
+import { defineScene, type SceneDefinition } from '../../src/kit/types';
 
 const label = { en: 'x', es: 'x' };
 const demo: SceneDefinition = defineScene({

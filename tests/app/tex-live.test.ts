@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { distribute, groupRuns, probeNumbers, splitNumbers } from '../../src/app/tex-live';
-import { matTex, num, quatIjkTex } from '../../src/app/tex';
+import { matTex, num, quatIjkTex } from '../../src/kit/tex';
 
 describe('splitNumbers', () => {
   it('finds the shown numbers, not colours or lengths', () => {

@@ -7,7 +7,7 @@ import fc from 'fast-check';
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { conj, leftMatrix, mul, norm, rightMatrix, rotationMatrix4 } from '../../src/math';
-import type { SceneState } from '../../src/app/types';
+import type { SceneState } from '../../src/kit/types';
 import { maxDiff, snapshotOf } from './helpers';
 import { D_SYMBOLIC, evalMatrix, L_SYMBOLIC, R_SYMBOLIC } from '../../src/scenes/algebra/symbolic';
 import type { AlgebraSnapshot } from '../../src/scenes/algebra/model';

@@ -4,7 +4,7 @@
  * quotient's, with its set braces, excepted), with every `{slot}` filled, in both languages.
  */
 import { describe, expect, it } from 'vitest';
-import type { DerivationLine, Lang, SceneState, Text } from '../../src/app/types';
+import type { DerivationLine, Lang, SceneState, Text } from '../../src/kit/types';
 import * as dc from '../../src/scenes/double-cover/scene';
 import { PARAMS as DC_PARAMS } from '../../src/scenes/double-cover/params';
 import { DERIV as DC_DERIV } from '../../src/scenes/double-cover/strings';

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import katex from 'katex';
-import type { SceneState } from '../../src/app/types';
+import type { SceneState } from '../../src/kit/types';
 import { fromAxisAngle, rotationMatrix3, sameRotation, stereographic, vec3Normalize } from '../../src/math';
 import definition from '../../src/scenes/double-cover/index';
 import { antipodeAngleDeg, type DoubleCoverSnapshot } from '../../src/scenes/double-cover/model';

@@ -7,7 +7,7 @@ import * as THREE from 'three';
 import fc from 'fast-check';
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
-import type { Lang, SceneState, Snapshot } from '../../src/app/types';
+import type { Lang, SceneState, Snapshot } from '../../src/kit/types';
 import { parseQuery, validateParam } from '../../src/app/params';
 import {
   EULER_ORDERS,

@@ -1,5 +1,5 @@
 /** Shared helpers of the scenes' unit tests. */
-import type { ParamSpec, ParamValue, SceneState, Snapshot } from '../../src/app/types';
+import type { ParamSpec, ParamValue, SceneState, Snapshot } from '../../src/kit/types';
 
 export { maxDiff } from '../math/helpers';
 

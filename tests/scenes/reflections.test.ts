@@ -17,7 +17,7 @@ import {
   type Plane,
   type Quat,
 } from '../../src/math';
-import type { ParamValue, SceneState, Snapshot } from '../../src/app/types';
+import type { ParamValue, SceneState, Snapshot } from '../../src/kit/types';
 import { validateParam } from '../../src/app/params';
 import {
   allPlanes,

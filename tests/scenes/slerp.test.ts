@@ -1,7 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import fc from 'fast-check';
 import { mul, nlerp, normalize, slerp, toEuler, fromEuler, angleBetween, type Quat } from '../../src/math';
-import type { ParamValue, SceneState } from '../../src/app/types';
+import type { ParamValue, SceneState } from '../../src/kit/types';
 import { validateParam } from '../../src/app/params';
 import slerpScene from '../../src/scenes/slerp/index';
 import { PARAMS, type Params } from '../../src/scenes/slerp/params';

@@ -2,7 +2,7 @@
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { validateParam } from '../../src/app/params';
-import type { Lang, ParamValue, SceneState } from '../../src/app/types';
+import type { Lang, ParamValue, SceneState } from '../../src/kit/types';
 import {
   hopf,
   inverseStereographic,

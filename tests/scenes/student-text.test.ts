@@ -18,7 +18,7 @@ import type {
   SceneModule,
   SceneState,
   Text,
-} from '../../src/app/types';
+} from '../../src/kit/types';
 import { defaultsOf, snapshotOf } from './helpers';
 
 /** English words that must not stand inside \text{} in Spanish mode (none is also Spanish). */

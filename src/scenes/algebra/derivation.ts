@@ -1,12 +1,12 @@
 /**
  * The algebra scene's derivation: the lecture's introduction, 1.1 and 1.2, corrected where
  * docs/lecture-notes.md says so, with live numbers from the model. TeX comes only from templates and
- * formatted numbers (src/app/tex.ts); prose is in strings.ts. The colours of x, y and x×y are the
+ * formatted numbers (src/kit/tex.ts); prose is in strings.ts. The colours of x, y and x×y are the
  * arrows' in the view. Naming, the same in every step: p = (p₀, x), q = (q₀, y).
  */
-import { fill, fmt } from '../../app/format';
-import { colored, degTex, matTex, num, quatIjkTex, quatTex, vecTex } from '../../app/tex';
-import type { DerivationLine, Lang, Text } from '../../app/types';
+import { fill, fmt } from '../../kit/format';
+import { colored, degTex, matTex, num, quatIjkTex, quatTex, vecTex } from '../../kit/tex';
+import type { DerivationLine, Lang, Text } from '../../kit/types';
 import { unitName, type AlgebraSnapshot } from './model';
 import { D, TEX_WORDS } from './strings';
 import { D_SYMBOLIC, L_SYMBOLIC, R_SYMBOLIC, symbolicTex } from './symbolic';

@@ -1,9 +1,9 @@
 /**
  * The algebra scene in words: the screen-reader sentence (the shell shows it as the readout and says
- * it after each change). Numbers through src/app/format.ts; sentences from strings.ts.
+ * it after each change). Numbers through src/kit/format.ts; sentences from strings.ts.
  */
-import { fill, fmt, fmtQuat, fmtVec } from '../../app/format';
-import { tr } from '../../app/types';
+import { fill, fmt, fmtQuat, fmtVec } from '../../kit/format';
+import { tr } from '../../kit/types';
 import { unitName, type AlgebraSnapshot } from './model';
 import { SAY } from './strings';
 

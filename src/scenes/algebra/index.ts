@@ -2,7 +2,7 @@
  * Scene `algebra`: the quaternion algebra of lecture sections 1.1 and 1.2. Only this small
  * definition is in the main chunk; `./scene.ts` is the scene's own chunk.
  */
-import { defineScene } from '../../app/types';
+import { defineScene } from '../../kit/types';
 import { PARAMS, STEPS } from './params';
 
 export default defineScene({

@@ -21,7 +21,7 @@ import {
   vec3Dot,
 } from '../../math';
 import type { AxisAngle, MutQuat, MutVec3, Quat, Vec3 } from '../../math/types';
-import type { SceneState, Snapshot } from '../../app/types';
+import type { SceneState, Snapshot } from '../../kit/types';
 import type { Params, UNITS } from './params';
 
 export type Unit = (typeof UNITS)[number];

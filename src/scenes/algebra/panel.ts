@@ -2,8 +2,8 @@
  * The algebra scene's panel (DOM only): the interactive i, j, k table, a grid of buttons row × column,
  * shown at the table's step.
  */
-import { h } from '../../app/dom';
-import { tr } from '../../app/types';
+import { h } from '../../kit/dom';
+import { tr } from '../../kit/types';
 import { mul } from '../../math';
 import { UNIT_STEP } from './describe';
 import { UNIT_QUAT, unitName, type AlgebraSnapshot, type Unit } from './model';

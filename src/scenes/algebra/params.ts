@@ -2,7 +2,7 @@
  * The algebra scene's parameters and presenter steps (in the main chunk: keep it small). p and q are
  * quaternions, scalar first; u1, u2 are the pair picked in the i, j, k table.
  */
-import type { ParamsOf, ParamSpecs, StepSpec } from '../../app/types';
+import type { ParamsOf, ParamSpecs, StepSpec } from '../../kit/types';
 
 /** The units of the multiplication table. */
 export const UNITS = ['1', 'i', 'j', 'k'] as const;

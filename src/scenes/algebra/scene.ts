@@ -6,7 +6,7 @@
  * glide, a jump under reduced motion); the reader's orbit is kept within a step.
  */
 import './algebra.css';
-import { LIVE_THROTTLE_MS, type SceneMount } from '../../app/types';
+import { LIVE_THROTTLE_MS, type SceneMount } from '../../kit/types';
 import type { MutQuat, Quat } from '../../math/types';
 import { boxOfPoints } from '../../render/framing';
 import { fillFrame, newFrame, UNIT_QUAT, type AlgebraSnapshot, type Model, type Unit } from './model';

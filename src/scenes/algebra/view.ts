@@ -10,8 +10,8 @@
 import * as THREE from 'three';
 import { fromAxisAngle, rotate, vec3Length } from '../../math';
 import type { MutQuat, MutVec3, Quat } from '../../math/types';
-import { fill, fmt } from '../../app/format';
-import { tr } from '../../app/types';
+import { fill, fmt } from '../../kit/format';
+import { tr } from '../../kit/types';
 import { toThreeQuaternion } from '../../render/adapters';
 import { createAxes } from '../../render/axes';
 import { createChiralBody } from '../../render/chiral-body';

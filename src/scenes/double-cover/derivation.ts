@@ -4,9 +4,9 @@
  * table (strings.json), but for the quotient's, whose set braces {±1} the catalogue keeps for its
  * `{slot}`s. Spanish TeX writes "sen" and has no English word inside \text{}.
  */
-import { colored, degreesTex, matTex, num, quatTex, vecTex } from '../../app/tex';
-import { fill } from '../../app/format';
-import type { DerivationLine, Lang, Text } from '../../app/types';
+import { colored, degreesTex, matTex, num, quatTex, vecTex } from '../../kit/tex';
+import { fill } from '../../kit/format';
+import type { DerivationLine, Lang, Text } from '../../kit/types';
 import { atInfinity, type DoubleCoverModel, type DoubleCoverSnapshot } from './model';
 import { DERIV } from './strings';
 

@@ -1,9 +1,9 @@
 /**
  * What the state says in words: the aria-live sentence (`describe`) and the panel's plain readouts
- * (`readoutRows`), both from the model, numbers through src/app/format.
+ * (`readoutRows`), both from the model, numbers through src/kit/format.
  */
-import { fill, fmt, fmtVec } from '../../app/format';
-import type { Lang } from '../../app/types';
+import { fill, fmt, fmtVec } from '../../kit/format';
+import type { Lang } from '../../kit/types';
 import { atInfinity, type DoubleCoverModel, type DoubleCoverSnapshot } from './model';
 import { ptext, SAY, type PanelKey } from './strings';
 

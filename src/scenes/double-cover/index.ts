@@ -2,7 +2,7 @@
  * Scene `double-cover` (lecture 2.2: SO(3) ≅ S³/{±1} ≅ ℝP³): q and −q on the stereographically
  * projected S³, the 720° loop, and Dirac's belt trick. In the main chunk; `load` brings the rest.
  */
-import { defineScene } from '../../app/types';
+import { defineScene } from '../../kit/types';
 import { PARAMS, STEPS } from './params';
 
 export default defineScene({

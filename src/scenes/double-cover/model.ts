@@ -3,7 +3,7 @@
  * per state by the shell. Every number the view, the panel, the derivation and `derive` show comes
  * from here, and everything here comes from src/math.
  */
-import type { SceneState, Snapshot } from '../../app/types';
+import type { SceneState, Snapshot } from '../../kit/types';
 import { rotationMatrix3, stereographic, type MutQuat, type MutVec3, type Vec3 } from '../../math';
 import {
   antipode,

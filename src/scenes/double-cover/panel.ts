@@ -3,9 +3,9 @@
  * "use q / use −q" buttons, the table of the two points over the rotation, the link to Theorem 2.1's
  * proof, and a collapsed "How this is computed" aside. Text only through `textContent`.
  */
-import { h } from '../../app/dom';
-import { fmt } from '../../app/format';
-import type { Lang } from '../../app/types';
+import { h } from '../../kit/dom';
+import { fmt } from '../../kit/format';
+import type { Lang } from '../../kit/types';
 import { READOUT_KEYS, readout, type ReadoutKey } from './describe';
 import type { DoubleCoverModel, DoubleCoverSnapshot } from './model';
 import { ptext, type PanelKey } from './strings';

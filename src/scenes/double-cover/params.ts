@@ -3,7 +3,7 @@
  * needs (in the main chunk: keep it small). θ is in degrees in the URL, the controls and the whole
  * scene; the model turns it into radians once.
  */
-import type { ParamsOf, ParamSpecs, StepSpec } from '../../app/types';
+import type { ParamsOf, ParamSpecs, StepSpec } from '../../kit/types';
 
 export const PARAMS = {
   axis: {

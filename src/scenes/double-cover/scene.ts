@@ -6,8 +6,8 @@
  * LIVE_THROTTLE_MS the frame's values go to `ctx.live` and the panel, and the end (or a pause) is
  * committed with `ctx.setParams`.
  */
-import { fmt, fmtVec } from '../../app/format';
-import { LIVE_THROTTLE_MS, type SceneMount } from '../../app/types';
+import { fmt, fmtVec } from '../../kit/format';
+import { LIVE_THROTTLE_MS, type SceneMount } from '../../kit/types';
 import { createLabelLayer } from '../../render/labels';
 import { antipodeAngleDeg, model, type DoubleCoverModel, type DoubleCoverSnapshot } from './model';
 import { createDoubleCoverPanel, type AnimationShown } from './panel';

@@ -3,8 +3,8 @@
  * `textContent` or CSS2D labels, never as HTML). The text itself is in strings.json (the
  * translators' file); this module gives each table its type.
  */
-import { fill } from '../../app/format';
-import type { Lang, Texts } from '../../app/types';
+import { fill } from '../../kit/format';
+import type { Lang, Texts } from '../../kit/types';
 import strings from './strings.json' with { type: 'json' };
 
 type ViewKey = keyof typeof strings.VIEW;

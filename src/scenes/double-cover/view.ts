@@ -7,7 +7,7 @@
  */
 import * as THREE from 'three';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import type { Lang } from '../../app/types';
+import type { Lang } from '../../kit/types';
 import type { MutQuat, MutVec3, Vec3 } from '../../math';
 import { antipode, beltFrame, perpendicularTowards, polarQuatDeg } from '../../math/double-cover';
 import { toThreeQuaternion } from '../../render/adapters';

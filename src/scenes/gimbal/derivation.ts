@@ -2,9 +2,9 @@
  * The gimbal scene's derivation lines: TeX from templates and the model's numbers only (the sentences
  * are in strings.ts). Reads the same model as the view; never the three.js scene.
  */
-import { fill, fmt } from '../../app/format';
-import { colored, degreesTex, matTex, num, quatIjkTex, vecTex } from '../../app/tex';
-import type { DerivationLine, Snapshot, Text } from '../../app/types';
+import { fill, fmt } from '../../kit/format';
+import { colored, degreesTex, matTex, num, quatIjkTex, vecTex } from '../../kit/tex';
+import type { DerivationLine, Snapshot, Text } from '../../kit/types';
 import { fromAxisAngle, rotationMatrix3, type Vec3 } from '../../math';
 import { ANGLE_SYMBOLS, ANGLE_TEX, AXIS_NAMES, DEG, lockExpression, type GimbalModel } from './model';
 import type { Params } from './params';

@@ -3,8 +3,8 @@
  * change) and the plain readouts the panel shows (lock indicator, lost axis, what the rate plot
  * says, the last small rotation), so that tests can read them without a page.
  */
-import { fill, fmt, fmtVec } from '../../app/format';
-import { tr, type Lang, type Snapshot } from '../../app/types';
+import { fill, fmt, fmtVec } from '../../kit/format';
+import { tr, type Lang, type Snapshot } from '../../kit/types';
 import { ANGLE_SYMBOLS, AXIS_NAMES, DEG, lockExpression, type GimbalModel } from './model';
 import type { Params } from './params';
 import { AXES_KIND, DESCRIBE as S, PANEL as P, PLOT } from './strings';

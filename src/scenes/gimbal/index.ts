@@ -3,7 +3,7 @@
  * gimbal that locks up when its middle angle reaches the singular value, beside a quaternion that
  * does not. Only the `defineScene` call: `load` brings the rest as its own chunk.
  */
-import { defineScene } from '../../app/types';
+import { defineScene } from '../../kit/types';
 import { PARAMS, STEPS } from './params';
 
 export default defineScene({

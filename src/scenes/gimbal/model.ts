@@ -3,7 +3,7 @@
  * view, the panel, the derivation and `derived` show. All mathematics comes from src/math. The
  * angles arrive in degrees (URL, controls); they become radians here, once.
  */
-import type { SceneState, Snapshot } from '../../app/types';
+import type { SceneState, Snapshot } from '../../kit/types';
 import {
   angleBetween,
   eulerMatrix3,

@@ -5,9 +5,9 @@
  * and two notes (what libraries return at the lock; Apollo). Built once with `h`, updated in place
  * (text and attributes, each written only when it changes); styles in gimbal.css.
  */
-import { h, setAttr, setDisabled, setHidden, setText, watchInView } from '../../app/dom';
-import { fill, fmt } from '../../app/format';
-import { tr, type Lang } from '../../app/types';
+import { h, setAttr, setDisabled, setHidden, setText, watchInView } from '../../kit/dom';
+import { fill, fmt } from '../../kit/format';
+import { tr, type Lang } from '../../kit/types';
 import { nudgeText, plotVerdict, statusTexts, type NudgeReport } from './describe';
 import { AEROSPACE_WORD, ANGLE_SYMBOLS, AXIS_NAMES, LECTURE_WORD, type GimbalModel } from './model';
 import { createRatePlot } from './plot';

@@ -2,7 +2,7 @@
  * The gimbal scene's parameters and presenter steps (in the main chunk: keep it small). Angles are
  * degrees in the URL, the controls and the whole scene; the model turns them into radians once.
  */
-import type { NumberParam, ParamsOf, ParamSpecs, StepSpec, Text } from '../../app/types';
+import type { NumberParam, ParamsOf, ParamSpecs, StepSpec, Text } from '../../kit/types';
 import { EULER_ORDERS } from '../../math/euler-orders';
 
 /** Labels of the 24 orders in the select: fixed (extrinsic) or moving (intrinsic) axes. */

@@ -1,5 +1,5 @@
 /**
- * The rate plot in the scene's panel, on the app's plot module (src/app/plot.ts): the Euler angle
+ * The rate plot in the scene's panel, on the kit's plot module (src/kit/plot.ts): the Euler angle
  * rates needed for a unit rotation rate about x, y or z, against the middle angle (the other two
  * angles as they are), beside the quaternion's |q̇| = ½|ω|, a flat line. Only the rates fed by the
  * part of ω along the lost axis grow near the lock; the others are flat and finite to the edge.
@@ -9,10 +9,10 @@
  * IntersectionObserver says), it waits: it catches up as soon as it is scrolled into view, and the
  * animation's end brings it up to date in any case (the panel is not printed).
  */
-import { h, setAttr, setText, svg, watchInView } from '../../app/dom';
-import { fill, fmt } from '../../app/format';
-import { createPlot, type Dash, type Plot, type SeriesSpec } from '../../app/plot';
-import { tr, type Lang } from '../../app/types';
+import { h, setAttr, setText, svg, watchInView } from '../../kit/dom';
+import { fill, fmt } from '../../kit/format';
+import { createPlot, type Dash, type Plot, type SeriesSpec } from '../../kit/plot';
+import { tr, type Lang } from '../../kit/types';
 import { eulerRatesAlongMiddle } from '../../math';
 import type { ColorToken } from '../../render/colors';
 import { ANGLE_SYMBOLS, AXIS_NAMES, DEG, type GimbalModel } from './model';

@@ -5,8 +5,8 @@
  * frame's values go to `ctx.live` and the panel (throttled), and the end is committed with
  * `ctx.setParams`. The frame callback allocates nothing but the throttled live patch.
  */
-import type { SceneMount, Snapshot } from '../../app/types';
-import { LIVE_THROTTLE_MS } from '../../app/types';
+import type { SceneMount, Snapshot } from '../../kit/types';
+import { LIVE_THROTTLE_MS } from '../../kit/types';
 import {
   dot,
   fromAxisAngle,

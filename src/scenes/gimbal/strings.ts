@@ -2,9 +2,9 @@
  * Every sentence of the gimbal scene that is not a parameter label or a step title (those are in
  * params.ts): the derivation's titles and notes, the description, the panel, the plot and the view's
  * labels, in English and Spanish. The text itself is in strings.json (the translators' file); this
- * module gives each table its type. `{slot}`s are filled with `fill` (src/app/format.ts).
+ * module gives each table its type. `{slot}`s are filled with `fill` (src/kit/format.ts).
  */
-import type { Text, Texts } from '../../app/types';
+import type { Text, Texts } from '../../kit/types';
 import strings from './strings.json' with { type: 'json' };
 
 /** Names of the three rings, outer to inner. */

@@ -5,8 +5,8 @@
  * state; `pose(anglesDeg, q)` shows an animation frame and allocates nothing (scratch objects below).
  */
 import * as THREE from 'three';
-import { fill } from '../../app/format';
-import { tr, type Snapshot } from '../../app/types';
+import { fill } from '../../kit/format';
+import { tr, type Snapshot } from '../../kit/types';
 import {
   fromEuler,
   isGimbalLock,

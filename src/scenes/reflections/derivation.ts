@@ -2,11 +2,11 @@
  * The derivation panel of `reflections`: lecture 2.1 d)–g) and the proof of Theorem 2.1, corrected
  * as docs/lecture-notes.md says (W1 the reflection's minus sign, W2 the proof's −q̄, W3 the sense of
  * rotation, W5 Chasles' screw), with live numbers from the model. Data only: TeX templates filled
- * with formatted numbers (src/app/tex.ts); prose comes from strings.ts.
+ * with formatted numbers (src/kit/tex.ts); prose comes from strings.ts.
  */
-import { colored, degTex, matTex, num, quatIjkTex, quatTex, vecTex } from '../../app/tex';
-import { fmt } from '../../app/format';
-import { tr, type DerivationLine, type Lang, type Snapshot } from '../../app/types';
+import { colored, degTex, matTex, num, quatIjkTex, quatTex, vecTex } from '../../kit/tex';
+import { fmt } from '../../kit/format';
+import { tr, type DerivationLine, type Lang, type Snapshot } from '../../kit/types';
 import { reflectPure, type Quat } from '../../math';
 import type { Composite, Model } from './model';
 import type { Params } from './params';

@@ -1,10 +1,10 @@
 /**
  * The scene's state in words: the classification's parameters for the panel's readout, its notes
  * (orientation, conditioning, an axis outside the view), and `describe` for the aria-live region.
- * Pure; numbers come from the model, written by src/app/format.ts.
+ * Pure; numbers come from the model, written by src/kit/format.ts.
  */
-import { fill, fmt, fmtVec } from '../../app/format';
-import { tr, type Lang, type Snapshot } from '../../app/types';
+import { fill, fmt, fmtVec } from '../../kit/format';
+import { tr, type Lang, type Snapshot } from '../../kit/types';
 import { typeName } from './derivation';
 import { VIEW_RADIUS, type Composite, type Model } from './model';
 import type { Params } from './params';

@@ -2,7 +2,7 @@
  * Scene `reflections` (lecture 2.1 a–g and the proof of Theorem 2.1): up to four planes, the chiral
  * body and its images, and what their reflections compose to.
  */
-import { defineScene } from '../../app/types';
+import { defineScene } from '../../kit/types';
 import { PARAMS, STEPS } from './params';
 
 export default defineScene({

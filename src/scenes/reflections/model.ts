@@ -29,7 +29,7 @@ import {
   type ScrewParams,
   type Vec3,
 } from '../../math';
-import type { SceneState, Snapshot, Text } from '../../app/types';
+import type { SceneState, Snapshot, Text } from '../../kit/types';
 import { PLANE_COUNT, type Params } from './params';
 import { STR, fillText } from './strings';
 import { layoutOf, type Layout } from './layout';

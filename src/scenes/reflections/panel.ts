@@ -5,9 +5,9 @@
  * handed to scene.ts, which turns them into n1..n4, d1..d4. Text through textContent only; every
  * control labelled and keyboard-operable.
  */
-import { fill } from '../../app/format';
-import { h } from '../../app/dom';
-import { tr, type Lang, type Text } from '../../app/types';
+import { fill } from '../../kit/format';
+import { h } from '../../kit/dom';
+import { tr, type Lang, type Text } from '../../kit/types';
 import type { Vec3 } from '../../math';
 import { STR, THEOREM_STATEMENT_STEP, type StringKey } from './strings';
 

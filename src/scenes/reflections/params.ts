@@ -6,7 +6,7 @@
  * any of them is shown exactly as written. A step reached by keys or messages with no planes of its
  * own moves to its preset and plays the motion (scene.ts).
  */
-import type { NumberParam, ParamSpecs, ParamsOf, StepSpec, Text, Vec3Param } from '../../app/types';
+import type { NumberParam, ParamSpecs, ParamsOf, StepSpec, Text, Vec3Param } from '../../kit/types';
 
 export const PLANE_COUNT = 4;
 

@@ -7,8 +7,8 @@
  * or pauses.
  */
 import * as THREE from 'three';
-import { LIVE_THROTTLE_MS, type SceneMount } from '../../app/types';
-import { h } from '../../app/dom';
+import { LIVE_THROTTLE_MS, type SceneMount } from '../../kit/types';
+import { h } from '../../kit/dom';
 import { offsetFromRay, tiltFromRay, type PlaneHandle } from '../../render/plane-gizmo';
 import { capturePointers } from '../../render/pointer';
 import { compose, decomposeMotion, type Model } from './model';

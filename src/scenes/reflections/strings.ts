@@ -6,8 +6,8 @@
  * the panel and the view's labels); this module gives each table its type. `{slot}`s are filled
  * with `fill` (plain text); TeX never comes from here.
  */
-import { fill } from '../../app/format';
-import type { Text, Texts } from '../../app/types';
+import { fill } from '../../kit/format';
+import type { Text, Texts } from '../../kit/types';
 import strings from './strings.json' with { type: 'json' };
 
 /** A `Text` with the same slots filled in both languages. */

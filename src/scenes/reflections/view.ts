@@ -19,7 +19,7 @@ import { createLabelLayer, type LabelLayer } from '../../render/labels';
 import { createPlaneGizmo, type PlaneGizmo } from '../../render/plane-gizmo';
 import { createPolyline, type Polyline } from '../../render/polyline';
 import { disposeObject, type Viewport } from '../../render/viewport';
-import { tr, type Lang } from '../../app/types';
+import { tr, type Lang } from '../../kit/types';
 import { fromAxisAngle, mat4MulPoint, reflectionMatrix, rotate, type Vec3 } from '../../math';
 import { BODY_RADIUS, BODY_SCALE, FRAME_SHARE } from './layout';
 import { PLANE_COUNT } from './params';

@@ -6,9 +6,9 @@
  * (role="alert"), not thrown. The fields follow the state (`toAxisAngle` of the current end) except
  * while the focus is inside that form, so an edit in progress is never overwritten. DOM only.
  */
-import { h } from '../../app/dom';
-import { fmt } from '../../app/format';
-import type { Lang, SceneContext } from '../../app/types';
+import { h } from '../../kit/dom';
+import { fmt } from '../../kit/format';
+import type { Lang, SceneContext } from '../../kit/types';
 import { fromAxisAngle, toAxisAngle, type AxisAngle, type Quat } from '../../math';
 import type { Params } from './params';
 import { TEXT } from './strings';

@@ -5,9 +5,9 @@
  * DOM only, built when the path changes; per frame `setSample` moves the three markers through
  * cached SVGTransforms (numbers in, no strings built).
  */
-import { svg } from '../../app/dom';
-import { fmt } from '../../app/format';
-import type { Lang } from '../../app/types';
+import { svg } from '../../kit/dom';
+import { fmt } from '../../kit/format';
+import type { Lang } from '../../kit/types';
 import { planeCoordinates } from '../../math/interpolation';
 import { SAMPLES, showsEuler, showsNlerp, type PathModel, type Sample } from './model';
 import type { Compare } from './params';

@@ -4,9 +4,9 @@
  * §1 SLERP row, §3.8, §4.1–§4.4), one group of lines per presenter step. Pure: reads the snapshot's
  * model.
  */
-import type { DerivationLine, Lang, Text } from '../../app/types';
-import { fill, fmt } from '../../app/format';
-import { colored, degTex, num, quatTex } from '../../app/tex';
+import type { DerivationLine, Lang, Text } from '../../kit/types';
+import { fill, fmt } from '../../kit/format';
+import { colored, degTex, num, quatTex } from '../../kit/tex';
 import { maxOf, PRECISION_FRAMES, showsEuler, showsNlerp, type SlerpSnapshot } from './model';
 import { DERIV } from './strings';
 

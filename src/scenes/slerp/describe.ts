@@ -1,5 +1,5 @@
 /** The spoken summary of the `slerp` scene (the aria-live region), from the snapshot's model. */
-import { fill, fmt, fmtVec } from '../../app/format';
+import { fill, fmt, fmtVec } from '../../kit/format';
 import { showsEuler, showsNlerp, type SlerpSnapshot } from './model';
 import { SAY } from './strings';
 

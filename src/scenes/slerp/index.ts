@@ -3,7 +3,7 @@
  * S³, the short arc, and float32 against float64. The registry lists this small declaration; the
  * scene itself loads as its own chunk.
  */
-import { defineScene } from '../../app/types';
+import { defineScene } from '../../kit/types';
 import { PARAMS, STEPS } from './params';
 
 export default defineScene({

@@ -32,7 +32,7 @@ import {
   type PrecisionDrift,
   type SlerpArc,
 } from '../../math/interpolation';
-import type { SceneState, Snapshot } from '../../app/types';
+import type { SceneState, Snapshot } from '../../kit/types';
 import { S3_STEPS, type Compare, type Params, type Precision } from './params';
 
 /**

@@ -8,9 +8,9 @@
  * the language, the step), never per frame; per frame `setFrame` moves the cursor and markers
  * (SVGTransforms) and writes the t readout only when its two decimals change.
  */
-import { h } from '../../app/dom';
-import { fmt } from '../../app/format';
-import type { Lang, SceneContext } from '../../app/types';
+import { h } from '../../kit/dom';
+import { fmt } from '../../kit/format';
+import type { Lang, SceneContext } from '../../kit/types';
 import { createAxisAngleForm } from './axisform';
 import { circleFigure, type CircleFigure } from './circle';
 import { chartOf, type Sample, type SlerpSnapshot } from './model';

@@ -3,7 +3,7 @@
  * figure needs, as it looks at the end of the step's motion). Plain data, in the main chunk: keep it
  * small. Quaternions are scalar first, `a0,a1,a2,a3`, normalised on entry; zero is refused.
  */
-import type { ParamSpecs, ParamsOf, StepSpec } from '../../app/types';
+import type { ParamSpecs, ParamsOf, StepSpec } from '../../kit/types';
 
 /** Seconds for one pass from the start to the end at `speed` = 1. */
 export const PASS_SECONDS = 4;

@@ -1,14 +1,14 @@
 /**
- * The `slerp` panel's two charts, both on the app's plot module (src/app/plot.ts): the angular speed
+ * The `slerp` panel's two charts, both on the kit's plot module (src/kit/plot.ts): the angular speed
  * |ω(t)| of SLERP, NLERP and Euler-angle LERP against t (with the total angle each turns the body
  * through), and the precision experiment, the rotation error against the frame number, log–log.
  * DOM only. Built when the data change; per frame only the speed chart's cursor moves (one
  * SVGTransform, numbers in, no strings built).
  */
-import { h, svg } from '../../app/dom';
-import { fill, fmt } from '../../app/format';
-import { createPlot, niceMax, type SeriesSpec } from '../../app/plot';
-import type { Lang } from '../../app/types';
+import { h, svg } from '../../kit/dom';
+import { fill, fmt } from '../../kit/format';
+import { createPlot, niceMax, type SeriesSpec } from '../../kit/plot';
+import type { Lang } from '../../kit/types';
 import type { PrecisionDrift } from '../../math/interpolation';
 import { maxOf, showsEuler, showsNlerp, type PathModel } from './model';
 import type { Compare, Precision } from './params';

@@ -1,5 +1,5 @@
 /** Text with real subscripts in the scene's own DOM (HTML): `q_s` becomes q<sub>s</sub>. */
-import { h } from '../../app/dom';
+import { h } from '../../kit/dom';
 import { richParts } from './strings';
 
 /** The nodes of `text`, `x_y` set as x<sub>y</sub>. */

@@ -13,7 +13,7 @@
  * - At steps 3 and 5 the step's chart stands in the view's second panel; at steps 2 and 4 that panel
  *   shows the projected S³.
  */
-import { LIVE_THROTTLE_MS, type SceneMount } from '../../app/types';
+import { LIVE_THROTTLE_MS, type SceneMount } from '../../kit/types';
 import { chartOf, createSample, sampleAt, type Model, type SlerpSnapshot } from './model';
 import { createPanel, type FigureName } from './panel';
 import { PASS_SECONDS, STEPS, type Params } from './params';

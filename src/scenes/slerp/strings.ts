@@ -2,11 +2,11 @@
  * The `slerp` scene's sentences, English and Spanish: the panel, the view's labels, the derivation's
  * titles and notes, and the spoken summary. The text itself is in strings.json (the translators'
  * file); this module gives each table its type. `{slot}` templates are filled with `fill`
- * (src/app/format.ts). In the scene's own DOM, `q_s`, `q_f` and `q_t` are written with real
+ * (src/kit/format.ts). In the scene's own DOM, `q_s`, `q_f` and `q_t` are written with real
  * subscripts (`richParts`); text the shell shows as plain text (derivation notes, step titles,
  * control labels) names the ends in words instead.
  */
-import type { Text, Texts } from '../../app/types';
+import type { Text, Texts } from '../../kit/types';
 import strings from './strings.json' with { type: 'json' };
 
 /** The panel's and the view's words: one `Text` each, the methods' names and the "how" paragraphs. */

@@ -3,8 +3,8 @@
  * user text; the prose, in both languages, is the catalogue's DERIV table (strings.json). Spanish TeX
  * writes "sen" and has no English inside \text{}.
  */
-import { num, quatTex, vecTex } from '../../app/tex';
-import type { DerivationLine, Lang } from '../../app/types';
+import { num, quatTex, vecTex } from '../../kit/tex';
+import type { DerivationLine, Lang } from '../../kit/types';
 import type { Complex, Mobius, PlaneCurve, SpaceCurve } from '../../math';
 import type { StereoModel, StereoSnapshot } from './model';
 import { DERIV } from './strings';

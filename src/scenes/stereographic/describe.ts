@@ -1,5 +1,5 @@
 /** The screen-reader sentence for the state, and the plain readouts it is built from. */
-import { fill, fmt, fmtDeg, fmtQuat, fmtVec } from '../../app/format';
+import { fill, fmt, fmtDeg, fmtQuat, fmtVec } from '../../kit/format';
 import type { Complex } from '../../math';
 import type { StereoSnapshot } from './model';
 import { PANEL, SAY } from './strings';

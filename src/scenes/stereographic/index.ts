@@ -3,7 +3,7 @@
  * S² as Möbius maps, the print's "with any centre" corrected, and the Hopf fibration of S³. Small: it
  * is in the main chunk; `load` brings the rest as the scene's own chunk.
  */
-import { defineScene } from '../../app/types';
+import { defineScene } from '../../kit/types';
 import { PARAMS, STEPS } from './params';
 
 export default defineScene({

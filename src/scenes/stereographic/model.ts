@@ -2,7 +2,7 @@
  * The scene's state read into numbers: pure (no three.js, no DOM). Every number the view, the panel,
  * the derivation and `derive` show comes from here, and everything here comes from src/math.
  */
-import type { SceneState, Snapshot } from '../../app/types';
+import type { SceneState, Snapshot } from '../../kit/types';
 import {
   circleImageS2,
   fibreCurve,

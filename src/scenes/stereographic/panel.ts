@@ -3,9 +3,9 @@
  * current rung marked), a hint for the step, Play, and per step: the claim and its correction side
  * by side with the pole buttons (step 4), the base-point presets (step 5).
  */
-import { fill } from '../../app/format';
-import { h, svg } from '../../app/dom';
-import type { Lang } from '../../app/types';
+import { fill } from '../../kit/format';
+import { h, svg } from '../../kit/dom';
+import type { Lang } from '../../kit/types';
 import type { StereoSnapshot } from './model';
 import { PANEL, type PanelKey } from './strings';
 

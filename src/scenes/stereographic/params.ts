@@ -2,7 +2,7 @@
  * The stereographic scene's parameters and presenter steps. Small on purpose: index.ts brings it
  * into the main chunk.
  */
-import type { ParamsOf, ParamSpecs, StepSpec } from '../../app/types';
+import type { ParamsOf, ParamSpecs, StepSpec } from '../../kit/types';
 
 export const PARAMS = {
   angle: {

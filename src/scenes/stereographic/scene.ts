@@ -5,7 +5,7 @@
  * axis) and the drags (the point of S¹, the circle on S², clicks on the small S²). An animation's
  * values go to `ctx.live` (throttled) and are committed with `ctx.setParams` when it ends or pauses.
  */
-import { LIVE_THROTTLE_MS, type SceneMount } from '../../app/types';
+import { LIVE_THROTTLE_MS, type SceneMount } from '../../kit/types';
 import { slerp, stereographicS1, type MutQuat, type MutVec3, type Quat, type Vec3 } from '../../math';
 import { createLabelLayer } from '../../render/labels';
 import { capturePointers } from '../../render/pointer';

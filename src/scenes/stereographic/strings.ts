@@ -2,9 +2,9 @@
  * The scene's sentences and labels, in both languages (plain text: they reach the page through
  * `textContent` or CSS2D labels, never as HTML). The text itself is in strings.json (the
  * translators' file); this module gives each table its type. Slots are filled with `fill` from
- * src/app/format.
+ * src/kit/format.
  */
-import type { Lang, Texts } from '../../app/types';
+import type { Lang, Texts } from '../../kit/types';
 import strings from './strings.json' with { type: 'json' };
 
 /** Labels in the 3D view. */

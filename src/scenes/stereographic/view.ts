@@ -4,7 +4,7 @@
  * step shows only its own objects and frames them (viewport.frameBox). Updates allocate nothing.
  */
 import * as THREE from 'three';
-import type { Lang } from '../../app/types';
+import type { Lang } from '../../kit/types';
 import type { MutVec3, Quat, Vec3 } from '../../math';
 import { THEME_VIEW, type ThemeName } from '../../render/colors';
 import type { Box3Like } from '../../render/framing';

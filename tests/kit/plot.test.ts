@@ -1,9 +1,9 @@
-/** The app's SVG plot (src/app/plot.ts): its pure parts, scales, ticks and tick labels. */
+/** The app's SVG plot (src/kit/plot.ts): its pure parts, scales, ticks and tick labels. */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { logTicks, niceMax, niceTicks, pointsOf, pow10Label, scaleOf, tickLabel } from '../../src/app/plot';
+import { logTicks, niceMax, niceTicks, pointsOf, pow10Label, scaleOf, tickLabel } from '../../src/kit/plot';
 
-describe('app/plot: nice numbers', () => {
+describe('kit/plot: nice numbers', () => {
   it('niceMax rounds up to a nice number and guards non-positive input', () => {
     expect(niceMax(2.3)).toBe(2.5);
     expect(niceMax(7.1)).toBe(8);
@@ -58,7 +58,7 @@ describe('app/plot: nice numbers', () => {
   });
 });
 
-describe('app/plot: scales and labels', () => {
+describe('kit/plot: scales and labels', () => {
   it('linear and log scales map the range onto the pixels; log values ≤ 0 go to the bottom', () => {
     const lin = scaleOf({ scale: 'linear', min: 0, max: 2, label: '' }, 10, 110);
     expect(lin(0)).toBe(10);

@@ -1,9 +1,9 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { fill, fmt, fmtDeg, fmtQuat, fmtVec, trimZeros } from '../../src/app/format';
-import { num } from '../../src/app/tex';
+import { fill, fmt, fmtDeg, fmtQuat, fmtVec, trimZeros } from '../../src/kit/format';
+import { num } from '../../src/kit/tex';
 
-describe('app/format', () => {
+describe('kit/format', () => {
   it('fmt trims zeros, writes a real minus sign, never −0, and names non-finite values', () => {
     expect(fmt(0.5)).toBe('0.5');
     expect(fmt(-1.25, 1)).toBe('−1.3');

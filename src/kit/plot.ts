@@ -18,7 +18,7 @@
  *   entry per series, a short line in the series' colour and dash beside its label.
  * - Colours come only from the colour tokens (src/render/colors.ts) as CSS variables (`--c-<token>`),
  *   set on each series as `--series`; dashes are classes. No literal colour anywhere (plot.css).
- * - Built once per change of data with `svg`/`h` (src/app/dom.ts); nothing here runs per frame.
+ * - Built once per change of data with `svg`/`h` (src/kit/dom.ts); nothing here runs per frame.
  *   Moving things (a cursor) go into `overlay` and are moved by the caller (e.g. SVGTransform).
  */
 import type { ColorToken } from '../render/colors';

@@ -190,7 +190,7 @@ export interface DerivationLine {
   /** Optional heading above the formula (plain text, never HTML). */
   readonly title?: Text;
   /**
-   * TeX built from a template with formatted numbers (see src/app/tex.ts). Never user text. May be
+   * TeX built from a template with formatted numbers (see src/kit/tex.ts). Never user text. May be
    * a getter (`get tex() { … }`): while an animation plays, the panel reads it only for lines in view.
    */
   readonly tex: string;
