@@ -13,6 +13,7 @@ import type { Change, Store, StoreState } from './store';
 import {
   LIVE_THROTTLE_MS,
   tr,
+  type AnyParams,
   type ParamValue,
   type SceneContext,
   type SceneDefinition,
@@ -21,7 +22,8 @@ import {
   type SceneState,
   type Snapshot,
 } from '../kit/types';
-import { throttle } from '../kit/throttle';
+import { createMotionClock } from '../kit/motion';
+import { sceneChange } from './scene-change';
 
 /** The aria-live summary waits for the reader to pause. */
 const ANNOUNCE_DELAY_MS = 700;
@@ -65,6 +67,16 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
   const moduleCache = new Map<string, Promise<SceneModule>>();
   let module: SceneModule | null = null;
   let handle: SceneHandle | null = null;
+  let motion: ReturnType<typeof createMotionClock<AnyParams, Snapshot>> | null = null;
+  /** The snapshot the handle was given last (what `SceneChange` is measured from). */
+  let delivered: Snapshot | null = null;
+  /** Gives the mounted scene a snapshot, with what changed since the one it had. */
+  function deliver(next: Snapshot): void {
+    if (!handle) return;
+    const change = sceneChange(delivered, next);
+    delivered = next;
+    handle.update(next, change);
+  }
   let viewport: Viewport | null = null;
   let mountToken = 0;
   let savedView: ViewState | null = null;
@@ -149,32 +161,45 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
   let liveParams: Record<string, ParamValue> | null = null;
   /**
    * What the derivation, readout and `qlab:state` show now: the live frame's values, else the state.
-   * Built once per `ctx.live` call (the scene's panel gets the same snapshot), when it is called.
+   * Built at the live tick (the scene's panel gets the same snapshot).
    */
   let liveSnap: Snapshot | null = null;
-  // The scenes call ctx.live about every LIVE_THROTTLE_MS on their frame clock: a call with half
-  // of that or less to go runs in the frame that made it, with the scene's own panel and labels
-  // (one layout and paint of the page for both, not a second one from a timer a frame later).
-  const renderLive = throttle(
-    () => {
-      if (!module) return;
-      const shown = liveSnap ?? snapshot();
-      renderDerivation(shown, liveSnap !== null);
-      describe(shown);
-      opts.onLive(shown);
-    },
-    LIVE_THROTTLE_MS,
-    LIVE_THROTTLE_MS / 2,
-  );
+  /** When the last live tick was (performance.now()). */
+  let lastLiveMs = -Infinity;
+  function showLive(): void {
+    if (!module) return;
+    const shown = liveSnap ?? snapshot();
+    renderDerivation(shown, liveSnap !== null);
+    describe(shown);
+    opts.onLive(shown);
+  }
+  /**
+   * The live tick, the one throttle of an animation's values: the motion clock calls this every frame;
+   * at most every LIVE_THROTTLE_MS (measured on the frames, so a tick lands in the frame that made it,
+   * with the scene's own panel and labels: one layout and paint) the frame's snapshot is built once
+   * and shown. `null` (the motion ended or stopped) goes back to the stored state at once.
+   */
+  function live(patch: Readonly<Record<string, ParamValue>> | null): Snapshot | null {
+    if (patch === null) {
+      if (liveSnap === null && liveParams === null) return null;
+      liveParams = null;
+      liveSnap = null;
+      lastLiveMs = -Infinity;
+      showLive();
+      return null;
+    }
+    const now = performance.now();
+    if (now - lastLiveMs < LIVE_THROTTLE_MS) return null;
+    lastLiveMs = now;
+    liveParams = { ...store.state.params, ...patch };
+    liveSnap = module ? withModel(stateOf(liveParams)) : null;
+    showLive();
+    return liveSnap;
+  }
 
   const ctx: SceneContext = {
     setParams: (patch) => store.setParams(patch, true),
-    live(patch) {
-      liveParams = patch ? ({ ...store.state.params, ...patch } as Record<string, ParamValue>) : null;
-      liveSnap = liveParams && module ? withModel(stateOf(liveParams)) : null;
-      renderLive();
-      return liveSnap;
-    },
+    live,
     setStep: (step) => store.setStep(step),
     announce(message) {
       chrome.readout.textContent = message;
@@ -222,11 +247,24 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
       vp.canvas.addEventListener('webglcontextrestored', () => {
         if (viewport !== vp) return;
         chrome.showMessage(null);
-        handle?.update(snapshot());
+        deliver(snapshot());
         vp.requestRender();
       });
       if (savedView) vp.setView(savedView);
-      handle = m.mount({ viewport: vp, panel: chrome.scenePanel }, snapshot(), ctx);
+      motion = createMotionClock<AnyParams, Snapshot>({
+        animate: (cb) => vp.animate(cb),
+        reducedMotion: () => reducedMotion.matches,
+        live,
+        commit(patch) {
+          store.setParams(patch, true);
+          // A commit that changed nothing (the motion ended where the state is) delivers no update:
+          // the live values give way here.
+          if (liveSnap !== null) live(null);
+        },
+      });
+      const first = snapshot();
+      delivered = first;
+      handle = m.mount({ viewport: vp, panel: chrome.scenePanel, motion }, first, ctx);
       vp.setPaused(opts.shouldPause());
       vp.requestRender();
     } catch (err) {
@@ -250,6 +288,9 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
 
   function unmountView(): void {
     if (viewport) savedView = viewport.getView();
+    motion?.dispose();
+    motion = null;
+    delivered = null;
     try {
       handle?.dispose();
     } catch (err) {
@@ -310,6 +351,7 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
     update(state, change) {
       liveParams = null;
       liveSnap = null;
+      lastLiveMs = -Infinity;
       if (change.scene) {
         showing = showScene(state.def);
         return;
@@ -318,7 +360,7 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
       if (change.lang) viewport?.canvas.setAttribute('aria-label', canvasLabel());
       if (!handle) return;
       try {
-        handle.update(snapshot());
+        deliver(snapshot());
       } catch (err) {
         console.error(err);
       }

@@ -20,6 +20,7 @@
  */
 import type { ThemeName } from '../render/colors';
 import type { Viewport } from '../render/viewport';
+import type { MotionClock } from './motion';
 
 export type Lang = 'en' | 'es';
 
@@ -207,18 +208,13 @@ export interface SceneContext<V = AnyParams, M = unknown> {
   /**
    * Changes some of this scene's parameters (by URL name, parsed values). The shell validates them,
    * writes the URL (throttled), and calls `update` with the new state; called during an `update`, the
-   * change is queued and applied right after it. Do not call it every frame of an animation: keep
-   * the animation's time inside the scene and commit when it ends or pauses.
+   * change is queued and applied right after it. Do not call it every frame of an animation: run the
+   * animation on `host.motion`, which commits at its end.
    */
   setParams(patch: Partial<V>): void;
   /**
-   * While an animation plays: the values of the frame on screen (e.g. the angle reached so far). The
-   * shell shows them in the derivation, the readout and `qlab:state` without storing them or writing
-   * the URL, at most every `LIVE_THROTTLE_MS`; `null` goes back to the stored state. The scene's own
-   * panel is the scene's to update. Commit the final values with `setParams` when the motion ends.
-   * Returns the frame's snapshot, its model built once (the shell shows the same one): a scene whose
-   * panel follows the frame reads it instead of building the model again. Call it at most every
-   * `LIVE_THROTTLE_MS`, not every frame.
+   * @deprecated Being replaced by `host.motion` (src/kit/motion.ts), which calls the shell's live
+   * tick itself: a scene says what moves and never calls this. Kept only while scenes move over.
    */
   live(patch: Partial<V> | null): Snapshot<V, M> | null;
   /** Moves the presenter step (1-based). */
@@ -232,14 +228,38 @@ export interface SceneContext<V = AnyParams, M = unknown> {
  * still shows the controls and the derivation (from `derivation` and `describe`) and says that the
  * 3D view is unavailable.
  */
-export interface SceneHost {
+export interface SceneHost<V = AnyParams, M = unknown> {
   readonly viewport: Viewport;
   /** A container beside the derivation for the scene's own DOM: tables, plots, buttons. */
   readonly panel: HTMLElement;
+  /**
+   * The view's motion clock (src/kit/motion.ts): every animation of the scene runs on it. It owns
+   * the ease, the live tick, reduced motion and the commit at the end; the shell stops it at unmount.
+   */
+  readonly motion: MotionClock<V, Snapshot<V, M>>;
+}
+
+/**
+ * What changed between the snapshot a scene's `update` had last and the one it gets now, said once
+ * by the shell (values compared by value), so no scene compares its parameters by hand.
+ */
+export interface SceneChange<V = AnyParams> {
+  /** The presenter step changed. */
+  readonly step: boolean;
+  /** The names of the scene's parameters whose values changed. */
+  readonly params: ReadonlySet<keyof V & string>;
+  /**
+   * The step changed and no parameter did: a step reached by keys, a button or a message (the scene
+   * may animate towards the step's preset).
+   */
+  readonly onlyStep: boolean;
+  readonly lang: boolean;
+  readonly theme: boolean;
+  readonly reducedMotion: boolean;
 }
 
 export interface SceneHandle<V = AnyParams, M = unknown> {
-  update(snapshot: Snapshot<V, M>): void;
+  update(snapshot: Snapshot<V, M>, change: SceneChange<V>): void;
   dispose(): void;
 }
 
@@ -250,7 +270,7 @@ export interface SceneModule<V = AnyParams, M = unknown> {
    */
   model(state: SceneState<V>): M;
   /** Builds the view (and any panel DOM) and returns its handle. */
-  mount(host: SceneHost, snapshot: Snapshot<V, M>, ctx: SceneContext<V, M>): SceneHandle<V, M>;
+  mount(host: SceneHost<V, M>, snapshot: Snapshot<V, M>, ctx: SceneContext<V, M>): SceneHandle<V, M>;
   /**
    * The computed values the scene shows, for `qlab:state`'s `derived` (plain JSON: numbers, arrays,
    * strings, booleans, null). Every scene with an orientation includes `quaternion` (scalar first).

@@ -7,6 +7,7 @@
  */
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { smoothstep } from '../kit/ease';
 import { THEME_VIEW, type ThemeName } from './colors';
 import { applyThemeShades } from './theme-shades';
 import { updateOnlyWhenMoved } from './camera-matrices';
@@ -206,8 +207,7 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
   }
 
   function applyGlide(u: number): void {
-    // Smoothstep: starts and ends at rest.
-    const s = u * u * (3 - 2 * u);
+    const s = smoothstep(u);
     camera.position.lerpVectors(_from, _to, s);
     controls.target.lerpVectors(_fromTarget, _toTarget, s);
     controls.update();

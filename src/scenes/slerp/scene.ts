@@ -3,17 +3,18 @@
  * are pure (model.ts, derivation.ts, describe.ts); `mount` wires the 3D view (view.ts) and the panel
  * (panel.ts) and owns the animation time.
  *
- * - Play: t goes back and forth between 0 and 1 (one pass per PASS_SECONDS / speed seconds); the
- *   time lives here, not in the state. Each frame samples the three paths into one preallocated
- *   Sample and moves the view and the panel's markers; about every LIVE_THROTTLE_MS the frame's t
- *   goes to `ctx.live` (the derivation, the readout and `qlab:state` follow it). Pausing commits
- *   `t` and `play = 0` with ctx.setParams. With reduced motion, play jumps to t = 1.
+ * - Play: a loop on the motion clock (`host.motion`): t goes back and forth between 0 and 1 (one
+ *   pass per PASS_SECONDS / speed seconds). Each frame samples the three paths into one
+ *   preallocated Sample and moves the view and the panel's markers; the frame's t is the motion's
+ *   live value (the derivation, the readout and `qlab:state` follow it). Pausing commits `t` and
+ *   `play = 0`. With reduced motion, play jumps to t = 1.
  * - A step reached by keys or messages moves to its preset (params.ts): the discrete parameters at
  *   once, t gliding there (not under reduced motion), then committed.
  * - At steps 3 and 5 the step's chart stands in the view's second panel; at steps 2 and 4 that panel
  *   shows the projected S³.
  */
-import { LIVE_THROTTLE_MS, type SceneMount } from '../../kit/types';
+import type { Motion } from '../../kit/motion';
+import type { SceneChange, SceneMount } from '../../kit/types';
 import { chartOf, createSample, sampleAt, type Model, type SlerpSnapshot } from './model';
 import { createPanel, type FigureName } from './panel';
 import { PASS_SECONDS, STEPS, type Params } from './params';
@@ -30,24 +31,18 @@ const T_DECIMALS = 4;
 const GLIDE_MS = 900;
 
 export const mount: SceneMount<Params, Model> = (host, initial, ctx) => {
-  const viewport = host.viewport;
+  const { viewport, motion } = host;
   let snap = initial;
   const sample = createSample();
   const view = createView(viewport);
   const panel = createPanel(host.panel, ctx, { onPlay, onRewind });
 
-  // Animation state: phase in [0, 2): t = phase on the way out, 2 − phase on the way back.
+  // Play: phase in [0, 2) goes round; t = phase on the way out, 2 − phase on the way back.
   let phase = initial.params.t;
   let tLive = initial.params.t;
-  let playing = false;
-  let stopLoop: (() => void) | null = null;
-  // A step's glide of t towards its preset.
-  let glideFrom = 0;
-  let glideTo = 0;
-  let glideMs = -1;
-  let sinceLive = 0;
+  let playing: Motion<Params> | null = null;
+  let gliding: Motion<Params> | null = null;
   const livePatch: { t: number } = { t: 0 };
-  let lastStep = initial.step;
   let shownChart: FigureName | null = null;
 
   function apply(t: number): void {
@@ -61,82 +56,41 @@ export const mount: SceneMount<Params, Model> = (host, initial, ctx) => {
     return Math.round(t * f) / f;
   }
 
-  function frame(dtMs: number): boolean {
-    if (playing) {
-      phase += (dtMs / 1000) * (snap.params.speed / PASS_SECONDS);
-      if (phase >= 2) phase -= 2;
-      tLive = phase <= 1 ? phase : 2 - phase;
-    } else if (glideMs >= 0) {
-      glideMs += dtMs;
-      const u = Math.min(1, glideMs / GLIDE_MS);
-      tLive = glideFrom + (glideTo - glideFrom) * u * u * (3 - 2 * u);
-      if (u >= 1) {
-        glideMs = -1;
-        tLive = glideTo;
-        phase = glideTo;
-        apply(tLive);
-        ctx.live(null);
-        ctx.setParams({ t: glideTo });
-        return false;
-      }
-    } else return false;
-    apply(tLive);
-    sinceLive += dtMs;
-    if (sinceLive >= LIVE_THROTTLE_MS) {
-      sinceLive = 0;
-      livePatch.t = rounded(tLive);
-      ctx.live(livePatch);
-    }
-    return true;
-  }
-
-  /** One frame callback for play and glide; the viewport drops it when it returns false. */
-  function tick(dtMs: number): boolean {
-    const go = frame(dtMs);
-    if (!go) stopLoop = null;
-    return go;
-  }
-
-  function runLoop(): void {
-    if (!stopLoop) stopLoop = viewport.animate(tick);
-  }
+  const live = (): Partial<Params> => {
+    livePatch.t = rounded(tLive);
+    return livePatch;
+  };
 
   function start(): void {
-    if (playing) return;
-    glideMs = -1;
-    playing = true;
-    sinceLive = LIVE_THROTTLE_MS;
-    runLoop();
-  }
-
-  function stop(): void {
-    if (!playing) return;
-    playing = false;
-    stopLoop?.();
-    stopLoop = null;
-    ctx.live(null);
+    if (playing?.running) return;
+    playing = motion.loop({
+      frame(dtMs) {
+        phase += (dtMs / 1000) * (snap.params.speed / PASS_SECONDS);
+        if (phase >= 2) phase -= 2;
+        tLive = phase <= 1 ? phase : 2 - phase;
+        apply(tLive);
+      },
+      live,
+      // Reduced motion: no animation; "play" is a step to the end.
+      reduced() {
+        tLive = 1;
+        phase = 1;
+        return { t: 1, play: false };
+      },
+    });
   }
 
   function onPlay(): void {
-    if (snap.reducedMotion && !playing) {
-      // Reduced motion: no animation; "play" is a step to the end.
-      tLive = 1;
-      phase = 1;
-      ctx.setParams({ t: 1, play: false });
-      return;
-    }
-    if (playing) {
-      stop();
-      ctx.setParams({ play: false, t: rounded(tLive) });
-    } else {
+    if (playing?.running) playing.stop({ play: false, t: rounded(tLive) });
+    else {
       start();
-      ctx.setParams({ play: true });
+      if (playing?.running) ctx.setParams({ play: true });
     }
   }
   function onRewind(): void {
     tLive = 0;
     phase = 0;
-    glideMs = -1;
+    gliding?.stop();
     ctx.setParams({ t: 0 });
   }
 
@@ -144,18 +98,27 @@ export const mount: SceneMount<Params, Model> = (host, initial, ctx) => {
   function toPreset(step: number): void {
     const preset = STEPS[step - 1]?.preset;
     if (!preset) return;
-    if (playing) stop();
+    playing?.stop();
     const { t, ...rest } = preset;
     if (t === undefined || snap.reducedMotion || Math.abs(t - tLive) < 1e-9) {
       ctx.setParams(preset);
       return;
     }
     ctx.setParams({ ...rest, t: snap.params.t });
-    glideFrom = tLive;
-    glideTo = t;
-    glideMs = 0;
-    sinceLive = LIVE_THROTTLE_MS;
-    runLoop();
+    const from = tLive;
+    gliding = motion.play({
+      durationMs: GLIDE_MS,
+      frame(s) {
+        tLive = from + (t - from) * s;
+        apply(tLive);
+      },
+      live,
+      end() {
+        tLive = t;
+        phase = t;
+        return { t };
+      },
+    });
   }
 
   /** The step's chart in the view's second panel (steps 3 and 5); back in the panel otherwise. */
@@ -168,36 +131,28 @@ export const mount: SceneMount<Params, Model> = (host, initial, ctx) => {
     shownChart = chart;
   }
 
-  function update(next: SlerpSnapshot): void {
-    const prev = snap;
+  function update(next: SlerpSnapshot, change?: SceneChange<Params>): void {
     snap = next;
-    const stepChanged = next.step !== lastStep;
-    lastStep = next.step;
     view.update(next);
     placeChart(next.step);
-    // A new t from outside (slider, URL, message) moves the animation there; while paused the
+    // A new t from outside (slider, URL, message) moves the animation there; while still, the
     // state's t is the truth.
     const tChanged =
-      next.params.t !== prev.params.t && Math.abs(next.params.t - tLive) > 0.5 / 10 ** T_DECIMALS;
-    if ((!playing && glideMs < 0) || tChanged) {
+      change?.params.has('t') === true && Math.abs(next.params.t - tLive) > 0.5 / 10 ** T_DECIMALS;
+    const moving = playing?.running === true || gliding?.running === true;
+    if (!moving || tChanged) {
       tLive = next.params.t;
       phase = next.params.t;
-      if (tChanged) glideMs = -1;
+      if (tChanged) gliding?.stop();
     }
-    if (next.params.play && !playing) {
-      if (next.reducedMotion) {
-        tLive = 1;
-        phase = 1;
-        ctx.setParams({ t: 1, play: false });
-      } else start();
-    } else if (!next.params.play && playing) {
-      stop();
+    if (next.params.play && !playing?.running) start();
+    else if (!next.params.play && playing?.running) {
       const tc = rounded(tLive);
-      if (tc !== next.params.t) ctx.setParams({ t: tc });
+      playing.stop(tc !== next.params.t ? { t: tc } : null);
     }
-    panel.update(next, playing);
+    panel.update(next, playing?.running === true);
     apply(tLive);
-    if (stepChanged) toPreset(next.step);
+    if (change?.step) toPreset(next.step);
   }
 
   update(initial);
@@ -205,8 +160,6 @@ export const mount: SceneMount<Params, Model> = (host, initial, ctx) => {
   return {
     update,
     dispose() {
-      stop();
-      stopLoop?.();
       if (shownChart) panel.restore(shownChart);
       panel.dispose();
       view.dispose();
