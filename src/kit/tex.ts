@@ -4,6 +4,7 @@
  */
 import { COLORS, type ColorToken } from '../render/colors';
 import { trimZeros } from './format';
+import type { Lang, Text } from './types';
 
 /** Digits after the point for live numbers: enough to see a change, few enough to read. */
 export const TEX_DIGITS = 3;
@@ -81,4 +82,36 @@ export function degreesTex(deg: number, digits = 1): string {
 /** An angle in radians shown in degrees, as `degreesTex`. */
 export function degTex(angleRad: number, digits = 1): string {
   return degreesTex((angleRad * 180) / Math.PI, digits);
+}
+
+/** The sine's name in a formula: `\sin`, or `\operatorname{sen}` in Spanish (as Spanish texts write it). */
+export function sinTex(lang: Lang): string {
+  return lang === 'es' ? '\\operatorname{sen}' : '\\sin';
+}
+
+/** Rows set one under another, each centred (KaTeX's `gathered`). */
+export function gathered(...rows: readonly string[]): string {
+  return `\\begin{gathered}${rows.join(' \\\\ ')}\\end{gathered}`;
+}
+
+const TEX_SPECIAL = /[\\{}$&#^_%~]/g;
+const TEX_ESCAPE: Readonly<Record<string, string>> = {
+  '\\': '\\textbackslash{}',
+  '{': '\\{',
+  '}': '\\}',
+  $: '\\$',
+  '&': '\\&',
+  '#': '\\#',
+  '^': '\\textasciicircum{}',
+  _: '\\_',
+  '%': '\\%',
+  '~': '\\textasciitilde{}',
+};
+
+/**
+ * Words inside a formula in the reader's language, from a scene's strings (never the reader's own
+ * input): `\text{…}`, TeX's special characters escaped.
+ */
+export function textTex(text: Text, lang: Lang): string {
+  return `\\text{${text[lang].replace(TEX_SPECIAL, (c) => TEX_ESCAPE[c])}}`;
 }
