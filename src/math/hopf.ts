@@ -9,6 +9,7 @@ import { copy4 } from './copy4';
 import { stereographic } from './stereographic';
 import type { MutQuat, MutVec3, Quat, Vec3 } from './types';
 import * as internal from './quat-internal';
+import { shortestTurn } from './turn';
 import { hypot3 } from './vec3';
 
 // Module-local bindings of the kernels' helpers: a dev-server or test transform may turn an imported
@@ -17,6 +18,7 @@ const { scaleByMax, unit3 } = internal;
 
 const _s: MutQuat = [0, 0, 0, 0];
 const _v: MutVec3 = [0, 0, 0];
+const I_AXIS: Vec3 = [1, 0, 0];
 
 /** A circle of ℝ³ (centre, unit normal, radius) or a line (a point and a unit direction). */
 export type SpaceCurve =
@@ -46,7 +48,7 @@ export function hopf(q: Quat, out: MutVec3 = [0, 0, 0]): MutVec3 {
 
 /**
  * A point q₀ of the fibre over b (b normalised first): h(q₀) = b. For b₁ ≥ 0 the shortest turn from
- * i to b, (1 + b₁, (0, −b₃, b₂)) normalised; for b₁ < 0 the same fibre's point (0, (1 + b₁, b₂, b₃))
+ * i to b (`shortestTurn`), (1 + b₁, (0, −b₃, b₂)) normalised; for b₁ < 0 the same fibre's point (0, (1 + b₁, b₂, b₃))
  * normalised, written through 1 + b₁ = (b₂² + b₃²)/(1 − b₁) to stay accurate near b = −i (j there).
  * @throws RangeError for a zero or non-finite b.
  */
@@ -55,25 +57,12 @@ export function hopfLift(b: Vec3, out: MutQuat = [0, 0, 0, 0]): MutQuat {
   const x = u3[0];
   const y = u3[1];
   const z = u3[2];
-  let a0: number;
-  let a1: number;
-  let a2: number;
-  let a3: number;
-  if (x >= 0) {
-    a0 = 1 + x;
-    a1 = 0;
-    a2 = -z;
-    a3 = y;
-  } else {
-    const s2 = y * y + z * z;
-    if (s2 === 0) return copy4(0, 0, 1, 0, out);
-    a0 = 0;
-    a1 = s2 / (1 - x);
-    a2 = y;
-    a3 = z;
-  }
-  const n = Math.hypot(a0, a1, a2, a3);
-  return copy4(a0 / n, a1 / n, a2 / n, a3 / n, out);
+  if (x >= 0) return shortestTurn(I_AXIS, u3, null, out);
+  const s2 = y * y + z * z;
+  if (s2 === 0) return copy4(0, 0, 1, 0, out);
+  const a1 = s2 / (1 - x);
+  const n = Math.hypot(a1, y, z);
+  return copy4(0, a1 / n, y / n, z / n, out);
 }
 
 /** The fibre's point q₀ (cos φ + i sin φ) (right multiplication by e^{iφ} keeps h: it commutes with i). */

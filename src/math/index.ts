@@ -33,3 +33,4 @@ export * from './double-cover';
 export * from './complex';
 export * from './mobius';
 export * from './hopf';
+export * from './turn';

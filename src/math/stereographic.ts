@@ -7,11 +7,15 @@ import type { Complex, MutComplex } from './complex';
 import { copy4 } from './copy4';
 import type { MutQuat, MutVec3, Quat, Vec3 } from './types';
 import * as internal from './quat-internal';
+import { shortestTurn } from './turn';
 import { hypot3 } from './vec3';
 
 // Module-local bindings of the kernels' helpers: a dev-server or test transform may turn an imported
 // binding into a getter call on every use, and these run per point of a frame.
 const { checkedMax, rotateByUnit, unit3, unitByMax } = internal;
+const NORTH: Vec3 = [0, 0, 1];
+/** The half turn's axis for the pole −N. */
+const I_AXIS: Vec3 = [1, 0, 0];
 
 const _u: MutQuat = [0, 0, 0, 0];
 const _v: MutVec3 = [0, 0, 0];
@@ -222,28 +226,7 @@ export function inverseStereographicS2(z: Complex | null, out: MutVec3 = [0, 0, 
  */
 export function poleFrame(pole: Vec3, out: MutQuat = [0, 0, 0, 0]): MutQuat {
   const u3 = unit3('poleFrame', pole, 'pole', 'the zero vector is not a pole', _v);
-  const x = u3[0];
-  const y = u3[1];
-  const z = u3[2];
-  // q = (1 + N·P, N × P) normalised, N × P = (−y, x, 0); for z < 0 the same rotation is written
-  // through |N × P|² = (1 − z)(1 + z) to stay accurate near P = −N.
-  let a0: number;
-  let a1: number;
-  let a2: number;
-  if (z >= 0) {
-    a0 = 1 + z;
-    a1 = -y;
-    a2 = x;
-  } else {
-    const s = Math.hypot(x, y);
-    if (s === 0) return copy4(0, 1, 0, 0, out);
-    // divided by s: (s/(1 − z), −y/s, x/s)
-    a0 = s / (1 - z);
-    a1 = -y / s;
-    a2 = x / s;
-  }
-  const n = Math.hypot(a0, a1, a2);
-  return copy4(a0 / n, a1 / n, a2 / n, 0, out);
+  return shortestTurn(NORTH, u3, I_AXIS, out);
 }
 
 /**

@@ -53,6 +53,7 @@ const CASES: Record<string, Case> = {
   scale: { args: () => [q(), 1.5], out: q4, alias: [0] },
   dot: { args: () => [q(), p()] },
   mul: { args: () => [q(), p()], out: q4, alias: [0, 1] },
+  shortestTurn: { args: () => [v(), w(), null], out: q4 },
   conj: { args: () => [q()], out: q4, alias: [0] },
   norm: { args: () => [q()] },
   normSq: { args: () => [q()] },

@@ -65,12 +65,13 @@ describe('the writers that use copy4 return what they returned before', () => {
     const out: MutQuat = [7, 7, 7, 7];
     expect(hopfLift([-2, 0, 0], out)).toBe(out);
     expect(sameBits(out, [0, 0, 1, 0])).toBe(true);
-    expect(sameBits(hopfLift([3, 0, 0]), [1, 0, -0, 0])).toBe(true);
+    // From i to i: the shortest turn (1 + 1, i × i = 0) normalised, every zero positive.
+    expect(sameBits(hopfLift([3, 0, 0]), [1, 0, 0, 0])).toBe(true);
   });
 
   it('poleFrame at P = −N is the half turn about i; inverseStereographic at ∞ is −1', () => {
     expect(sameBits(poleFrame([0, 0, -5]), [0, 1, 0, 0])).toBe(true);
-    expect(sameBits(poleFrame([0, 0, 2]), [1, -0, 0, 0])).toBe(true);
+    expect(sameBits(poleFrame([0, 0, 2]), [1, 0, 0, 0])).toBe(true);
     expect(sameBits(inverseStereographic(null), [-1, 0, 0, 0])).toBe(true);
     expect(sameBits(inverseStereographic([Infinity, 0, 0]), [-1, 0, 0, 0])).toBe(true);
     const out: MutQuat = [7, 7, 7, 7];

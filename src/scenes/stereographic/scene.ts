@@ -6,7 +6,15 @@
  * values go to `ctx.live` (throttled) and are committed with `ctx.setParams` when it ends or pauses.
  */
 import { LIVE_THROTTLE_MS, type SceneMount } from '../../kit/types';
-import { slerp, stereographicS1, type MutQuat, type MutVec3, type Quat, type Vec3 } from '../../math';
+import {
+  shortestTurn,
+  slerp,
+  stereographicS1,
+  type MutQuat,
+  type MutVec3,
+  type Quat,
+  type Vec3,
+} from '../../math';
 import { createLabelLayer } from '../../render/labels';
 import { capturePointers } from '../../render/pointer';
 import { circlePlane, type StereoModel, type StereoSnapshot } from './model';
@@ -54,27 +62,6 @@ function sameParams(a: Params, b: Params): boolean {
     } else if (x !== y) return false;
   }
   return true;
-}
-
-/** The unit quaternion whose rotation turns vector a onto b by the shortest way (for the pole's glide). */
-function turnBetween(a: Vec3, b: Vec3, out: MutQuat): MutQuat {
-  const d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  let x = a[1] * b[2] - a[2] * b[1];
-  let y = a[2] * b[0] - a[0] * b[2];
-  let z = a[0] * b[1] - a[1] * b[0];
-  let w = 1 + d;
-  if (w < 1e-9) {
-    // Opposite: a half turn about any axis ⊥ a.
-    w = 0;
-    if (Math.abs(a[0]) < 0.9) [x, y, z] = [0, -a[2], a[1]];
-    else [x, y, z] = [a[2], 0, -a[0]];
-  }
-  const n = Math.hypot(w, x, y, z);
-  out[0] = w / n;
-  out[1] = x / n;
-  out[2] = y / n;
-  out[3] = z / n;
-  return out;
 }
 
 function basePreset(kind: BasePreset): number[] {
@@ -153,7 +140,7 @@ export const mount: SceneMount<Params, StereoModel> = (host, first, ctx) => {
       view.setRotation(_q);
       patch = { q: [round(_q[0], 6), round(_q[1], 6), round(_q[2], 6), round(_q[3], 6)] };
     } else {
-      turnBetween(a.from as Vec3, a.to as Vec3, _qa);
+      shortestTurn(a.from as Vec3, a.to as Vec3, null, _qa);
       slerp(ID, _qa, s, undefined, _qb);
       const f = a.from as Vec3;
       const x = _qb;
