@@ -32,7 +32,7 @@ import { COLORS } from './colors';
 import { LABEL_PRIORITY, type LabelLayer, setLabelColor } from './labels';
 import { lineMaterial, wantsCaps } from './polyline';
 import { createThickSegments, fixedThickSegments } from './thick-segments';
-import { disposeObject } from './viewport';
+import { disposeObject } from './dispose';
 
 /** Where `project` put a point: inside the ball, clamped onto its surface, or at −1 (infinity). */
 export type S3ProjectStatus = 'finite' | 'clamped' | 'infinity';

@@ -12,6 +12,7 @@ import { THEME_VIEW, type ThemeName } from './colors';
 import { applyThemeShades } from './theme-shades';
 import { updateOnlyWhenMoved } from './camera-matrices';
 import { drawWithoutCulling } from './culling';
+import { disposeObject } from './dispose';
 import { boundingSphere, fitDistance, FRAME_FILL, type Box3Like } from './framing';
 
 /** Called once per animation frame with the time since the previous frame; return true to go on. */
@@ -334,18 +335,4 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
       canvas.remove();
     },
   };
-}
-
-/** Disposes the geometries, materials and textures under `root` (three.js does not do it for us). */
-export function disposeObject(root: THREE.Object3D): void {
-  root.traverse((obj) => {
-    const mesh = obj as Partial<THREE.Mesh>;
-    mesh.geometry?.dispose();
-    const mat = mesh.material;
-    const mats = Array.isArray(mat) ? mat : mat ? [mat] : [];
-    for (const m of mats) {
-      for (const value of Object.values(m)) if (value instanceof THREE.Texture) value.dispose();
-      m.dispose();
-    }
-  });
 }

@@ -18,7 +18,8 @@ import { COLORS, cssColor, THEME_VIEW, type ThemeName } from '../../render/color
 import { createLabelLayer, type LabelLayer } from '../../render/labels';
 import { createPlaneGizmo, type PlaneGizmo } from '../../render/plane-gizmo';
 import { createPolyline, type Polyline } from '../../render/polyline';
-import { disposeObject, type Viewport } from '../../render/viewport';
+import { disposeObject } from '../../render/dispose';
+import type { Viewport } from '../../render/viewport';
 import { tr, type Lang } from '../../kit/types';
 import { fromAxisAngle, mat4MulPoint, reflectionMatrix, rotate, type Vec3 } from '../../math';
 import { BODY_RADIUS, BODY_SCALE, FRAME_SHARE } from './layout';

@@ -4,7 +4,7 @@
  */
 import * as THREE from 'three';
 import { createChiralBody } from '../../render/chiral-body';
-import { disposeObject } from '../../render/viewport';
+import { disposeObject } from '../../render/dispose';
 
 interface Triangle {
   a: THREE.Vector3;

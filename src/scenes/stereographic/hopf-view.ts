@@ -8,7 +8,7 @@ import { fibrePoint, hopfLift, type MutQuat, type Vec3 } from '../../math';
 import { COLORS } from '../../render/colors';
 import { setLabelColor, type LabelLayer } from '../../render/labels';
 import { createS3Frame, type S3Frame } from '../../render/s3-frame';
-import { disposeObject } from '../../render/viewport';
+import { disposeObject } from '../../render/dispose';
 import { createBrokenCurve, type BrokenCurve } from './curves';
 
 export const MAX_BASE = 16;

@@ -23,7 +23,7 @@ import {
 import { COLORS } from '../../render/colors';
 import { LABEL_PRIORITY, type LabelLayer, setLabelColor } from '../../render/labels';
 import { createPolyline, type Polyline } from '../../render/polyline';
-import { disposeObject } from '../../render/viewport';
+import { disposeObject } from '../../render/dispose';
 import { createBrokenCurve } from './curves';
 import { createPictureMesh } from './picture-mesh';
 

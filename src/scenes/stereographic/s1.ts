@@ -7,7 +7,7 @@ import * as THREE from 'three';
 import { COLORS } from '../../render/colors';
 import { LABEL_PRIORITY, type LabelLayer, setLabelColor } from '../../render/labels';
 import { createPolyline } from '../../render/polyline';
-import { disposeObject } from '../../render/viewport';
+import { disposeObject } from '../../render/dispose';
 
 /** How far the line ℝ is drawn each way. */
 export const LINE_HALF = 4.5;
