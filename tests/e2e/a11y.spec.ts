@@ -1,5 +1,5 @@
 /**
- * Accessibility (issue 11): axe-core finds no serious or critical violation in any scene at step 1,
+ * Accessibility: axe-core finds no serious or critical violation in any scene at step 1,
  * in the light and in the projector theme, nor in the Conventions dialog and stage mode. The canvas
  * is a picture (its name is on it); everything else is DOM and is checked. Each finding names the
  * rule, the impact and the elements, so a failure says where to look.

@@ -1,5 +1,5 @@
 /**
- * The layout measured (issue 11), for every scene and every step, at four page sizes and two embed
+ * The layout measured, for every scene and every step, at four page sizes and two embed
  * sizes: the document never scrolls as a whole (desktop and embeds; a phone only never scrolls
  * sideways), every visible slider at least 96 px wide, every display formula either fits its box or
  * scrolls sideways inside it with a visible cue (nothing clips it), the 3D view's share of the page or

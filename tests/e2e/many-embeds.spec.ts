@@ -1,5 +1,5 @@
 /**
- * Twenty embeds on one page (issue 14, item 6): course notes with twenty `data-qlab` figures made by
+ * Twenty embeds on one page: course notes with twenty `data-qlab` figures made by
  * embed.js (tests/e2e/fixtures/many-embeds.html), on a host page of another origin, scrolled from
  * top to bottom with the mouse wheel held over the figures. At every step: never more than 8 live
  * WebGL contexts (an embed scrolled away gives its context back), every figure in view draws, the

@@ -1,5 +1,5 @@
 /**
- * The hosted build as a PWA (issue 14, item 2): the page registers the generated service worker
+ * The hosted build as a PWA: the page registers the generated service worker
  * once its first scene is on screen; with the network gone, a reload is served from the precache
  * and draws its scene and typesets its formulas with KaTeX's fonts, a scene never opened before
  * loads too (every scene's chunks are precached), and so does an embed. An update waits: the page

@@ -1,5 +1,5 @@
 /**
- * Visual baselines (issue 11): every scene's step 1 at 1280x720 (light theme) and in stage mode at
+ * Visual baselines: every scene's step 1 at 1280x720 (light theme) and in stage mode at
  * 1920x1080 (projector theme), compared with the committed PNGs in tests/e2e/visual/ by pixelmatch.
  * Software WebGL (SwiftShader) is deterministic on one machine but its antialiasing and the fonts'
  * hinting differ a little between machines: a pixel counts as different past pixelmatch's colour

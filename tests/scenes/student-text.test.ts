@@ -1,5 +1,5 @@
 /**
- * What a student reads, for EVERY registered scene (issue 13): each step, in English and Spanish,
+ * What a student reads, for EVERY registered scene: each step, in English and Spanish,
  * with the defaults and with the step's preset. Every derivation line typesets in KaTeX
  * (throwOnError); in Spanish no English word stands inside `\text{...}` and sin is written sen; no
  * file, module or function name (src/…, *.ts, “notes”, toEuler, camelCase identifiers, foo()) appears
