@@ -34,3 +34,5 @@ export * from './complex';
 export * from './mobius';
 export * from './hopf';
 export * from './turn';
+export * from './dual-quat';
+export * from './dual-quat-screw';
