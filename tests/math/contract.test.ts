@@ -47,6 +47,11 @@ const plane = () => ({ normal: [0, 2, 1], offset: 1.5 });
 const q4 = () => [0, 0, 0, 0];
 const v3 = () => [0, 0, 0];
 const mat = (n: number) => () => new Array<number>(n).fill(0);
+const dq = () => M.dualQuatFromRotationTranslation(M.normalize([1, 2, 3, 4]), [1, -2, 0.5]);
+const dq2 = () => M.dualQuatFromRotationTranslation(M.normalize([-1, 0.5, 2, 1]), [0.3, 0.4, -1.2]);
+const dq8 = () => [0, 0, 0, 0, 0, 0, 0, 0];
+const screw = () => ({ axisDirection: [1, 2, 3], axisPoint: [1, -1, 0], angleRad: 1.2, slide: 0.4 });
+const screwOut = () => ({ angleRad: 0, axisDirection: [0, 0, 0], axisPoint: [0, 0, 0], slide: 0, pitch: 0 });
 
 const CASES: Record<string, Case> = {
   add: { args: () => [q(), p()], out: q4, alias: [0, 1] },
@@ -126,6 +131,22 @@ const CASES: Record<string, Case> = {
   toEuler: { args: () => [q(), 'XYZ'], out: () => ({ angles: [0, 0, 0], gimbalLock: true }) },
   stereographic: { args: () => [q()], out: v3 },
   inverseStereographic: { args: () => [v()], out: q4 },
+  assertUnitDualQuat: { args: () => ['f', dq(), 'σ'] },
+  dualQuatFromRotationTranslation: { args: () => [q(), v()], out: dq8 },
+  dualQuatToRotationTranslation: { args: () => [dq()], out: () => ({ rotation: q4(), translation: v3() }) },
+  dualQuatMul: { args: () => [dq(), dq2()], out: dq8, alias: [0, 1] },
+  dualQuatConj: { args: () => [dq()], out: dq8, alias: [0] },
+  dualQuatDualConj: { args: () => [dq()], out: dq8, alias: [0] },
+  dualQuatTransformPoint: { args: () => [[2, 1, 0, 0, 0.5, 3, -1, 2], v()], out: v3, alias: [1] },
+  dualQuatNormalize: { args: () => [[2, 1, 0, 0, 0.5, 3, -1, 2]], out: dq8, alias: [0] },
+  dualQuatToMatrix4: { args: () => [dq()], out: mat(16) },
+  dualQuatFromMatrix4: { args: () => [m4()], out: dq8 },
+  sameMotion: { args: () => [dq(), dq2(), 1e-9] },
+  dualQuatToScrew: { args: () => [dq()], out: screwOut },
+  dualQuatFromScrew: { args: () => [screw()], out: dq8 },
+  dualQuatPow: { args: () => [dq(), 0.3], out: dq8, alias: [0] },
+  sclerp: { args: () => [dq(), dq2(), 0.3, undefined], out: dq8, alias: [0, 1] },
+  dualQuatFromReflections: { args: () => [[plane(), { normal: [1, 0, 0], offset: -1 }]], out: dq8 },
 };
 
 describe('the out-last contract', () => {
