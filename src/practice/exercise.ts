@@ -135,7 +135,8 @@ export function unsound<D, K extends KindName>(ex: Exercise<D, K>, data: D): str
 function soundInstance<D, K extends KindName>(ex: Exercise<D, K>, rng: Rng): D {
   let why = '';
   for (let i = 0; i < MAX_DRAWS; i++) {
-    const data = ex.generate(rng);
+    // The instance as it travels (derived.exercise.data, qlab:set-state): plain JSON, −0 read as 0.
+    const data = JSON.parse(JSON.stringify(ex.generate(rng))) as D;
     const bad = unsound(ex, data);
     if (bad === null) return data;
     why = bad;
@@ -195,8 +196,8 @@ export function evaluate<D, K extends KindName>(
   const kind = answerKind(ex.answer.kind as K);
   const spec = specOf(ex, data);
   let value: ValueOf<K>;
-  if (typeof input === 'string') {
-    const r = kind.parse(input, lang, spec);
+  if (typeof input === 'string' || input === null || input === undefined) {
+    const r = kind.parse(input ?? '', lang, spec);
     if (!r.ok) return { parsed: false, message: r.message };
     value = r.value;
   } else value = input;

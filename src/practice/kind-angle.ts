@@ -16,8 +16,8 @@ export const ANGLE_TOLERANCE_RAD = 0.01;
 const DEG = Math.PI / 180;
 const TURN = 2 * Math.PI;
 
-const DEG_WORDS = /(°|º|˚|deg|degs|degree|degrees|grado|grados)$/i;
-const RAD_WORDS = /(rad|rads|radian|radians|radián|radianes)$/i;
+const DEG_WORDS = /(°|º|˚|(?<!\p{L})(deg|degs|degree|degrees|grado|grados))$/iu;
+const RAD_WORDS = /(?<!\p{L})(rad|rads|radian|radians|radián|radianes)$/iu;
 
 /** The tolerance in radians. */
 export function angleTolRad(spec: AngleSpec): number {

@@ -9,13 +9,15 @@ import { defineAnswerKind, refuse, tolText } from './kind';
 import { PARSE, say } from './strings';
 import type { ChoiceSpec } from './types';
 
+/** Case, accents, repeated spaces and a trailing `.` or `)` (as in `b)`) do not count. */
 const fold = (s: string): string =>
   s
     .normalize('NFD')
     .replace(/[\u0300-\u036f]/g, '')
     .toLowerCase()
     .replace(/\s+/g, ' ')
-    .trim();
+    .trim()
+    .replace(/^([a-z0-9])[.)]$/, '$1');
 
 /** The letter of option `i` (a, b, c, ...). */
 export const optionLetter = (i: number): string => String.fromCharCode(97 + i);
@@ -28,7 +30,7 @@ export function optionIndex(spec: ChoiceSpec, id: string): number {
 export const CHOICE = defineAnswerKind<'choice'>({
   name: 'choice',
   parse(text, lang, spec) {
-    const s = fold(typeof text === 'string' ? text.slice(0, 200) : '').replace(/[.)]$/, '');
+    const s = fold(typeof text === 'string' ? text.slice(0, 200) : '');
     if (!s) return refuse(say(PARSE.empty, lang));
     const opts = spec.options;
     const i = opts.findIndex(

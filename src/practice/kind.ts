@@ -33,7 +33,8 @@ export function exprMessage(error: ExprError, lang: Lang, want?: number): string
     case 'end':
       return say(PARSE['unexpected-end'], lang);
     case 'count':
-      return say(PARSE.count, lang, { found: token, want: want ?? '' });
+    case 'decimal-comma':
+      return say(PARSE[error.code], lang, { found: token, want: want ?? '' });
     default:
       return say(PARSE[error.code], lang, { at, token });
   }

@@ -3,7 +3,7 @@
  * statements, solutions and the live preview of a parsed answer. Nice numbers are written exactly
  * (nice.ts): a statement shows \frac{\sqrt{2}}{2}, not 0.707.
  */
-import { textTex } from '../kit/tex';
+import { sinTex, textTex } from '../kit/tex';
 import type { Lang, Text } from '../kit/types';
 import { niceTex, piTex } from './nice';
 
@@ -70,4 +70,9 @@ export function mTex(m: ArrayLike<number>, rows: number, cols: number): string {
 /** Words in the reader's language inside a formula, from our own strings (escaped). */
 export function words(text: Text, lang: Lang): string {
   return textTex(text, lang);
+}
+
+/** The sine's name in a formula: `\\sin`, or `\\operatorname{sen}` in Spanish. */
+export function sinName(lang: Lang): string {
+  return sinTex(lang);
 }

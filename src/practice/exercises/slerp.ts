@@ -11,7 +11,7 @@ import { defineExercise } from '../exercise';
 import { ANGLE_TOLERANCE_DEG } from '../kind-angle';
 import { mistake, radiansAsDegreesMistake, when } from '../mistakes';
 import { say } from '../strings';
-import { degTex, nTex, qTex } from '../tex';
+import { degTex, nTex, qTex, sinName } from '../tex';
 import type { Rng } from '../rng';
 
 const DEG = Math.PI / 180;
@@ -224,10 +224,13 @@ const weight = defineExercise<Weights, 'number'>({
       },
       lang,
     ),
-  solution: (d) => [
-    '\\alpha = \\frac{\\cos t\\theta - \\cos\\theta\\cos(1-t)\\theta}{\\sin^2\\theta} = \\frac{\\sin((1-t)\\theta)}{\\sin\\theta}',
-    `\\alpha = \\frac{\\sin(${degTex((1 - d.t) * d.thetaDeg)})}{\\sin(${degTex(d.thetaDeg)})} = ${nTex(alphaOf(d))}`,
-  ],
+  solution: (d, lang) => {
+    const sin = sinName(lang);
+    return [
+      `\\alpha = \\frac{\\cos t\\theta - \\cos\\theta\\cos(1-t)\\theta}{${sin}^2\\theta} = \\frac{${sin}((1-t)\\theta)}{${sin}\\theta}`,
+      `\\alpha = \\frac{${sin}(${degTex((1 - d.t) * d.thetaDeg)})}{${sin}(${degTex(d.thetaDeg)})} = ${nTex(alphaOf(d))}`,
+    ];
+  },
 });
 
 const IDENTITY = [
@@ -268,10 +271,13 @@ const identity = defineExercise<Weights, 'choice'>({
   ],
   hint: (_d, lang) =>
     say({ en: 'Add the two angles (1 − t)θ and tθ.', es: 'Sume los dos ángulos (1 − t)θ y tθ.' }, lang),
-  solution: (d) => [
-    '\\sin((1-t)\\theta)\\cos(t\\theta) + \\cos((1-t)\\theta)\\sin(t\\theta) = \\sin\\theta',
-    `|q_t|^2 = \\frac{\\sin\\theta}{\\sin\\theta} = 1 \\quad (\\theta = ${degTex(d.thetaDeg)})`,
-  ],
+  solution: (d, lang) => {
+    const sin = sinName(lang);
+    return [
+      `${sin}((1-t)\\theta)\\cos(t\\theta) + \\cos((1-t)\\theta)\\,${sin}(t\\theta) = ${sin}\\theta`,
+      `|q_t|^2 = \\frac{${sin}\\theta}{${sin}\\theta} = 1 \\quad (\\theta = ${degTex(d.thetaDeg)})`,
+    ];
+  },
 });
 
 const turned = defineExercise<Weights, 'angle'>({
