@@ -186,7 +186,7 @@ function readExpression(toks: readonly Tok[], units: ReadonlySet<number>): Linea
         return v;
       }
       default:
-        return fail(tok.t === 'bad' ? 'unexpected' : 'unexpected', tok);
+        return fail('unexpected', tok);
     }
   };
   const unary = (): Linear => {
@@ -240,8 +240,7 @@ function readExpression(toks: readonly Tok[], units: ReadonlySet<number>): Linea
 
   const v = sum();
   if (pos < toks.length) {
-    const tok = toks[pos];
-    fail(tok.t === 'close' ? 'unexpected' : 'unexpected', tok);
+    fail('unexpected', toks[pos]);
   }
   if (!v.every(Number.isFinite)) fail('number');
   return v;

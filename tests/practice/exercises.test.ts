@@ -109,6 +109,8 @@ describe.each(EXERCISES.map((ex) => [ex.id, ex] as const))('%s', (_id, ex: AnyEx
       for (const lang of LANGS) {
         const st = fullStatement(ex, data, lang);
         expect(st.text.length).toBeGreaterThan(20);
+        const tol = answerKind(ex.answer.kind).tolerance(specOf(ex, data) as never, lang);
+        expect(st.text.endsWith(tol), 'the statement says its tolerance').toBe(true);
         typesets(st.tex);
         expect(ex.hint(data, lang).length).toBeGreaterThan(10);
         const lines = ex.solution(data, lang);
