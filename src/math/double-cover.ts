@@ -351,8 +351,9 @@ export function beltCurve(
   const p1 = terms[5];
   const p2 = terms[6];
   // First pass: frames, and G(s) accumulated into the centre slots. Everything is written out here,
-  // beltFrame and rotateByUnit inline: the loop runs every frame of the belt trick, and calls that
-  // take numbers box them where the engine does not inline them (about 8 kB a frame).
+  // beltFrame and the rotation by F (quat.ts `rotate`, for a unit F) inline: the loop runs every
+  // frame of the belt trick, and calls that take numbers box them where the engine does not inline
+  // them (about 8 kB a frame).
   let gx = 0;
   let gy = 0;
   let gz = 0;
@@ -372,7 +373,7 @@ export function beltCurve(
     const x1 = cs * p0 + ss * k0;
     const x2 = cs * p1 + ss * k1;
     const x3 = cs * p2 + ss * k2;
-    // R_F t0, R_F w0, R_F n0 (rotateByUnit: v + 2 a0 (x × v) + 2 x × (x × v)).
+    // R_F t0, R_F w0, R_F n0 (v + 2 a0 (x × v) + 2 x × (x × v), F unit).
     for (let k = 0; k < 9; k += 3) {
       const vx = _f0[k];
       const vy = _f0[k + 1];

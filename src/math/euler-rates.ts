@@ -29,8 +29,13 @@
  * Pure: no three.js, no DOM. Conventions as in types.ts (row-major matrices acting on columns,
  * radians). Functions take an optional `out` last, which they write and return.
  */
+import * as quat from './quat';
 import { GIMBAL_LOCK_RAD, LOST_AXIS_REL } from './tolerances';
-import type { MutMat, MutVec3, Quat, Vec3 } from './types';
+import type { MutMat, MutQuat, MutVec3, Quat, Vec3 } from './types';
+
+// A module-local binding of the product: a dev-server or test transform turns an imported binding
+// into a getter call on every use.
+const { mul } = quat;
 
 /** 0 = x (i), 1 = y (j), 2 = z (k). */
 export type AxisIndex = 0 | 1 | 2;
@@ -404,22 +409,12 @@ export function lockCombination(
  * The quaternion's rate for the angular velocity ω (space frame): q̇ = ½ (0, ω) q. Its length is
  * ½|ω||q| whatever the orientation: the quaternion has no lock. Lecture 2.2.
  */
-export function quaternionRate(omega: Vec3, q: Quat, out: [number, number, number, number] = [0, 0, 0, 0]) {
-  const wx = omega[0],
-    wy = omega[1],
-    wz = omega[2];
-  const a0 = q[0],
-    a1 = q[1],
-    a2 = q[2],
-    a3 = q[3];
-  // (0, w)(a0, x) = (−w·x, a0 w + w × x)
-  const r0 = -(wx * a1 + wy * a2 + wz * a3);
-  const r1 = a0 * wx + (wy * a3 - wz * a2);
-  const r2 = a0 * wy + (wz * a1 - wx * a3);
-  const r3 = a0 * wz + (wx * a2 - wy * a1);
-  out[0] = 0.5 * r0;
-  out[1] = 0.5 * r1;
-  out[2] = 0.5 * r2;
-  out[3] = 0.5 * r3;
-  return out;
+export function quaternionRate(omega: Vec3, q: Quat, out: MutQuat = [0, 0, 0, 0]): MutQuat {
+  // ½ (0, ω) q = (0, ω/2) q: halving is exact.
+  _w[1] = 0.5 * omega[0];
+  _w[2] = 0.5 * omega[1];
+  _w[3] = 0.5 * omega[2];
+  return mul(_w, q, out);
 }
+/** (0, ω/2) for quaternionRate (allocation-free). */
+const _w: MutQuat = [0, 0, 0, 0];

@@ -3,14 +3,8 @@
  * vector and the RangeError for a zero or non-finite one, the rescaling by max|a_i| that keeps
  * |q|² from under- or overflowing (docs/lecture-notes.md §4.7), a fresh zeroed array.
  */
-import { HUGE_SQ, TINY_SQ } from './tolerances';
 import type { MutQuat, MutVec3, Quat, Vec3 } from './types';
 import { hypot3 } from './vec3';
-
-// The thresholds, re-exported for the kernels; each kernel's file keeps a module-local copy, since a
-// dev-server or test transform may turn an imported binding into a getter call on every use.
-export const HUGE_SQ_ = HUGE_SQ;
-export const TINY_SQ_ = TINY_SQ;
 
 export function maxAbs4(a: number, b: number, c: number, d: number): number {
   return Math.max(Math.abs(a), Math.abs(b), Math.abs(c), Math.abs(d));
@@ -98,30 +92,6 @@ export function unit3(fn: string, v: Vec3, noun: string, zero: string, out: MutV
   out[1] = v[1] / l;
   out[2] = v[2] / l;
   return out;
-}
-
-/**
- * v rotated by the unit quaternion (a0, x) = (a0, (x1, x2, x3)) (unit not checked), written at
- * out[o], out[o + 1], out[o + 2]: v + 2a0 (x × v) + 2 x × (x × v). Lecture Theorem 2.1.
- */
-export function rotateByUnit(
-  a0: number,
-  x1: number,
-  x2: number,
-  x3: number,
-  v: Vec3,
-  out: MutVec3 | Float64Array,
-  o: number,
-): void {
-  const v1 = v[0];
-  const v2 = v[1];
-  const v3 = v[2];
-  const c1 = x2 * v3 - x3 * v2;
-  const c2 = x3 * v1 - x1 * v3;
-  const c3 = x1 * v2 - x2 * v1;
-  out[o] = v1 + 2 * (a0 * c1 + x2 * c3 - x3 * c2);
-  out[o + 1] = v2 + 2 * (a0 * c2 + x3 * c1 - x1 * c3);
-  out[o + 2] = v3 + 2 * (a0 * c3 + x1 * c2 - x2 * c1);
 }
 
 export function newMat(n: number): number[] {

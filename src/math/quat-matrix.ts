@@ -4,13 +4,14 @@
  * matrix (Shepperd's method). Conventions as in quat.ts: scalar first, Hamilton's product, row-major
  * matrices (m[r * n + c]) acting on columns; `out` last, and it may alias an input.
  */
-import { HUGE_SQ_, newMat, rescaled, TINY_SQ_ } from './quat-internal';
+import { newMat, rescaled } from './quat-internal';
+import * as tolerances from './tolerances';
 import type { MatLike, MutMat, MutQuat, Quat } from './types';
 
-// Module-local copies of the thresholds: the hot paths read a local constant, not an imported
-// binding (which a dev-server or test transform may turn into a getter call on every use).
-const HUGE_SQ__ = HUGE_SQ_;
-const TINY_SQ__ = TINY_SQ_;
+// The thresholds bound to module-local constants of the same names: the hot path reads a local
+// constant, not an imported binding (which a dev-server or test transform turns into a getter call
+// on every use).
+const { HUGE_SQ, TINY_SQ } = tolerances;
 /** Scratch for q/max|a_i| (allocation-free). */
 const _s: MutQuat = [0, 0, 0, 0];
 
@@ -83,7 +84,7 @@ export function rotationMatrix3<T extends MutMat>(q: Quat, out?: T): T {
   const a3 = q[3];
   const n2 = a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3;
   // Off the fast path: the same matrix from q/max|a_i|, whose |q|² lies in [1, 4].
-  if (!(n2 >= TINY_SQ__ && n2 <= HUGE_SQ__)) return rotationMatrix3(rescaled('rotationMatrix3', q, _s), o);
+  if (!(n2 >= TINY_SQ && n2 <= HUGE_SQ)) return rotationMatrix3(rescaled('rotationMatrix3', q, _s), o);
   const s = 2 / n2;
   const x = a1 * s;
   const y = a2 * s;

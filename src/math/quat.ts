@@ -10,15 +10,15 @@
  */
 import * as internal from './quat-internal';
 import { rotationMatrix3 } from './quat-matrix';
-import { EPS_ANGLE } from './tolerances';
+import * as tolerances from './tolerances';
 import type { AxisAngle, MutQuat, MutVec3, Quat, Vec3 } from './types';
 import { hypot3 } from './vec3';
 
-// Module-local copies of the thresholds and helpers: the hot paths read a local binding, not an
-// imported one (which a dev-server or test transform may turn into a getter call on every use).
+// The thresholds and helpers bound to module-local constants of the same names: the hot paths read
+// a local binding, not an imported one (which a dev-server or test transform turns into a getter
+// call on every use).
 const { badQuat, checkedMax, maxAbs3, maxAbs4, rescaled, scaleByMax, unitByMax } = internal;
-const HUGE_SQ__ = internal.HUGE_SQ_;
-const TINY_SQ__ = internal.TINY_SQ_;
+const { EPS_ANGLE, HUGE_SQ, TINY_SQ } = tolerances;
 /** Scratch for q/max|a_i| (allocation-free). */
 const _s: MutQuat = [0, 0, 0, 0];
 
@@ -103,7 +103,7 @@ export function norm(q: Quat): number {
   const a2 = q[2];
   const a3 = q[3];
   const s = a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3;
-  if (s >= TINY_SQ__ && s <= HUGE_SQ__) return Math.sqrt(s);
+  if (s >= TINY_SQ && s <= HUGE_SQ) return Math.sqrt(s);
   const m = maxAbs4(a0, a1, a2, a3);
   if (m === 0 || m === Infinity || m !== m) return m;
   const b0 = a0 / m;
@@ -214,7 +214,7 @@ export function rotate(q: Quat, v: Vec3, out: MutVec3 = [0, 0, 0]): MutVec3 {
   const a3 = q[3];
   const n2 = a0 * a0 + a1 * a1 + a2 * a2 + a3 * a3;
   // Off the fast path: the same rotation of q/max|a_i|, whose |q|² lies in [1, 4].
-  if (!(n2 >= TINY_SQ__ && n2 <= HUGE_SQ__)) return rotate(rescaled('rotate', q, _s), v, out);
+  if (!(n2 >= TINY_SQ && n2 <= HUGE_SQ)) return rotate(rescaled('rotate', q, _s), v, out);
   const s = 2 / n2;
   const v0 = v[0];
   const v1 = v[1];

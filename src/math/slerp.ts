@@ -3,14 +3,13 @@
  * Conventions: see types.ts. The ends are unit quaternions (points of S³).
  */
 import { copy4 } from './copy4';
-import { SLERP_ACOS_SAFE_DOT, SLERP_ANTIPODAL_SIN, SLERP_RENORMALIZE_SIN } from './tolerances';
+import * as tolerances from './tolerances';
 import type { MutQuat, Quat, SlerpOptions } from './types';
 
-// Module-local copies of the thresholds: the hot paths read a local constant, not an imported
-// binding (which a dev-server or test transform may turn into a getter call on every use).
-const SLERP_ANTIPODAL_SIN_ = SLERP_ANTIPODAL_SIN;
-const SLERP_RENORMALIZE_SIN_ = SLERP_RENORMALIZE_SIN;
-const SLERP_ACOS_SAFE_ = SLERP_ACOS_SAFE_DOT;
+// The thresholds bound to module-local constants of the same names: the hot paths read a local
+// constant, not an imported binding (which a dev-server or test transform turns into a getter call
+// on every use).
+const { SLERP_ACOS_SAFE_DOT, SLERP_ANTIPODAL_SIN, SLERP_RENORMALIZE_SIN } = tolerances;
 
 /**
  * Spherical linear interpolation (Lecture 2.2):
@@ -74,7 +73,7 @@ export function slerp(
     return out;
   }
   const cosTheta = s0 * f0 + s1 * f1 + s2 * f2 + s3 * f3;
-  if (cosTheta > -SLERP_ACOS_SAFE_ && cosTheta < SLERP_ACOS_SAFE_) {
+  if (cosTheta > -SLERP_ACOS_SAFE_DOT && cosTheta < SLERP_ACOS_SAFE_DOT) {
     // Away from θ = 0 and θ = π, arccos is well-conditioned (|d acos/dx| ≤ 1/√(1 − 0.7²) < 1.5)
     // and sin θ = √(1 − cos²θ) is far from 0: the lecture's formula as printed, at its cheapest.
     const theta = Math.acos(cosTheta);
@@ -112,7 +111,7 @@ export function slerp(
   // written so that el = 0 (qf = −qs exactly) takes the antipodal branch.
   const sn = 2 * dl * el;
   const far = !(el >= dl);
-  if (far && !(sn >= SLERP_ANTIPODAL_SIN_ * den)) {
+  if (far && !(sn >= SLERP_ANTIPODAL_SIN * den)) {
     // Antipodal ends: the circle through qs·i (see the doc comment).
     const c = Math.cos(Math.PI * t);
     const s = Math.sin(Math.PI * t);
@@ -135,7 +134,7 @@ export function slerp(
   let r1 = a * e1 + b * d1;
   let r2 = a * e2 + b * d2;
   let r3 = a * e3 + b * d3;
-  if (far && sn < SLERP_RENORMALIZE_SIN_ * den) {
+  if (far && sn < SLERP_RENORMALIZE_SIN * den) {
     // Nearly antipodal: ê is ill-determined and only nearly ⟂ d̂; renormalise so |q_t| stays 1.
     const k = 1 / Math.sqrt(r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3);
     r0 *= k;
@@ -194,7 +193,7 @@ export function slerpRounded(
   if (tt === 0) return copy4(s0, s1, s2, s3, out);
   if (tt === 1) return copy4(f0, f1, f2, f3, out);
   const cosTheta = r(r(r(r(s0 * f0) + r(s1 * f1)) + r(s2 * f2)) + r(s3 * f3));
-  const acosSafe = r(SLERP_ACOS_SAFE_);
+  const acosSafe = r(SLERP_ACOS_SAFE_DOT);
   if (cosTheta > -acosSafe && cosTheta < acosSafe) {
     // Away from θ = 0 and θ = π, arccos is well-conditioned (|d acos/dx| ≤ 1/√(1 − 0.7²) < 1.5)
     // and sin θ = √(1 − cos²θ) is far from 0: the lecture's formula as printed, at its cheapest.
@@ -229,7 +228,7 @@ export function slerpRounded(
   // written so that el = 0 (qf = −qs exactly) takes the antipodal branch.
   const sn = r(r(2 * dl) * el);
   const far = !(el >= dl);
-  if (far && !(sn >= r(r(SLERP_ANTIPODAL_SIN_) * den))) {
+  if (far && !(sn >= r(r(SLERP_ANTIPODAL_SIN) * den))) {
     // Antipodal ends: the circle through qs·i (see slerp's doc comment).
     const pt = r(r(Math.PI) * tt);
     const c = r(Math.cos(pt));
@@ -255,7 +254,7 @@ export function slerpRounded(
   let r1 = r(r(a * e1) + r(b * d1));
   let r2 = r(r(a * e2) + r(b * d2));
   let r3 = r(r(a * e3) + r(b * d3));
-  if (far && sn < r(r(SLERP_RENORMALIZE_SIN_) * den)) {
+  if (far && sn < r(r(SLERP_RENORMALIZE_SIN) * den)) {
     // Nearly antipodal: ê is ill-determined and only nearly ⟂ d̂; renormalise so |q_t| stays 1.
     const k = r(1 / r(Math.sqrt(r(r(r(r(r0 * r0) + r(r1 * r1)) + r(r2 * r2)) + r(r3 * r3)))));
     r0 = r(r0 * k);

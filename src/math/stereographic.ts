@@ -6,13 +6,15 @@
 import type { Complex, MutComplex } from './complex';
 import { copy4 } from './copy4';
 import type { MutQuat, MutVec3, Quat, Vec3 } from './types';
+import * as quat from './quat';
 import * as internal from './quat-internal';
 import { shortestTurn } from './turn';
 import { hypot3 } from './vec3';
 
 // Module-local bindings of the kernels' helpers: a dev-server or test transform may turn an imported
 // binding into a getter call on every use, and these run per point of a frame.
-const { checkedMax, rotateByUnit, unit3, unitByMax } = internal;
+const { checkedMax, unit3, unitByMax } = internal;
+const { conj, rotate } = quat;
 const NORTH: Vec3 = [0, 0, 1];
 /** The half turn's axis for the pole −N. */
 const I_AXIS: Vec3 = [1, 0, 0];
@@ -235,9 +237,10 @@ export function poleFrame(pole: Vec3, out: MutQuat = [0, 0, 0, 0]): MutQuat {
  * @throws RangeError as `stereographicS2`.
  */
 export function stereographicFromPole(r: Quat, x: Vec3, out: MutComplex = [0, 0]): MutComplex | null {
-  rotateByUnit(r[0], -r[1], -r[2], -r[3], x, _x, 0); // R_r̄ x for a unit r
+  rotate(conj(r, _rc), x, _x); // R_r̄ x
   return stereographicS2(_x, out);
 }
+const _rc: MutQuat = [1, 0, 0, 0];
 
 /**
  * The image under `stereographicS2` of the circle {x ∈ S² : n·x = d} (n normalised here, |d| < 1):

@@ -3,13 +3,13 @@
  * Conventions: see types.ts. Every function returns a fresh value, or writes and returns `out`
  * (its last argument), which may alias an input.
  */
-import { HUGE_SQ, TINY_SQ } from './tolerances';
+import * as tolerances from './tolerances';
 import type { MutVec3, Vec3 } from './types';
 
-// Module-local copies of the thresholds: the hot paths read a local constant, not an imported
-// binding (which a dev-server or test transform may turn into a getter call on every use).
-const HUGE_SQ_ = HUGE_SQ;
-const TINY_SQ_ = TINY_SQ;
+// The thresholds bound to module-local constants of the same names: the hot paths then read a local
+// constant, not an imported binding (which a dev-server or test transform turns into a getter call
+// on every use).
+const { HUGE_SQ, TINY_SQ } = tolerances;
 
 /**
  * √(x² + y² + z²) without underflow or overflow: fast path when the sum of squares is a safe
@@ -18,7 +18,7 @@ const TINY_SQ_ = TINY_SQ;
  */
 export function hypot3(x: number, y: number, z: number): number {
   const s = x * x + y * y + z * z;
-  if (s >= TINY_SQ_ && s <= HUGE_SQ_) return Math.sqrt(s);
+  if (s >= TINY_SQ && s <= HUGE_SQ) return Math.sqrt(s);
   const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
   if (m === 0 || m === Infinity || m !== m) return m;
   const a = x / m;
