@@ -74,6 +74,9 @@ export const MATERIAL_COLORS = {
   beltBack: '#6b4f3a',
 } as const;
 
+/** The colours of the view's lights (render/lights.ts): white, over a dark grey ground. */
+export const LIGHT_COLORS = { sky: '#ffffff', ground: '#444444', sun: '#ffffff', fill: '#ffffff' } as const;
+
 export type ThemeName = 'light' | 'dark' | 'projector';
 
 /** Per-theme colours of the view itself (background, grid, text). */

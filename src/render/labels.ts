@@ -17,6 +17,9 @@ import * as THREE from 'three';
 import { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { textColor, type ThemeName } from './colors';
 import { createLeader, createLeaderSvg, leaderFor, writeLeader, type Leader } from './labels-leader';
+import { createPlacement, placeLabels, type Placement } from './labels-place';
+import { projectObstacles, reallyVisible, type LayerSize } from './labels-screen';
+import { writeLabelText } from './labels-text';
 import type { Viewport } from './viewport';
 
 /** Conventional priorities: coordinate-axis names give way to everything else. */
@@ -47,12 +50,6 @@ export interface LabelLayer {
   avoid(objects: readonly THREE.Object3D[]): void;
   dispose(): void;
 }
-
-export { parseLabelText, writeLabelText, type LabelSegment } from './labels-text';
-import { writeLabelText } from './labels-text';
-
-export { CANDIDATES, createPlacement, placeLabels, type Placement } from './labels-place';
-import { createPlacement, placeLabels } from './labels-place';
 
 // ---------- The layer ----------
 
@@ -131,35 +128,6 @@ export function setLabelColor(label: CSS2DObject, css: string): void {
 
 const _v = new THREE.Vector3();
 const _leader = new Float64Array(4);
-const _m = new THREE.Matrix4();
-const _inv = new THREE.Matrix4();
-const _part = new THREE.Box3();
-
-/**
- * The box of `o`'s geometry (its meshes', lines' and points' bounding boxes, as Box3.setFromObject
- * takes them) in `o`'s own frame, written into `out`. The layer takes it once for each body it keeps
- * labels off: a body is rigid, so each frame only the box's 8 corners are moved and projected, not
- * every part's box. Empty when `o` has no geometry.
- */
-export function localBounds(o: THREE.Object3D, out: THREE.Box3): THREE.Box3 {
-  out.makeEmpty();
-  o.updateWorldMatrix(true, true);
-  _inv.copy(o.matrixWorld).invert();
-  o.traverse((c) => {
-    const g = (c as Partial<THREE.Mesh>).geometry;
-    if (!g) return;
-    if (!g.boundingBox) g.computeBoundingBox();
-    if (!g.boundingBox || g.boundingBox.isEmpty()) return;
-    out.union(_part.copy(g.boundingBox).applyMatrix4(_m.multiplyMatrices(_inv, c.matrixWorld)));
-  });
-  return out;
-}
-
-/** Whether an object and all its ancestors are visible. */
-function reallyVisible(o: THREE.Object3D | null): boolean {
-  for (let a = o; a; a = a.parent) if (!a.visible) return false;
-  return true;
-}
 
 /** Where a layer draws: by default the viewport's host and camera (a split view passes its region's). */
 export interface LabelLayerOptions {
@@ -167,6 +135,149 @@ export interface LabelLayerOptions {
   readonly host?: HTMLElement;
   /** The camera that projects the anchors; default `viewport.camera`. */
   readonly camera?: THREE.Camera;
+}
+
+/** Each label's anchor on screen, its size and whether it is to be shown, into the placement. */
+function projectAnchors(recs: readonly Rec[], place: Placement, camera: THREE.Camera, size: LayerSize): void {
+  place.count = recs.length;
+  for (let i = 0; i < recs.length; i++) {
+    const r = recs[i];
+    let want = r.el.firstChild !== null && reallyVisible(r.obj) && r.obj.layers.test(camera.layers);
+    if (want) {
+      _v.setFromMatrixPosition(r.obj.matrixWorld).project(camera);
+      want = _v.z >= -1 && _v.z <= 1;
+      place.cx[i] = (_v.x * 0.5 + 0.5) * size.width;
+      place.cy[i] = (-_v.y * 0.5 + 0.5) * size.height;
+    }
+    place.want[i] = want ? 1 : 0;
+    place.w[i] = r.w;
+    place.h[i] = r.h;
+  }
+}
+
+/**
+ * Writes what placement chose: each label shown or hidden, moved where its position changed, and
+ * its leader line drawn when it stands off its anchor.
+ */
+function writePlaced(recs: readonly Rec[], place: Placement): void {
+  for (let i = 0; i < recs.length; i++) {
+    const r = recs[i];
+    const show = place.choice[i] >= 0;
+    if (show !== r.shown) {
+      r.el.style.visibility = show ? '' : 'hidden';
+      r.shown = show;
+    }
+    if (!show) {
+      writeLeader(r.leader, false, _leader);
+      continue;
+    }
+    const x = Math.round((place.cx[i] + place.dx[i] - r.w / 2) * 10) / 10;
+    const y = Math.round((place.cy[i] + place.dy[i] - r.h / 2) * 10) / 10;
+    if (x !== r.tx || y !== r.ty) {
+      writeMove(r.el, r.move, x, y);
+      r.tx = x;
+      r.ty = y;
+    }
+    // A label on its anchor (the first spot, where most labels are) never needs a leader.
+    const lead =
+      place.choice[i] !== 0 &&
+      leaderFor(place.cx[i], place.cy[i], place.dx[i], place.dy[i], r.w, r.h, _leader);
+    writeLeader(r.leader, lead, _leader);
+  }
+}
+
+/** An element's label, for the size observer. */
+type LabelElement = HTMLElement & { __qlabLabel?: CSS2DObject };
+
+/**
+ * Keeps `size` (the host's) and each label's own size (`w`, `h` of its record) up to date, and asks
+ * for a frame when one changed: read each frame, clientWidth would force a layout whenever the page
+ * changed since the last one (the live numbers of an animation do, every tick).
+ */
+function observeSizes(
+  host: HTMLElement,
+  size: LayerSize,
+  byObj: ReadonlyMap<CSS2DObject, Rec>,
+  changed: () => void,
+): ResizeObserver {
+  const sizes = new ResizeObserver((entries) => {
+    for (const e of entries) {
+      if (e.target === host) {
+        size.width = host.clientWidth;
+        size.height = host.clientHeight;
+        continue;
+      }
+      const r = byObj.get((e.target as LabelElement).__qlabLabel!);
+      if (!r) continue;
+      const b = e.borderBoxSize?.[0];
+      r.w = b ? b.inlineSize : (e.target as HTMLElement).offsetWidth;
+      r.h = b ? b.blockSize : (e.target as HTMLElement).offsetHeight;
+    }
+    changed();
+  });
+  sizes.observe(host);
+  return sizes;
+}
+
+/** The page's theme now (the root's `data-theme`). */
+function pageTheme(): ThemeName {
+  const t = document.documentElement.dataset.theme;
+  return t === 'dark' || t === 'projector' ? t : 'light';
+}
+
+/**
+ * Gives the labels coloured by a token the text shade of the page's theme (and their leaders with
+ * them) whenever the theme changes.
+ */
+function observeTheme(recs: readonly Rec[]): MutationObserver {
+  const recolor = new MutationObserver(() => {
+    for (const r of recs)
+      if (r.el.dataset.color)
+        r.leader.line.style.color = r.el.style.color = textColor(r.el.dataset.color, pageTheme());
+  });
+  recolor.observe(document.documentElement, { attributes: true, attributeFilter: ['data-theme'] });
+  return recolor;
+}
+
+/** A label's element and its record (the leader in `leaders`), not yet observed or sorted. */
+function createRec(
+  parent: THREE.Object3D,
+  text: string,
+  color: string | undefined,
+  position: THREE.Vector3Like | undefined,
+  priority: number,
+  order: number,
+  leaders: SVGSVGElement,
+): Rec {
+  const div: LabelElement = document.createElement('div');
+  div.className = 'qlab-label';
+  writeLabelText(div, text);
+  // A token's hue, in the shade that reads as text on this theme's background (4.5:1).
+  if (color) {
+    div.dataset.color = color;
+    div.style.color = textColor(color, pageTheme());
+  }
+  const label = new CSS2DObject(div);
+  div.style.pointerEvents = 'none';
+  div.__qlabLabel = label;
+  if (position) label.position.set(position.x, position.y, position.z);
+  parent.add(label);
+  const rec: Rec = {
+    obj: label,
+    el: div,
+    priority,
+    order,
+    w: 0,
+    h: 0,
+    tx: NaN,
+    ty: NaN,
+    shown: true,
+    leader: createLeader(leaders),
+    move: createMove(),
+    text,
+  };
+  rec.leader.line.style.color = div.style.color;
+  return rec;
 }
 
 export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions = {}): LabelLayer {
@@ -183,29 +294,9 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
   let avoidList: readonly THREE.Object3D[] = [];
   /** Each avoided body's box in its own frame (localBounds), taken at its first frame. */
   let avoidBoxes: (THREE.Box3 | null)[] = [];
-  let obstacles = new Float64Array(16);
-
-  // The host's size, kept by the observer below: read each frame, clientWidth would force a layout
-  // whenever the page changed since the last one (the live numbers of an animation do, every tick).
-  let width = host.clientWidth;
-  let height = host.clientHeight;
-  const sizes = new ResizeObserver((entries) => {
-    for (const e of entries) {
-      if (e.target === host) {
-        width = host.clientWidth;
-        height = host.clientHeight;
-        continue;
-      }
-      const r = byObj.get((e.target as HTMLElement & { __qlabLabel?: CSS2DObject }).__qlabLabel!);
-      if (!r) continue;
-      const b = e.borderBoxSize?.[0];
-      r.w = b ? b.inlineSize : (e.target as HTMLElement).offsetWidth;
-      r.h = b ? b.blockSize : (e.target as HTMLElement).offsetHeight;
-    }
-    viewport.requestRender();
-  });
-
-  sizes.observe(host);
+  const obstacles = { boxes: new Float64Array(16), count: 0 };
+  const size: LayerSize = { width: host.clientWidth, height: host.clientHeight };
+  const sizes = observeSizes(host, size, byObj, () => viewport.requestRender());
 
   function resort(): void {
     recs.sort((a, b) => b.priority - a.priority || a.order - b.order);
@@ -231,86 +322,13 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
         break;
       }
     const camera = options.camera ?? viewport.camera;
-    // The bodies to keep clear of: the corners of each one's own box (taken once), moved and projected.
-    if (obstacles.length < avoidList.length * 4) obstacles = new Float64Array(avoidList.length * 8);
-    let nObs = 0;
-    for (let k = 0; k < avoidList.length; k++) {
-      const o = avoidList[k];
-      if (!reallyVisible(o)) continue;
-      const box = (avoidBoxes[k] ??= localBounds(o, new THREE.Box3()));
-      if (box.isEmpty()) continue;
-      let x0 = Infinity;
-      let y0 = Infinity;
-      let x1 = -Infinity;
-      let y1 = -Infinity;
-      for (let c = 0; c < 8; c++) {
-        _v.set(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y, c & 4 ? box.max.z : box.min.z);
-        _v.applyMatrix4(o.matrixWorld);
-        _v.project(camera);
-        const sx = (_v.x * 0.5 + 0.5) * width;
-        const sy = (-_v.y * 0.5 + 0.5) * height;
-        if (sx < x0) x0 = sx;
-        if (sx > x1) x1 = sx;
-        if (sy < y0) y0 = sy;
-        if (sy > y1) y1 = sy;
-      }
-      obstacles[nObs * 4] = x0;
-      obstacles[nObs * 4 + 1] = y0;
-      obstacles[nObs * 4 + 2] = x1;
-      obstacles[nObs * 4 + 3] = y1;
-      nObs++;
-    }
-    place.count = recs.length;
-    for (let i = 0; i < recs.length; i++) {
-      const r = recs[i];
-      let want = r.el.firstChild !== null && reallyVisible(r.obj) && r.obj.layers.test(camera.layers);
-      if (want) {
-        _v.setFromMatrixPosition(r.obj.matrixWorld).project(camera);
-        want = _v.z >= -1 && _v.z <= 1;
-        place.cx[i] = (_v.x * 0.5 + 0.5) * width;
-        place.cy[i] = (-_v.y * 0.5 + 0.5) * height;
-      }
-      place.want[i] = want ? 1 : 0;
-      place.w[i] = r.w;
-      place.h[i] = r.h;
-    }
-    placeLabels(place, width, height, obstacles, nObs);
-    for (let i = 0; i < recs.length; i++) {
-      const r = recs[i];
-      const show = place.choice[i] >= 0;
-      if (show !== r.shown) {
-        r.el.style.visibility = show ? '' : 'hidden';
-        r.shown = show;
-      }
-      if (!show) {
-        writeLeader(r.leader, false, _leader);
-        continue;
-      }
-      const x = Math.round((place.cx[i] + place.dx[i] - r.w / 2) * 10) / 10;
-      const y = Math.round((place.cy[i] + place.dy[i] - r.h / 2) * 10) / 10;
-      if (x !== r.tx || y !== r.ty) {
-        writeMove(r.el, r.move, x, y);
-        r.tx = x;
-        r.ty = y;
-      }
-      // A label on its anchor (the first spot, where most labels are) never needs a leader.
-      const lead =
-        place.choice[i] !== 0 &&
-        leaderFor(place.cx[i], place.cy[i], place.dx[i], place.dy[i], r.w, r.h, _leader);
-      writeLeader(r.leader, lead, _leader);
-    }
+    projectObstacles(avoidList, avoidBoxes, camera, size, obstacles);
+    projectAnchors(recs, place, camera, size);
+    placeLabels(place, size.width, size.height, obstacles.boxes, obstacles.count);
+    writePlaced(recs, place);
   };
   const stop = viewport.onAfterRender(frame);
-  const theme = (): ThemeName => {
-    const t = document.documentElement.dataset.theme;
-    return t === 'dark' || t === 'projector' ? t : 'light';
-  };
-  const recolor = new MutationObserver(() => {
-    for (const r of recs)
-      if (r.el.dataset.color)
-        r.leader.line.style.color = r.el.style.color = textColor(r.el.dataset.color, theme());
-  });
-  recolor.observe(document.documentElement, { attributes: true, attributeFilter: ['data-theme'] });
+  const recolor = observeTheme(recs);
 
   function remove(r: Rec): void {
     sizes.unobserve(r.el);
@@ -323,42 +341,25 @@ export function createLabelLayer(viewport: Viewport, options: LabelLayerOptions 
 
   return {
     add(parent, text, color, position, options) {
-      const div = document.createElement('div');
-      div.className = 'qlab-label';
-      writeLabelText(div, text);
-      // A token's hue, in the shade that reads as text on this theme's background (4.5:1).
-      if (color) {
-        div.dataset.color = color;
-        div.style.color = textColor(color, theme());
-      }
-      const label = new CSS2DObject(div);
-      div.style.pointerEvents = 'none';
-      (div as HTMLElement & { __qlabLabel?: CSS2DObject }).__qlabLabel = label;
-      if (position) label.position.set(position.x, position.y, position.z);
-      parent.add(label);
-      layer.appendChild(div);
-      const rec: Rec = {
-        obj: label,
-        el: div,
-        priority: options?.priority ?? LABEL_PRIORITY.normal,
-        order: order++,
-        w: div.offsetWidth,
-        h: div.offsetHeight,
-        tx: NaN,
-        ty: NaN,
-        shown: true,
-        leader: createLeader(leaders),
-        move: createMove(),
+      const rec = createRec(
+        parent,
         text,
-      };
-      rec.leader.line.style.color = div.style.color;
+        color,
+        position,
+        options?.priority ?? LABEL_PRIORITY.normal,
+        order++,
+        leaders,
+      );
+      layer.appendChild(rec.el);
+      rec.w = rec.el.offsetWidth;
+      rec.h = rec.el.offsetHeight;
       recs.push(rec);
-      byObj.set(label, rec);
-      recOf.set(label, rec);
-      sizes.observe(div);
+      byObj.set(rec.obj, rec);
+      recOf.set(rec.obj, rec);
+      sizes.observe(rec.el);
       resort();
       viewport.requestRender();
-      return label;
+      return rec.obj;
     },
     setText(label, text) {
       const r = byObj.get(label);

@@ -8,6 +8,7 @@
  * always sits where the action is. `set` allocates nothing and may run every frame.
  */
 import * as THREE from 'three';
+import { disposeObject } from './dispose';
 
 export interface PlaneGizmoOptions {
   color: THREE.ColorRepresentation;
@@ -133,15 +134,7 @@ export function createPlaneGizmo(options: PlaneGizmoOptions): PlaneGizmo {
       shaft.scale.set(k, 1, k);
     },
     dispose() {
-      group.traverse((o) => {
-        const m = o as THREE.Mesh;
-        if (m.isMesh) m.geometry.dispose();
-      });
-      discMat.dispose();
-      rimMat.dispose();
-      solid.dispose();
-      handleMat.dispose();
-      slideMat.dispose();
+      disposeObject(group);
       group.removeFromParent();
     },
   };

@@ -19,8 +19,10 @@ export interface PolylineOptions {
   /** Line width in CSS pixels. Default 3. */
   widthPx?: number;
   dashed?: boolean;
-  /** Dash and gap length in world units when dashed. */
+  /** Dash length in world units when dashed. */
   dashSize?: number;
+  /** Gap length in world units when dashed (default: as long as a dash). */
+  gapSize?: number;
   opacity?: number;
 }
 
@@ -43,8 +45,9 @@ export interface Polyline {
 }
 
 /**
- * The material of a thick line (also the S³ traces' in s3-frame.ts): the colour, the width in CSS
- * pixels (default 3), dashes of `dashSize` world units (default 0.12) and gaps as long, opacity.
+ * The one way a thick line's material is made (polylines, the S³ frame and its traces, the gimbal
+ * rings' axes, the scenes' own segments): the colour, the width in CSS pixels (default 3), dashes of
+ * `dashSize` world units (default 0.12) and gaps of `gapSize` (default as long), opacity.
  */
 export function lineMaterial(options: Omit<PolylineOptions, 'maxPoints'>): LineMaterial {
   return new LineMaterial({
@@ -52,7 +55,7 @@ export function lineMaterial(options: Omit<PolylineOptions, 'maxPoints'>): LineM
     linewidth: options.widthPx ?? 3,
     dashed: options.dashed ?? false,
     dashSize: options.dashSize ?? 0.12,
-    gapSize: options.dashSize ?? 0.12,
+    gapSize: options.gapSize ?? options.dashSize ?? 0.12,
     transparent: (options.opacity ?? 1) < 1,
     opacity: options.opacity ?? 1,
   });

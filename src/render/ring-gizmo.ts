@@ -7,10 +7,12 @@
  * that holds an outer ring. Used by the gimbal scene; any scene that needs a ring may reuse it.
  */
 import * as THREE from 'three';
-import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
+import type { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { COLORS, MATERIAL_COLORS } from './colors';
+import { disposeObject } from './dispose';
 import { mergedMesh } from './merge';
-import { fixedThickSegments, type ThickSegments } from './thick-segments';
+import { lineMaterial } from './polyline';
+import { fixedThickSegments } from './thick-segments';
 
 export interface GimbalRingOptions {
   /** Centre-line radius of the torus. */
@@ -67,18 +69,12 @@ function axisLine(
   half: number,
   color: THREE.ColorRepresentation,
   widthPx: number,
-): { line: THREE.Mesh; material: LineMaterial; segments: ThickSegments } {
-  const material = new LineMaterial({
-    color: new THREE.Color(color).getHex(),
-    linewidth: widthPx,
-    dashed: true,
-    dashSize: 0.14,
-    gapSize: 0.1,
-  });
+): { line: THREE.Mesh; material: LineMaterial } {
+  const material = lineMaterial({ color, widthPx, dashed: true, dashSize: 0.14, gapSize: 0.1 });
   const ends = [-axis.x * half, -axis.y * half, -axis.z * half, axis.x * half, axis.y * half, axis.z * half];
   // Dashed: no caps (its shader discards them anyway).
   const segments = fixedThickSegments(ends, material, { caps: false, dashed: true });
-  return { line: segments.object, material, segments };
+  return { line: segments.object, material };
 }
 
 /**
@@ -122,14 +118,15 @@ export function createGimbalRing(options: GimbalRingOptions): GimbalRing {
       metalParts.push(cylinderAlong(dir, radius - tube * 1.6, radius + tube * 1.6, tube * 1.75, metal));
     }
   }
-  object.add(
-    mergedMesh(ringParts, ringMaterial, 'gimbal-ring-tube'),
-    mergedMesh(metalParts, metal, 'gimbal-ring-metal'),
-  );
-
   const width = options.axisWidthPx ?? 2.5;
   const ax = axisLine(pivot, options.axisLength ?? radius + 0.6, color, width);
-  object.add(ax.line);
+  /** The ring's own parts (a child ring or body added to `object` is its owner's to dispose). */
+  const parts = [
+    mergedMesh(ringParts, ringMaterial, 'gimbal-ring-tube'),
+    mergedMesh(metalParts, metal, 'gimbal-ring-metal'),
+    ax.line,
+  ];
+  object.add(...parts);
   let axisWidth = width;
   let highlighted = false;
 
@@ -161,14 +158,7 @@ export function createGimbalRing(options: GimbalRingOptions): GimbalRing {
       ax.line.visible = visible;
     },
     dispose() {
-      object.traverse((o) => {
-        const mesh = o as Partial<THREE.Mesh>;
-        mesh.geometry?.dispose();
-      });
-      ringMaterial.dispose();
-      metal.dispose();
-      ax.material.dispose();
-      ax.segments.dispose();
+      for (const part of parts) disposeObject(part);
       object.removeFromParent();
     },
   };
@@ -213,8 +203,7 @@ export function createGimbalStand(options: GimbalStandOptions): { object: THREE.
   return {
     object,
     dispose() {
-      object.traverse((o) => (o as Partial<THREE.Mesh>).geometry?.dispose());
-      metal.dispose();
+      disposeObject(object);
       object.removeFromParent();
     },
   };

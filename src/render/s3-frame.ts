@@ -23,7 +23,7 @@
  * rotation about u lies along u in the same picture as the body.
  */
 import * as THREE from 'three';
-import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
+import type { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { stereographic } from '../math';
@@ -76,7 +76,7 @@ const _p: MutVec3 = [0, 0, 0];
 
 /** A thick line through fixed segments given as pairs of points (flat xyz xyz ...). */
 function fixedSegments(points: number[], color: THREE.ColorRepresentation, widthPx: number): FixedLine {
-  const material = new LineMaterial({ color: new THREE.Color(color).getHex(), linewidth: widthPx });
+  const material = lineMaterial({ color, widthPx });
   const segments = fixedThickSegments(points, material, { caps: wantsCaps(false, widthPx), dashed: false });
   return Object.assign(segments.object, { lineMaterial: material });
 }
@@ -97,24 +97,31 @@ function circleSegments(r: number, a: readonly number[], b: readonly number[], n
   return out;
 }
 
-/** Creates the projected S³ frame (see the file's comment). */
-export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
-  const bound = options.bound ?? 3;
-  const neutral = new THREE.Color(options.neutralColor ?? COLORS.body);
-  const group = new THREE.Group();
-  group.name = 's3-frame';
-  const lines: FixedLine[] = [];
-  const labels: CSS2DObject[] = [];
-  const layer = options.labels;
+/** What the frame's parts add to it: its thick lines (for their widths) and its labels. */
+interface FrameParts {
+  readonly group: THREE.Group;
+  readonly lines: FixedLine[];
+  readonly labels: CSS2DObject[];
+  readonly layer: LabelLayer | undefined;
+}
 
-  // The three great circles through 1 and ±e, e = i, j, k: lines through the origin.
+/**
+ * The three great circles through 1 and ±e, e = i, j, k: lines through the origin out to the
+ * bounded region's edge, each with its arrowheads there (the line runs on to −1 at infinity) and the
+ * points ±e on the unit sphere, one mesh per unit, and the labels ±e.
+ */
+function addUnitLines(
+  parts: FrameParts,
+  bound: number,
+  widthPx: number,
+  dotGeometry: THREE.BufferGeometry,
+): void {
   const units = [
     { name: 'i', dir: [1, 0, 0], color: COLORS.i },
     { name: 'j', dir: [0, 1, 0], color: COLORS.j },
     { name: 'k', dir: [0, 0, 1], color: COLORS.k },
   ] as const;
   const headGeometry = new THREE.ConeGeometry(0.07, 0.22, 16);
-  const dotGeometry = new THREE.SphereGeometry(0.05, 16, 12);
   const up = new THREE.Vector3(0, 1, 0);
   const place = new THREE.Matrix4();
   const turn = new THREE.Quaternion();
@@ -124,50 +131,51 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
     const line = fixedSegments(
       [-bound * x, -bound * y, -bound * z, bound * x, bound * y, bound * z],
       color,
-      options.lineWidthPx ?? 2,
+      widthPx,
     );
     line.name = `s3-line-${name}`;
-    lines.push(line);
-    group.add(line);
-    // The arrowheads at the edge of the bounded region (the line runs on to −1 at infinity) and the
-    // points ±e on the unit sphere: one mesh per unit.
-    const parts: THREE.BufferGeometry[] = [];
+    parts.lines.push(line);
+    parts.group.add(line);
+    const pieces: THREE.BufferGeometry[] = [];
     for (const sign of [1, -1]) {
       const d = new THREE.Vector3(sign * x, sign * y, sign * z);
       turn.setFromUnitVectors(up, d);
-      parts.push(
+      pieces.push(
         headGeometry.clone().applyMatrix4(place.compose(d.clone().multiplyScalar(bound), turn, unit)),
       );
-      parts.push(dotGeometry.clone().translate(d.x, d.y, d.z));
-      if (layer) {
+      pieces.push(dotGeometry.clone().translate(d.x, d.y, d.z));
+      if (parts.layer) {
         const text = sign > 0 ? name : `−${name}`;
         // The axes' names give way to the labels of what a scene puts on the frame.
-        labels.push(
-          layer.add(group, text, color, d.clone().multiplyScalar(1.16), { priority: LABEL_PRIORITY.axis }),
+        parts.labels.push(
+          parts.layer.add(parts.group, text, color, d.clone().multiplyScalar(1.16), {
+            priority: LABEL_PRIORITY.axis,
+          }),
         );
       }
     }
-    const marks = new THREE.Mesh(mergeGeometries(parts), new THREE.MeshBasicMaterial({ color }));
-    for (const g of parts) g.dispose();
+    const marks = new THREE.Mesh(mergeGeometries(pieces), new THREE.MeshBasicMaterial({ color }));
+    for (const g of pieces) g.dispose();
     marks.name = `s3-marks-${name}`;
-    group.add(marks);
+    parts.group.add(marks);
   }
   headGeometry.dispose();
+}
 
-  // 1 at the origin.
-  const oneMaterial = new THREE.MeshBasicMaterial({ color: neutral });
-  const oneDot = new THREE.Mesh(dotGeometry, oneMaterial);
-  group.add(oneDot);
-
-  // The sphere of pure unit quaternions, and its three great circles through ±i, ±j, ±k. 40 × 26
-  // facets: a sphere 200 px across is within 0.8 px of round at its rim (software WebGL pays for
-  // each triangle every frame; 48 × 32 drew 45 % more).
+/**
+ * The sphere of pure unit quaternions. 40 × 26 facets: a sphere 200 px across is within 0.8 px of
+ * round at its rim (software WebGL pays for each triangle every frame; 48 × 32 drew 45 % more).
+ */
+function pureSphere(
+  neutral: THREE.Color,
+  opacity: number,
+): THREE.Mesh<THREE.SphereGeometry, THREE.MeshBasicMaterial> {
   const sphere = new THREE.Mesh(
     new THREE.SphereGeometry(1, 40, 26),
     new THREE.MeshBasicMaterial({
       color: neutral,
       transparent: true,
-      opacity: options.sphereOpacity ?? 0.12,
+      opacity,
       depthWrite: false,
       side: THREE.DoubleSide,
       // One pass for both sides: three.js's two-pass transparent double side rebuilds the program's
@@ -177,6 +185,66 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
   );
   sphere.name = 's3-pure-sphere';
   sphere.renderOrder = -1;
+  return sphere;
+}
+
+/** The labels of 1 (at the origin) and of −1 (at infinity, above the k line's arrowhead). */
+function neutralLabels(
+  parts: FrameParts,
+  css: string,
+  bound: number,
+  infinityText: string | undefined,
+): { one: CSS2DObject | null; infinity: CSS2DObject | null } {
+  const layer = parts.layer;
+  if (!layer) return { one: null, infinity: null };
+  const one = layer.add(parts.group, '1', css, new THREE.Vector3(0.12, -0.12, -0.16));
+  parts.labels.push(one);
+  // An empty `infinityText` leaves the label out (a figure that has no room for it).
+  if (infinityText === '') return { one, infinity: null };
+  const infinity = layer.add(
+    parts.group,
+    infinityText ?? '−1 (at infinity)',
+    css,
+    new THREE.Vector3(0, 0, bound + 0.62),
+    // The longest label of the frame, and the least needed: it gives way to every other.
+    { priority: LABEL_PRIORITY.axis - 10 },
+  );
+  parts.labels.push(infinity);
+  return { one, infinity };
+}
+
+/** p(q) clamped to the ball of radius `bound` (S3Frame.project). */
+function projectInBall(q: Quat, bound: number, out: THREE.Vector3): S3ProjectStatus {
+  const p = stereographic(q, _p);
+  if (p === null) return 'infinity';
+  const len = Math.sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+  if (!Number.isFinite(len)) return 'infinity';
+  if (len > bound) {
+    const k = bound / len;
+    out.set(p[0] * k, p[1] * k, p[2] * k);
+    return 'clamped';
+  }
+  out.set(p[0], p[1], p[2]);
+  return 'finite';
+}
+
+/** Creates the projected S³ frame (see the file's comment). */
+export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
+  const bound = options.bound ?? 3;
+  const widthPx = options.lineWidthPx ?? 2;
+  const neutral = new THREE.Color(options.neutralColor ?? COLORS.body);
+  const group = new THREE.Group();
+  group.name = 's3-frame';
+  const parts: FrameParts = { group, lines: [], labels: [], layer: options.labels };
+  const dotGeometry = new THREE.SphereGeometry(0.05, 16, 12);
+  addUnitLines(parts, bound, widthPx, dotGeometry);
+
+  // 1 at the origin.
+  const oneMaterial = new THREE.MeshBasicMaterial({ color: neutral });
+  group.add(new THREE.Mesh(dotGeometry, oneMaterial));
+
+  // The sphere of pure unit quaternions, and its three great circles through ±i, ±j, ±k.
+  const sphere = pureSphere(neutral, options.sphereOpacity ?? 0.12);
   group.add(sphere);
   const circles = fixedSegments(
     [
@@ -185,49 +253,26 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
       ...circleSegments(1, [0, 0, 1], [1, 0, 0]),
     ],
     neutral,
-    Math.max(1, (options.lineWidthPx ?? 2) / 2),
+    Math.max(1, widthPx / 2),
   );
   circles.name = 's3-pure-circles';
-  lines.push(circles);
+  parts.lines.push(circles);
   group.add(circles);
 
-  let oneLabel: CSS2DObject | null = null;
-  let infinityLabel: CSS2DObject | null = null;
-  const neutralCss = `#${neutral.getHexString()}`;
-  if (layer) {
-    oneLabel = layer.add(group, '1', neutralCss, new THREE.Vector3(0.12, -0.12, -0.16));
-    // An empty `infinityText` leaves the label out (a figure that has no room for it).
-    if (options.infinityText !== '')
-      infinityLabel = layer.add(
-        group,
-        options.infinityText ?? '−1 (at infinity)',
-        neutralCss,
-        new THREE.Vector3(0, 0, bound + 0.62),
-        // The longest label of the frame, and the least needed: it gives way to every other.
-        { priority: LABEL_PRIORITY.axis - 10 },
-      );
-    labels.push(oneLabel);
-    if (infinityLabel) labels.push(infinityLabel);
-  }
+  const { one: oneLabel, infinity: infinityLabel } = neutralLabels(
+    parts,
+    `#${neutral.getHexString()}`,
+    bound,
+    options.infinityText,
+  );
+  const layer = parts.layer;
 
   return {
     group,
     bound,
-    project(q, out) {
-      const p = stereographic(q, _p);
-      if (p === null) return 'infinity';
-      const len = Math.sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-      if (!Number.isFinite(len)) return 'infinity';
-      if (len > bound) {
-        const k = bound / len;
-        out.set(p[0] * k, p[1] * k, p[2] * k);
-        return 'clamped';
-      }
-      out.set(p[0], p[1], p[2]);
-      return 'finite';
-    },
+    project: (q, out) => projectInBall(q, bound, out),
     setLineWidth(px) {
-      for (const l of lines) l.lineMaterial.linewidth = l === circles ? Math.max(1, px / 2) : px;
+      for (const l of parts.lines) l.lineMaterial.linewidth = l === circles ? Math.max(1, px / 2) : px;
     },
     setInfinityText(text) {
       if (layer && infinityLabel) layer.setText(infinityLabel, text);
@@ -235,18 +280,18 @@ export function createS3Frame(options: S3FrameOptions = {}): S3Frame {
     setNeutralColor(color, labelColor) {
       neutral.set(color);
       oneMaterial.color.set(neutral);
-      (sphere.material as THREE.MeshBasicMaterial).color.set(neutral);
+      sphere.material.color.set(neutral);
       circles.lineMaterial.color.set(neutral);
       const css = labelColor ?? `#${neutral.getHexString()}`;
       if (oneLabel) setLabelColor(oneLabel, css);
       if (infinityLabel) setLabelColor(infinityLabel, css);
     },
     dispose() {
-      for (const l of labels) {
+      for (const l of parts.labels) {
         l.removeFromParent();
         l.element.remove();
       }
-      labels.length = 0;
+      parts.labels.length = 0;
       group.removeFromParent();
       disposeObject(group);
     },

@@ -63,12 +63,28 @@ export interface ThickSegments {
 
 const _viewport = new THREE.Vector4();
 
-export function createThickSegments(
-  maxSegments: number,
-  material: LineMaterial,
-  options: ThickSegmentsOptions,
-): ThickSegments {
-  const pattern = options.caps ? CAPPED : QUAD;
+/** A pattern of quads, as QUAD and CAPPED are. */
+type Pattern = typeof QUAD;
+
+/**
+ * The geometry of `maxSegments` segments, made once: each segment's copy of the pattern (positions,
+ * uvs, index), its ends `start` and `end` at each of its vertices, and with `dashed` the distances
+ * along the line at its two ends.
+ */
+interface SegmentBuffers {
+  readonly geometry: THREE.BufferGeometry;
+  /** Vertices and indices of one segment. */
+  readonly per: number;
+  readonly perIndex: number;
+  readonly start: Float32Array;
+  readonly end: Float32Array;
+  readonly d0s: Float32Array | null;
+  readonly d1s: Float32Array | null;
+  /** The attributes rewritten in place (marked for upload by `commit`). */
+  readonly written: readonly THREE.BufferAttribute[];
+}
+
+function createSegmentBuffers(pattern: Pattern, maxSegments: number, dashed: boolean): SegmentBuffers {
   const per = pattern.positions.length / 3;
   const perIndex = pattern.index.length;
   const vertices = per * maxSegments;
@@ -83,29 +99,107 @@ export function createThickSegments(
   }
   const start = new Float32Array(3 * vertices);
   const end = new Float32Array(3 * vertices);
-  const startAttr = new THREE.BufferAttribute(start, 3);
-  const endAttr = new THREE.BufferAttribute(end, 3);
+  const written = [new THREE.BufferAttribute(start, 3), new THREE.BufferAttribute(end, 3)];
   const geometry = new THREE.BufferGeometry();
   geometry.setIndex(new THREE.BufferAttribute(index, 1));
   geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
   geometry.setAttribute('uv', new THREE.BufferAttribute(uvs, 2));
-  geometry.setAttribute('instanceStart', startAttr);
-  geometry.setAttribute('instanceEnd', endAttr);
+  geometry.setAttribute('instanceStart', written[0]);
+  geometry.setAttribute('instanceEnd', written[1]);
   let d0s: Float32Array | null = null;
   let d1s: Float32Array | null = null;
-  let d0Attr: THREE.BufferAttribute | null = null;
-  let d1Attr: THREE.BufferAttribute | null = null;
-  if (options.dashed) {
+  if (dashed) {
     d0s = new Float32Array(vertices);
     d1s = new Float32Array(vertices);
-    d0Attr = new THREE.BufferAttribute(d0s, 1);
-    d1Attr = new THREE.BufferAttribute(d1s, 1);
-    geometry.setAttribute('instanceDistanceStart', d0Attr);
-    geometry.setAttribute('instanceDistanceEnd', d1Attr);
+    written.push(new THREE.BufferAttribute(d0s, 1), new THREE.BufferAttribute(d1s, 1));
+    geometry.setAttribute('instanceDistanceStart', written[2]);
+    geometry.setAttribute('instanceDistanceEnd', written[3]);
   }
   geometry.setDrawRange(0, 0);
   geometry.boundingBox = new THREE.Box3();
   geometry.boundingSphere = new THREE.Sphere();
+  return { geometry, per, perIndex, start, end, d0s, d1s, written };
+}
+
+/**
+ * Writes segments 0 … n − 1 from `src`, segment s from src[stride·s] to src[stride·s + 3] (stride 3:
+ * a polyline's points; 6: pairs), into each of their vertices, with the distances along them for
+ * a dashed line; returns how many it wrote (at most `maxSegments`). One loop, no call a segment (a
+ * call that V8 does not inline boxes the numbers it is given).
+ */
+function writeSegments(
+  buf: SegmentBuffers,
+  maxSegments: number,
+  src: ArrayLike<number>,
+  stride: number,
+  n: number,
+): number {
+  const { per, start, end, d0s, d1s } = buf;
+  const segments = Math.max(0, Math.min(n, maxSegments));
+  let along = 0;
+  for (let s = 0; s < segments; s++) {
+    const a = stride * s;
+    const ax = src[a];
+    const ay = src[a + 1];
+    const az = src[a + 2];
+    const bx = src[a + 3];
+    const by = src[a + 4];
+    const bz = src[a + 5];
+    let o = 3 * per * s;
+    for (let v = 0; v < per; v++, o += 3) {
+      start[o] = ax;
+      start[o + 1] = ay;
+      start[o + 2] = az;
+      end[o] = bx;
+      end[o + 1] = by;
+      end[o + 2] = bz;
+    }
+    if (d0s && d1s) {
+      const d0 = along;
+      along += Math.hypot(bx - ax, by - ay, bz - az);
+      const p = per * s;
+      for (let v = 0; v < per; v++) {
+        d0s[p + v] = d0;
+        d1s[p + v] = along;
+      }
+    }
+  }
+  return segments;
+}
+
+/** The box (and its sphere) around the first `written` segments' ends, into the geometry's own. */
+function boundSegments(buf: SegmentBuffers, written: number): void {
+  const { per, start, end } = buf;
+  let x0 = Infinity;
+  let y0 = Infinity;
+  let z0 = Infinity;
+  let x1 = -Infinity;
+  let y1 = -Infinity;
+  let z1 = -Infinity;
+  for (let s = 0; s < written; s++) {
+    const o = 3 * per * s;
+    x0 = Math.min(x0, start[o], end[o]);
+    y0 = Math.min(y0, start[o + 1], end[o + 1]);
+    z0 = Math.min(z0, start[o + 2], end[o + 2]);
+    x1 = Math.max(x1, start[o], end[o]);
+    y1 = Math.max(y1, start[o + 1], end[o + 1]);
+    z1 = Math.max(z1, start[o + 2], end[o + 2]);
+  }
+  const box = buf.geometry.boundingBox!;
+  const sphere = buf.geometry.boundingSphere!;
+  box.min.set(x0, y0, z0);
+  box.max.set(x1, y1, z1);
+  if (written > 0) box.getBoundingSphere(sphere);
+  else sphere.makeEmpty();
+}
+
+export function createThickSegments(
+  maxSegments: number,
+  material: LineMaterial,
+  options: ThickSegmentsOptions,
+): ThickSegments {
+  const buf = createSegmentBuffers(options.caps ? CAPPED : QUAD, maxSegments, options.dashed);
+  const { geometry, per, perIndex, start, end } = buf;
 
   const object = new THREE.Mesh(geometry, material);
   // The buffers are rewritten in place, so a stale bounding sphere would cull the line: never cull.
@@ -119,8 +213,6 @@ export function createThickSegments(
 
   let count = 0;
   let written = 0;
-  const box = geometry.boundingBox;
-  const sphere = geometry.boundingSphere;
   const shownLayers = object.layers.mask;
   const show = (n: number): void => {
     count = Math.max(0, Math.min(n, written));
@@ -130,72 +222,10 @@ export function createThickSegments(
     object.layers.mask = count > 0 ? shownLayers : 0;
   };
 
-  /**
-   * Writes segments 0 … n − 1 from `src`, segment s from src[stride·s] to src[stride·s + 3] (stride 3:
-   * a polyline's points; 6: pairs), into each of their vertices, with the distances along them for
-   * a dashed line; returns how many it wrote. One loop, no call a segment (a call that V8 does not
-   * inline boxes the numbers it is given).
-   */
-  const write = (src: ArrayLike<number>, stride: number, n: number): number => {
-    const segments = Math.max(0, Math.min(n, maxSegments));
-    let along = 0;
-    for (let s = 0; s < segments; s++) {
-      const a = stride * s;
-      const ax = src[a];
-      const ay = src[a + 1];
-      const az = src[a + 2];
-      const bx = src[a + 3];
-      const by = src[a + 4];
-      const bz = src[a + 5];
-      let o = 3 * per * s;
-      for (let v = 0; v < per; v++, o += 3) {
-        start[o] = ax;
-        start[o + 1] = ay;
-        start[o + 2] = az;
-        end[o] = bx;
-        end[o + 1] = by;
-        end[o + 2] = bz;
-      }
-      if (d0s && d1s) {
-        const d0 = along;
-        along += Math.hypot(bx - ax, by - ay, bz - az);
-        const p = per * s;
-        for (let v = 0; v < per; v++) {
-          d0s[p + v] = d0;
-          d1s[p + v] = along;
-        }
-      }
-    }
-    return segments;
-  };
-
   const commit = (n: number): void => {
     written = Math.max(0, Math.min(n, maxSegments));
-    startAttr.needsUpdate = true;
-    endAttr.needsUpdate = true;
-    if (d0Attr && d1Attr) {
-      d0Attr.needsUpdate = true;
-      d1Attr.needsUpdate = true;
-    }
-    let x0 = Infinity;
-    let y0 = Infinity;
-    let z0 = Infinity;
-    let x1 = -Infinity;
-    let y1 = -Infinity;
-    let z1 = -Infinity;
-    for (let s = 0; s < written; s++) {
-      const o = 3 * per * s;
-      x0 = Math.min(x0, start[o], end[o]);
-      y0 = Math.min(y0, start[o + 1], end[o + 1]);
-      z0 = Math.min(z0, start[o + 2], end[o + 2]);
-      x1 = Math.max(x1, start[o], end[o]);
-      y1 = Math.max(y1, start[o + 1], end[o + 1]);
-      z1 = Math.max(z1, start[o + 2], end[o + 2]);
-    }
-    box.min.set(x0, y0, z0);
-    box.max.set(x1, y1, z1);
-    if (written > 0) box.getBoundingSphere(sphere);
-    else sphere.makeEmpty();
+    for (let i = 0; i < buf.written.length; i++) buf.written[i].needsUpdate = true;
+    boundSegments(buf, written);
     show(written);
   };
 
@@ -206,10 +236,10 @@ export function createThickSegments(
       return count;
     },
     setPolyline(xyz, count) {
-      commit(write(xyz, 3, count - 1));
+      commit(writeSegments(buf, maxSegments, xyz, 3, count - 1));
     },
     setPairs(pairs, n) {
-      commit(write(pairs, 6, n));
+      commit(writeSegments(buf, maxSegments, pairs, 6, n));
     },
     commit,
     show,

@@ -1,22 +1,25 @@
 /**
  * The three.js side of every scene: one renderer, camera, lights and OrbitControls in a host element,
  * rendering on demand. A scene asks for a frame with `requestRender()`, or runs an animation with
- * `animate(cb)`, whose loop stops by itself once every callback returns false. Nothing renders when
- * nothing moves. The viewport follows its host's size (ResizeObserver), survives a lost WebGL context
- * (it draws again on `webglcontextrestored`) and lets go of everything in `dispose()`.
+ * `animate(cb)`, whose loop stops by itself once every callback returns false (viewport-loop.ts).
+ * Nothing renders when nothing moves. The viewport follows its host's size (ResizeObserver), frames
+ * a box (viewport-glide.ts), survives a lost WebGL context (it draws again on
+ * `webglcontextrestored`) and lets go of everything in `dispose()`.
  */
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { smoothstep } from '../kit/ease';
 import { THEME_VIEW, type ThemeName } from './colors';
 import { applyThemeShades } from './theme-shades';
 import { updateOnlyWhenMoved } from './camera-matrices';
 import { drawWithoutCulling } from './culling';
 import { disposeObject } from './dispose';
-import { boundingSphere, fitDistance, FRAME_FILL, type Box3Like } from './framing';
+import type { Box3Like } from './framing';
+import { addViewLights } from './lights';
+import { createFramingGlide, type FrameOptions } from './viewport-glide';
+import { createFrameLoop, handleContextLoss, type FrameCallback } from './viewport-loop';
 
-/** Called once per animation frame with the time since the previous frame; return true to go on. */
-export type FrameCallback = (dtMs: number, nowMs: number) => boolean;
+export type { FrameCallback } from './viewport-loop';
+export type { FrameOptions } from './viewport-glide';
 
 export interface ViewportOptions {
   /** Where the camera starts; it looks at the origin. */
@@ -31,16 +34,6 @@ export interface ViewportOptions {
 export interface ViewState {
   readonly position: readonly [number, number, number];
   readonly target: readonly [number, number, number];
-}
-
-export interface FrameOptions {
-  /** Share of the view's shorter side the box's bounding sphere fills (default 0.8). */
-  readonly fill?: number;
-  /** Glide there over `durationMs` (default: jump). Pass false under reduced motion. */
-  readonly animate?: boolean;
-  readonly durationMs?: number;
-  /** Look from this direction (towards the box's centre); default: the current one. */
-  readonly direction?: readonly [number, number, number];
 }
 
 export interface Viewport {
@@ -90,7 +83,8 @@ export function webglAvailable(): boolean {
   }
 }
 
-export function createViewport(host: HTMLElement, options: ViewportOptions = {}): Viewport {
+/** The renderer, its canvas in `host` (an image the keyboard can reach). */
+function createRenderer(host: HTMLElement): THREE.WebGLRenderer {
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: false });
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   const canvas = renderer.domElement;
@@ -98,37 +92,32 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
   canvas.setAttribute('role', 'img');
   canvas.tabIndex = 0;
   host.appendChild(canvas);
+  return renderer;
+}
 
-  const scene = new THREE.Scene();
+/** The camera at `position` looking at the origin, the lecture's k (z) up. */
+function createCamera(options: ViewportOptions): THREE.PerspectiveCamera {
   const camera = updateOnlyWhenMoved(new THREE.PerspectiveCamera(options.fovDeg ?? 45, 1, 0.05, 500));
   const [cx, cy, cz] = options.cameraPosition ?? [4.5, 3.2, 5.5];
   camera.position.set(cx, cy, cz);
   // The lecture's axes: k (z) up, as in a right-handed math drawing.
   camera.up.set(0, 0, 1);
   camera.lookAt(0, 0, 0);
+  return camera;
+}
 
-  scene.add(new THREE.HemisphereLight(0xffffff, 0x444444, 1.6));
-  const sun = new THREE.DirectionalLight(0xffffff, 2.2);
-  sun.position.set(3, -2, 6);
-  scene.add(sun);
-  const fill = new THREE.DirectionalLight(0xffffff, 0.6);
-  fill.position.set(-4, 3, -2);
-  scene.add(fill);
+export function createViewport(host: HTMLElement, options: ViewportOptions = {}): Viewport {
+  const renderer = createRenderer(host);
+  const canvas = renderer.domElement;
+  const scene = new THREE.Scene();
+  const camera = createCamera(options);
+  addViewLights(scene);
 
-  const controls = new OrbitControls(camera, canvas);
-  controls.enableDamping = false;
-  controls.enableZoom = options.wheelZoom ?? true;
-  controls.addEventListener('change', () => requestRender());
-
-  let paused = false;
-  let disposed = false;
-  let rafId = 0;
-  let lastFrameMs = -1;
+  // The theme the token-coloured materials are shaded for (render/theme-shades.ts), before each draw.
+  let theme: ThemeName = options.theme ?? 'light';
   let frameCount = 0;
-  let renderPending = false;
-  const frameCallbacks = new Set<FrameCallback>();
+  let disposed = false;
   const afterRender = new Set<() => void>();
-
   function draw(): void {
     applyThemeShades(scene, theme);
     drawWithoutCulling(scene);
@@ -136,38 +125,13 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
     frameCount++;
     for (const cb of afterRender) cb();
   }
+  const loop = createFrameLoop(draw);
+  const requestRender = loop.requestRender;
 
-  // While a frame is being produced, requestRender() and animate() only mark work to do; the frame
-  // asks for the next one once, at its end (two requests in one frame would double the loop).
-  let inTick = false;
-
-  function tick(nowMs: number): void {
-    rafId = 0;
-    if (disposed || paused) return;
-    const dtMs = lastFrameMs < 0 ? 0 : Math.min(nowMs - lastFrameMs, 100);
-    lastFrameMs = nowMs;
-    inTick = true;
-    try {
-      for (const cb of frameCallbacks) if (!cb(dtMs, nowMs)) frameCallbacks.delete(cb);
-      renderPending = false;
-      draw();
-    } finally {
-      inTick = false;
-    }
-    if (disposed || paused) return;
-    if (frameCallbacks.size > 0 || renderPending) rafId = requestAnimationFrame(tick);
-    else lastFrameMs = -1;
-  }
-
-  function schedule(): void {
-    if (disposed || paused || inTick || rafId !== 0) return;
-    rafId = requestAnimationFrame(tick);
-  }
-
-  function requestRender(): void {
-    renderPending = true;
-    schedule();
-  }
+  const controls = new OrbitControls(camera, canvas);
+  controls.enableDamping = false;
+  controls.enableZoom = options.wheelZoom ?? true;
+  controls.addEventListener('change', () => requestRender());
 
   function resize(): void {
     const w = Math.max(1, host.clientWidth);
@@ -181,86 +145,15 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
   }
   const resizeObserver = new ResizeObserver(resize);
   resizeObserver.observe(host);
+  const stopContextWatch = handleContextLoss(canvas, loop);
+  const glide = createFramingGlide(camera, controls, host, loop);
 
-  const onLost = (e: Event): void => {
-    e.preventDefault();
-    if (rafId !== 0) cancelAnimationFrame(rafId);
-    rafId = 0;
-  };
-  // three.js re-initialises its GL state on restore; we only have to draw again.
-  const onRestored = (): void => requestRender();
-  canvas.addEventListener('webglcontextlost', onLost);
-  canvas.addEventListener('webglcontextrestored', onRestored);
-
-  // ---------- Framing ----------
-  const _from = new THREE.Vector3();
-  const _fromTarget = new THREE.Vector3();
-  const _to = new THREE.Vector3();
-  const _toTarget = new THREE.Vector3();
-  const _dir = new THREE.Vector3();
-  let glide: { elapsedMs: number; durationMs: number } | null = null;
-  let stopGlide: (() => void) | null = null;
-
-  function cancelGlide(): void {
-    stopGlide?.();
-    stopGlide = null;
-    glide = null;
-  }
-
-  function applyGlide(u: number): void {
-    const s = smoothstep(u);
-    camera.position.lerpVectors(_from, _to, s);
-    controls.target.lerpVectors(_fromTarget, _toTarget, s);
-    controls.update();
-  }
-
-  function frameBox(box: Box3Like, opts: FrameOptions = {}): void {
-    const { centre, radius } = boundingSphere(box);
-    const w = Math.max(1, host.clientWidth);
-    const h = Math.max(1, host.clientHeight);
-    const d = fitDistance(radius, camera.fov, w / h, opts.fill ?? FRAME_FILL);
-    if (opts.direction) _dir.set(opts.direction[0], opts.direction[1], opts.direction[2]);
-    else _dir.subVectors(camera.position, controls.target);
-    if (_dir.lengthSq() < 1e-12) _dir.set(1, 1, 1);
-    _dir.normalize();
-    _toTarget.set(centre[0], centre[1], centre[2]);
-    _to.copy(_toTarget).addScaledVector(_dir, d);
-    cancelGlide();
-    _from.copy(camera.position);
-    _fromTarget.copy(controls.target);
-    const durationMs = opts.durationMs ?? 600;
-    if (!opts.animate || durationMs <= 0) {
-      applyGlide(1);
-      requestRender();
-      return;
-    }
-    glide = { elapsedMs: 0, durationMs };
-    const step: FrameCallback = (dtMs) => {
-      if (!glide) return false;
-      glide.elapsedMs += dtMs;
-      const u = Math.min(1, glide.elapsedMs / glide.durationMs);
-      applyGlide(u);
-      if (u >= 1) {
-        glide = null;
-        return false;
-      }
-      return true;
-    };
-    frameCallbacks.add(step);
-    stopGlide = () => frameCallbacks.delete(step);
-    schedule();
-  }
-  // The reader's own orbit ends a glide.
-  controls.addEventListener('start', cancelGlide);
-
-  // The theme the token-coloured materials are shaded for (render/theme-shades.ts), before each draw.
-  let theme: ThemeName = options.theme ?? 'light';
   function setTheme(next: ThemeName): void {
     theme = next;
     scene.background = new THREE.Color(THEME_VIEW[next].background);
     requestRender();
   }
-  setTheme(options.theme ?? 'light');
+  setTheme(theme);
   resize();
 
   return {
@@ -271,13 +164,7 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
     canvas,
     host,
     requestRender,
-    animate(cb) {
-      frameCallbacks.add(cb);
-      schedule();
-      return () => {
-        frameCallbacks.delete(cb);
-      };
-    },
+    animate: loop.animate,
     onAfterRender(cb) {
       afterRender.add(cb);
       return () => {
@@ -288,16 +175,7 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
     setWheelZoom(enabled) {
       controls.enableZoom = enabled;
     },
-    setPaused(p) {
-      if (p === paused) return;
-      paused = p;
-      if (paused) {
-        if (rafId !== 0) cancelAnimationFrame(rafId);
-        rafId = 0;
-        lastFrameMs = -1;
-      } else if (renderPending || frameCallbacks.size > 0) schedule();
-      else requestRender();
-    },
+    setPaused: loop.setPaused,
     get frameCount() {
       return frameCount;
     },
@@ -308,13 +186,13 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
       };
     },
     setView(view) {
-      cancelGlide();
+      glide.cancel();
       camera.position.set(view.position[0], view.position[1], view.position[2]);
       controls.target.set(view.target[0], view.target[1], view.target[2]);
       controls.update();
       requestRender();
     },
-    frameBox,
+    frameBox: glide.frameBox,
     snapshot() {
       draw();
       return canvas.toDataURL('image/png');
@@ -322,12 +200,10 @@ export function createViewport(host: HTMLElement, options: ViewportOptions = {})
     dispose() {
       if (disposed) return;
       disposed = true;
-      if (rafId !== 0) cancelAnimationFrame(rafId);
-      frameCallbacks.clear();
+      loop.dispose();
       afterRender.clear();
       resizeObserver.disconnect();
-      canvas.removeEventListener('webglcontextlost', onLost);
-      canvas.removeEventListener('webglcontextrestored', onRestored);
+      stopContextWatch();
       controls.dispose();
       disposeObject(scene);
       renderer.dispose();

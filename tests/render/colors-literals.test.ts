@@ -1,5 +1,5 @@
 /**
- * One home for every colour (issue 12): no scene file and no shared three.js module carries a
+ * One home for every colour: no scene file and no shared three.js module carries a
  * literal colour outside src/render/colors.ts. A literal is a hex colour (#rgb, #rgba, #rrggbb,
  * #rrggbbaa), rgb()/rgba()/hsl()/hsla(), a numeric 0xRRGGBB, `new Color(r, g, b)`, or a named CSS
  * colour (red, white, gray…). TypeScript is read with its parser (strings, templates, numbers and
@@ -113,7 +113,6 @@ export function literalColorsInCss(source: string): string[] {
  * colour with a meaning) and the plane gizmo's hover glow (a grey emissive, no hue).
  */
 const ALLOWED: Record<string, RegExp> = {
-  'src/render/viewport.ts': /^\d+: 0x(ffffff|444444)$/i,
   'src/render/plane-gizmo.ts': /^\d+: 0x(000000|555555)$/i,
 };
 

@@ -6,7 +6,7 @@
 import fc from 'fast-check';
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
-import { localBounds } from '../../src/render/labels';
+import { localBounds } from '../../src/render/labels-screen';
 
 const finite = (lo: number, hi: number) => fc.double({ min: lo, max: hi, noNaN: true });
 const vec = (r: number) => fc.tuple(finite(-r, r), finite(-r, r), finite(-r, r));

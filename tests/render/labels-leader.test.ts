@@ -6,7 +6,7 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { CANDIDATES } from '../../src/render/labels';
+import { CANDIDATES } from '../../src/render/labels-place';
 import {
   LEADER_GAP_PX,
   LEADER_MIN_PX,

@@ -5,13 +5,8 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import {
-  CANDIDATES,
-  createPlacement,
-  parseLabelText,
-  placeLabels,
-  type Placement,
-} from '../../src/render/labels';
+import { CANDIDATES, createPlacement, placeLabels, type Placement } from '../../src/render/labels-place';
+import { parseLabelText } from '../../src/render/labels-text';
 
 describe('parseLabelText', () => {
   it('keeps plain text as one run (a leading hyphen becomes a minus)', () => {
