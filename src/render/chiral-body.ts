@@ -7,6 +7,7 @@
 import * as THREE from 'three';
 import { COLORS } from './colors';
 import { mergeChildrenByMaterial } from './merge';
+import { markBody } from './theme-shades';
 
 export interface ChiralBodyOptions {
   color?: THREE.ColorRepresentation;
@@ -45,23 +46,28 @@ export function createChiralBody(options: ChiralBodyOptions = {}): THREE.Group {
   const scale = options.scale ?? 1.4;
   const opacity = options.opacity ?? 1;
   const transparent = opacity < 1;
-  const material = new THREE.MeshStandardMaterial({
-    color: options.color ?? COLORS.body,
-    roughness: 0.55,
-    metalness: 0.05,
-    transparent,
-    opacity,
-    depthWrite: !transparent,
-    wireframe: options.wireframe ?? false,
-  });
-  const accent = new THREE.MeshStandardMaterial({
-    color: options.accent ?? COLORS.bodyAccent,
-    roughness: 0.45,
-    transparent,
-    opacity,
-    depthWrite: !transparent,
-    wireframe: options.wireframe ?? false,
-  });
+  // Bodies in any token's hue (slerp's three) glow on dark themes as the body's grey does.
+  const material = markBody(
+    new THREE.MeshStandardMaterial({
+      color: options.color ?? COLORS.body,
+      roughness: 0.55,
+      metalness: 0.05,
+      transparent,
+      opacity,
+      depthWrite: !transparent,
+      wireframe: options.wireframe ?? false,
+    }),
+  );
+  const accent = markBody(
+    new THREE.MeshStandardMaterial({
+      color: options.accent ?? COLORS.bodyAccent,
+      roughness: 0.45,
+      transparent,
+      opacity,
+      depthWrite: !transparent,
+      wireframe: options.wireframe ?? false,
+    }),
+  );
   const group = new THREE.Group();
   group.name = 'chiral-body';
   for (const [x, y, z, sx, sy, sz] of F_BOXES) {

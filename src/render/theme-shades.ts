@@ -8,9 +8,18 @@
  * with no scene knowing about themes. Colours that are no token's (metal, glass, the theme's own
  * text) are left as they are. A token's shades never collide with another's (the colour tests keep
  * every value distinct). Allocation-free: the shades are made once; the walk reuses one callback.
+ *
+ * Bodies, the figures' subject, are lit, and a lit face turned from the lights is drawn far darker
+ * than its token: on a dark background the F's shaded faces and its nose sank to about 1.1:1. So on
+ * a dark theme an opaque body's material also glows (its `emissive`, the colour itself scaled) just
+ * enough that a face no light reaches is drawn at BODY_CONTRAST against the background; lit faces
+ * are brighter still. On the light theme a body glows not at all: its faces are never lighter than
+ * its token's line shade (the lights give a matt face at most 0.94 of its colour, lights.ts), which
+ * has 3:1 already. A body is a material of a body token's colour (`BODY_TOKENS`: the body, its
+ * accent, its mirror image), or one marked with `markBody` (a body drawn in another token's hue).
  */
 import * as THREE from 'three';
-import { COLORS, colorFor, type ColorToken, type ThemeName } from './colors';
+import { COLORS, CONTRAST, colorFor, luminance, THEME_VIEW, type ColorToken, type ThemeName } from './colors';
 
 const THEMES: readonly ThemeName[] = ['light', 'dark', 'projector'];
 const TOKENS = Object.keys(COLORS) as ColorToken[];
@@ -39,18 +48,80 @@ export function tokenOfColor(color: THREE.Color): ColorToken | undefined {
   return TOKEN_OF.get(color.getHex());
 }
 
+/** The tokens whose colour makes a material a body's (see the file's comment). */
+export const BODY_TOKENS: readonly ColorToken[] = ['body', 'bodyAccent', 'mirrored'];
+const BODY_TOKEN_SET = new Set<ColorToken>(BODY_TOKENS);
+
+/**
+ * The contrast a body's darkest face keeps against a dark theme's background: the 3:1 of graphics
+ * (CONTRAST.line) and a margin for the 8-bit rounding of the drawn colour.
+ */
+export const BODY_CONTRAST = CONTRAST.line + 0.1;
+
+/**
+ * The least relative luminance (WCAG, of linear RGB) a body's face is drawn at in each theme: what
+ * reaches BODY_CONTRAST against a dark background; 0 on a light one.
+ */
+export const BODY_FLOOR: Readonly<Record<ThemeName, number>> = (() => {
+  const out = {} as Record<ThemeName, number>;
+  for (const theme of THEMES) {
+    const bg = luminance(THEME_VIEW[theme].background);
+    out[theme] = bg > 0.18 ? 0 : BODY_CONTRAST * (bg + 0.05) - 0.05;
+  }
+  return out;
+})();
+
+/** Marks `material` as a body's (it glows on dark themes, see the file's comment); returns it. */
+export function markBody<M extends THREE.Material>(material: M): M {
+  material.userData.body = true;
+  return material;
+}
+
+/** WCAG relative luminance of a three.js colour (its components are linear RGB). */
+function linearLuminance(c: THREE.Color): number {
+  return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
+}
+
+/**
+ * The glow (emissive colour) of a body of colour `color` in `theme`, into `out`: the colour scaled to
+ * the theme's BODY_FLOOR luminance (black on the light theme, or for a colour with no light at all).
+ * A face is drawn at least this bright whatever light reaches it.
+ */
+export function bodyGlow(color: THREE.Color, theme: ThemeName, out: THREE.Color): THREE.Color {
+  const l = linearLuminance(color);
+  const k = l > 0 ? BODY_FLOOR[theme] / l : 0;
+  return out.setRGB(color.r * k, color.g * k, color.b * k, THREE.LinearSRGBColorSpace);
+}
+
 let current: ThemeName = 'light';
 let changed = 0;
+const _glow = new THREE.Color();
+
+type Shaded = THREE.Material & { color?: THREE.Color; emissive?: THREE.Color };
 
 function shadeMaterial(m: THREE.Material): void {
-  const c = (m as THREE.Material & { color?: THREE.Color }).color;
+  const c = (m as Shaded).color;
   if (!c || !(c as THREE.Color).isColor) return;
   const token = TOKEN_OF.get(c.getHex());
-  if (token === undefined) return;
-  const want = SHADE[current].get(token)!;
-  if (c.equals(want)) return;
-  c.copy(want);
-  changed++;
+  let moved = false;
+  if (token !== undefined) {
+    const want = SHADE[current].get(token)!;
+    if (!c.equals(want)) {
+      c.copy(want);
+      moved = true;
+    }
+  }
+  const e = (m as Shaded).emissive;
+  if (e && e.isColor && (m.userData.body === true || (token !== undefined && BODY_TOKEN_SET.has(token)))) {
+    // A see-through body (a ghost) is meant to be faint: it does not glow.
+    if (m.transparent) _glow.setRGB(0, 0, 0);
+    else bodyGlow(c, current, _glow);
+    if (!e.equals(_glow)) {
+      e.copy(_glow);
+      moved = true;
+    }
+  }
+  if (moved) changed++;
 }
 
 function visit(o: THREE.Object3D): void {
