@@ -6,9 +6,11 @@
  * The layer places them itself (no CSS2DRenderer): each frame it projects every label's anchor,
  * declutters (a label that would overlap a more important one, or a body the scene asked it to keep
  * clear of, moves to a free spot beside its anchor or hides), and writes a label's transform only
- * when its position changed. A label moved further than a spot beside its anchor gets a thin leader
- * line back to it (src/render/labels-leader.ts). Nothing allocates per frame: records and boxes are preallocated, sizes
- * come from a ResizeObserver (read only when a label's content or font changed).
+ * when its position changed. Its parts: the placement (labels-place.ts), the text with its
+ * subscripts (labels-text.ts), the bodies' boxes on screen (labels-screen.ts), and the thin leader
+ * line back to its anchor of a label moved further than a spot beside it (labels-leader.ts). Nothing
+ * allocates per frame: records and boxes are preallocated, sizes come from a ResizeObserver (read
+ * only when a label's content or font changed).
  *
  * A scene gives a label a `priority` (higher wins; equal priorities: the earlier label wins) and
  * names the bodies labels must not cover with `avoid([...objects])`.
