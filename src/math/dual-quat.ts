@@ -22,8 +22,9 @@
  *   alias an input.
  */
 import { mat3Det } from './mat';
-import { HUGE_SQ_, TINY_SQ_, maxAbs4, unitByMax } from './quat-internal';
+import { maxAbs4, unitByMax } from './quat-internal';
 import { fromRotationMatrix3, rotationMatrix3 } from './quat-matrix';
+import * as tolerances from './tolerances';
 import { ISOMETRY_ORTHO_EPS } from './tolerances';
 import type { MatLike, MutMat, MutQuat, MutVec3, Quat, Vec3 } from './types';
 
@@ -50,8 +51,8 @@ export const DUAL_QUAT_UNIT_EPS = 1e-6;
 export const DUAL_QUAT_SAME_EPS = 1e-9;
 
 // Module-local copies of the thresholds: the hot paths read a local constant, not an imported binding.
-const HUGE = HUGE_SQ_;
-const TINY = TINY_SQ_;
+// Bound to locals, as in quat.ts (V8 folds a module-local const into the hot comparisons).
+const { HUGE_SQ: HUGE, TINY_SQ: TINY } = tolerances;
 const UNIT_EPS = DUAL_QUAT_UNIT_EPS;
 const ORTHO_EPS = ISOMETRY_ORTHO_EPS;
 
