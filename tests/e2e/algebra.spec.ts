@@ -1,5 +1,5 @@
 /**
- * Scene `algebra` in a real Chromium. Step 1 is issue 2's first page: p, q and pq drawn with the
+ * Scene `algebra` in a real Chromium. Step 1 is the scene's first page: p, q and pq drawn with the
  * i, j, k axes and the Hamilton product in KaTeX. The numbers the page reports are compared with
  * src/math computed here, in Node.
  */
@@ -138,7 +138,7 @@ async function drawnBox(page: Page): Promise<{ w: number; h: number; width: numb
   return { w: p.x1 - p.x0 + 1, h: p.y1 - p.y0 + 1, width: p.w, height: p.h };
 }
 
-test.describe('every step opened by its URL alone (issue 12)', () => {
+test.describe('every step opened by its URL alone', () => {
   test.use({ viewport: { width: 1280, height: 720 } });
   test('says and draws what its title claims, labels apart and inside the view, the figure filling it', async ({
     page,

@@ -9,7 +9,7 @@ import { describe, expect, it } from 'vitest';
 import { conj, leftMatrix, mul, norm, rightMatrix, rotationMatrix4 } from '../../src/math';
 import type { SceneState } from '../../src/kit/types';
 import { maxDiff, snapshotOf } from './helpers';
-import { D_SYMBOLIC, evalMatrix, L_SYMBOLIC, R_SYMBOLIC } from '../../src/scenes/algebra/symbolic';
+import { D_SYMBOLIC, evalMatrix, L_SYMBOLIC, R_SYMBOLIC } from '../../src/scenes/algebra/derivation-symbolic';
 import type { AlgebraSnapshot } from '../../src/scenes/algebra/model';
 import type { Params } from '../../src/scenes/algebra/params';
 import algebra from '../../src/scenes/algebra/index';
@@ -135,7 +135,7 @@ const zw = (q: readonly number[]): [C, C] => [
   [q[2], q[3]],
 ];
 
-describe('algebra scene: what the lecture prints and the page shows (issue 13)', () => {
+describe('algebra scene: what the lecture prints and the page shows', () => {
   it('the symbolic matrices (8)–(10) in a0…a3 are the lecture’s: evaluated, they are L_q, D_q and R_q', () => {
     fc.assert(
       fc.property(nonzero, (q) => {
@@ -253,11 +253,11 @@ describe('algebra scene: what the lecture prints and the page shows (issue 13)',
         .derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], step, 'es'))
         .map((l) => l.tex)
         .join(' ');
-      expect(tex).not.toContain('\\text{ pure}');
+      expect(tex).not.toContain('\\text{pure}');
       expect(tex).not.toMatch(/\\sin\b/);
     }
     const es6 = scene.derivation(state([0, 1, 0, 0], [0, 0.5, 1, 1], 6, 'es'))[0].tex;
-    expect(es6).toContain('\\text{ puro}');
+    expect(es6).toContain('\\ \\text{puro}');
     expect(scene.derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 3, 'es'))[1].tex).toContain(
       '\\operatorname{sen}',
     );

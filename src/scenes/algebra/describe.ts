@@ -5,7 +5,7 @@
 import { fill, fmt, fmtQuat, fmtVec } from '../../kit/format';
 import { tr } from '../../kit/types';
 import { unitName, type AlgebraSnapshot } from './model';
-import { SAY } from './strings';
+import { DESCRIBE } from './strings';
 
 /** The steps whose figure is the rotation of q/|q| (the polar form and R_q). */
 export const ROTATION_STEPS: readonly number[] = [3, 9];
@@ -21,10 +21,10 @@ function numbers(snap: AlgebraSnapshot): string {
 export function describe(snap: AlgebraSnapshot): string {
   const m = snap.model;
   if (snap.step === UNIT_STEP)
-    return fill(tr(SAY.unitPair, snap.lang), { u1: m.u1, u2: m.u2, product: unitName(m.unitProduct) });
+    return fill(tr(DESCRIBE.unitPair, snap.lang), { u1: m.u1, u2: m.u2, product: unitName(m.unitProduct) });
   const base = numbers(snap);
   if (!ROTATION_STEPS.includes(snap.step)) return base;
-  const turn = fill(tr(SAY.turns, snap.lang), {
+  const turn = fill(tr(DESCRIBE.turns, snap.lang), {
     deg: fmt((m.angleRad * 180) / Math.PI, 1),
     axis: fmtVec(m.axis),
   });

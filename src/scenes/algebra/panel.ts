@@ -10,7 +10,12 @@ import { UNIT_QUAT, unitName, type AlgebraSnapshot, type Unit } from './model';
 import { UNITS } from './params';
 import { PANEL } from './strings';
 
-export interface AlgebraPanel {
+export interface PanelHandlers {
+  /** A cell of the table was picked: the row's unit times the column's. */
+  onPick(u1: Unit, u2: Unit): void;
+}
+
+export interface Panel {
   update(snap: AlgebraSnapshot): void;
   dispose(): void;
 }
@@ -18,11 +23,7 @@ export interface AlgebraPanel {
 /** Mounts so far (unique ids for the table's caption). */
 let mounts = 0;
 
-export function createPanel(
-  host: HTMLElement,
-  snap: AlgebraSnapshot,
-  onPick: (u1: Unit, u2: Unit) => void,
-): AlgebraPanel {
+export function createPanel(host: HTMLElement, snap: AlgebraSnapshot, handlers: PanelHandlers): Panel {
   let current = snap;
   const id = ++mounts;
   const caption = h('p', { class: 'algebra-table-caption', id: `algebra-table-caption-${id}` });
@@ -46,7 +47,7 @@ export function createPanel(
           },
           product,
         );
-        b.addEventListener('click', () => onPick(r, c));
+        b.addEventListener('click', () => handlers.onPick(r, c));
         buttons.push(b);
         return h('td', {}, b);
       }),

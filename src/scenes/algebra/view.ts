@@ -16,13 +16,13 @@ import { toThreeQuaternion } from '../../render/adapters';
 import { createAxes } from '../../render/axes';
 import { createChiralBody } from '../../render/chiral-body';
 import { COLORS, THEME_VIEW } from '../../render/colors';
-import { createLabelLayer, LABEL_PRIORITY } from '../../render/labels';
+import { createLabelLayer, LABEL_PRIORITY, type LabelLayer } from '../../render/labels';
 import { disposeObject } from '../../render/dispose';
 import type { Viewport } from '../../render/viewport';
 import { ROTATION_STEPS, UNIT_STEP } from './describe';
 import { UNIT_QUAT, unitName, type AlgebraSnapshot, type Frame } from './model';
-import { LABELS } from './strings';
-import { Arc, MeshArrow, perpendicular, Rod } from './shapes';
+import { VIEW } from './strings';
+import { Arc, MeshArrow, perpendicular, Rod } from './view-shapes';
 
 /** The axes reach this far past the step's longest arrow (and never shorter than MIN_AXIS). */
 const AXIS_MARGIN = 1.12;
@@ -112,12 +112,12 @@ export function stepReach(step: number, f: Frame): number {
   return Math.max(MIN_AXIS, r * AXIS_MARGIN);
 }
 
-export interface AlgebraView {
+export interface View {
   /** A new state: what the step shows, with the state's own numbers. */
   update(snap: AlgebraSnapshot): void;
   /**
    * The numbers of an animation frame (p and q on their way to a step's preset); `withText` also
-   * rewrites the labels' numbers (the scene asks for it about every LIVE_THROTTLE_MS).
+   * rewrites the labels' numbers (the scene asks for it at the motion clock's live tick).
    */
   showFrame(frame: Frame, withText: boolean): void;
   /** The body's turn from 1 to q/|q| at the rotation steps, t in [0, 1]. */
@@ -125,14 +125,9 @@ export interface AlgebraView {
   dispose(): void;
 }
 
-export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraView {
-  const root = new THREE.Group();
-  root.name = 'algebra';
-  viewport.scene.add(root);
-  const labels = createLabelLayer(viewport);
-
+/** The i, j, k axes with their labels (drawn at AXIS_BUILT; `draw` scales them to the step). */
+function createAxesWithLabels(labels: LabelLayer): THREE.Group {
   const axes = createAxes(AXIS_BUILT);
-  root.add(axes);
   for (const [name, color, tip] of [
     ['i', COLORS.i, [1, 0, 0]],
     ['j', COLORS.j, [0, 1, 0]],
@@ -143,69 +138,139 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
       priority: LABEL_PRIORITY.axis,
     });
   }
+  return axes;
+}
 
-  const body = createChiralBody();
-  root.add(body);
-  labels.avoid([body]);
-
-  let current = snap;
-  let frame = snap.model.frame;
-  let turnT = 1;
-
+/**
+ * The view's meshes, each with its label: the arrows of x, y, x×y, x + y, pq, qp, n, R_q(x) and of
+ * the two units and their product; the arcs of θ and of the right-hand rule; the parallelogram's
+ * edges. Added to `root`; `text` is the theme's text colour (the sum and the edges).
+ */
+function createParts(root: THREE.Group, labels: LabelLayer, text: string) {
   const shaftGeo = new THREE.CylinderGeometry(1, 1, 1, 14);
   const headGeo = new THREE.ConeGeometry(1, 1, 18);
-  const text = (): string => THEME_VIEW[current.theme].text;
   const labelled =
     (s: string, color: string, priority: number = LABEL_PRIORITY.key) =>
     (parent: THREE.Object3D) =>
       labels.add(parent, s, color, undefined, { priority });
-  const arrowX = new MeshArrow(shaftGeo, headGeo, COLORS.p, labelled('x', COLORS.p));
-  const arrowY = new MeshArrow(shaftGeo, headGeo, COLORS.q, labelled('y', COLORS.q));
-  const arrowCross = new MeshArrow(shaftGeo, headGeo, COLORS.cross, labelled('x×y', COLORS.cross));
-  const arrowSum = new MeshArrow(shaftGeo, headGeo, text(), labelled('x + y', text()));
-  const arrowPQ = new MeshArrow(shaftGeo, headGeo, COLORS.pq, labelled('pq', COLORS.pq));
-  const arrowQP = new MeshArrow(
+  const arrow = (color: string, label: string, priority?: number, opacity?: number): MeshArrow =>
+    new MeshArrow(shaftGeo, headGeo, color, labelled(label, color, priority), opacity);
+  const parts = {
+    labels,
     shaftGeo,
     headGeo,
-    COLORS.pq,
-    labelled('qp', COLORS.pq, LABEL_PRIORITY.normal),
-    0.45,
-  );
-  const arrowAxis = new MeshArrow(
-    shaftGeo,
-    headGeo,
-    COLORS.axis,
-    labelled('n', COLORS.axis, LABEL_PRIORITY.normal),
-  );
-  const arrowRx = new MeshArrow(shaftGeo, headGeo, COLORS.p, labelled('q x q⁻¹', COLORS.p));
-  const arrowU1 = new MeshArrow(shaftGeo, headGeo, COLORS.i, labelled('', COLORS.i));
-  const arrowU2 = new MeshArrow(shaftGeo, headGeo, COLORS.j, labelled('', COLORS.j));
-  const arrowUP = new MeshArrow(shaftGeo, headGeo, COLORS.k, labelled('', COLORS.k));
-  for (const a of [
-    arrowX,
-    arrowY,
-    arrowCross,
-    arrowSum,
-    arrowPQ,
-    arrowQP,
-    arrowAxis,
-    arrowRx,
-    arrowU1,
-    arrowU2,
-    arrowUP,
-  ])
+    x: arrow(COLORS.p, 'x'),
+    y: arrow(COLORS.q, 'y'),
+    cross: arrow(COLORS.cross, 'x×y'),
+    sum: arrow(text, 'x + y'),
+    pq: arrow(COLORS.pq, 'pq'),
+    qp: arrow(COLORS.pq, 'qp', LABEL_PRIORITY.normal, 0.45),
+    axis: arrow(COLORS.axis, 'n', LABEL_PRIORITY.normal),
+    rx: arrow(COLORS.p, 'q x q⁻¹'),
+    u1: arrow(COLORS.i, ''),
+    u2: arrow(COLORS.j, ''),
+    up: arrow(COLORS.k, ''),
+    angleArc: new Arc(COLORS.axis, headGeo),
+    handArc: new Arc(COLORS.cross, headGeo),
+    angleLabel: labels.add(root, '', COLORS.axis, undefined, { priority: LABEL_PRIORITY.normal }),
+    edgeX: new Rod(shaftGeo, text),
+    edgeY: new Rod(shaftGeo, text),
+  };
+  for (const a of [parts.x, parts.y, parts.cross, parts.sum, parts.pq, parts.qp, parts.axis, parts.rx])
     root.add(a.group);
-  const angleArc = new Arc(COLORS.axis, headGeo);
-  const handArc = new Arc(COLORS.cross, headGeo);
-  root.add(angleArc.group, handArc.group);
-  const angleLabel = labels.add(root, '', COLORS.axis, undefined, { priority: LABEL_PRIORITY.normal });
-  const edgeX = new Rod(shaftGeo, text());
-  const edgeY = new Rod(shaftGeo, text());
-  root.add(edgeX.mesh, edgeY.mesh);
+  root.add(parts.u1.group, parts.u2.group, parts.up.group);
+  root.add(parts.angleArc.group, parts.handArc.group, parts.edgeX.mesh, parts.edgeY.mesh);
+  return parts;
+}
 
-  function colorOf(u: string): string {
-    return u === 'i' ? COLORS.i : u === 'j' ? COLORS.j : u === 'k' ? COLORS.k : text();
+type Parts = ReturnType<typeof createParts>;
+
+/** The vector part of a quaternion into `out`. */
+function vectorPart(q: ArrayLike<number>, out: MutVec3, scale = 1): MutVec3 {
+  out[0] = q[1] * scale;
+  out[1] = q[2] * scale;
+  out[2] = q[3] * scale;
+  return out;
+}
+
+/**
+ * The arrows of the frame's numbers: step 1's p, q and pq (their scalar parts in the labels when
+ * `withText`), x, y, x×y, the sum with its parallelogram, pq and qp, and R_q(x).
+ */
+function drawVectors(parts: Parts, snap: AlgebraSnapshot, f: Frame, r: number, withText: boolean): void {
+  const { labels } = parts;
+  const s = shows(snap.step);
+  const text = THEME_VIEW[snap.theme].text;
+  // Step 1 draws p, q and pq themselves (vector parts, the scalar part in the label).
+  parts.x.set(f.x, r, s.x || s.pqArrows);
+  parts.y.set(f.y, r, s.y || s.pqArrows);
+  if (withText) {
+    const lang = snap.lang;
+    labels.setText(parts.x.label, s.pqArrows ? fill(tr(VIEW.p, lang), { s: fmt(f.p[0]) }) : 'x');
+    labels.setText(parts.y.label, s.pqArrows ? fill(tr(VIEW.q, lang), { s: fmt(f.q[0]) }) : 'y');
+    labels.setText(parts.pq.label, s.pqArrows ? fill(tr(VIEW.pq, lang), { s: fmt(f.pq[0]) }) : 'pq');
   }
+  parts.cross.set(f.cross, r, s.cross);
+  parts.sum.set(vectorPart(f.sum, _v), r * 0.8, s.sum);
+  parts.pq.set(vectorPart(f.pq, _v), r * 0.8, s.products || s.pqArrows);
+  parts.qp.set(vectorPart(f.qp, _v), r * 0.8, s.products);
+  parts.sum.paint(text);
+  parts.rx.set(f.rx, r, s.rx);
+
+  // The parallelogram of the sum: x → x + y ← y.
+  parts.edgeX.mesh.visible = s.sum;
+  parts.edgeY.mesh.visible = s.sum;
+  if (s.sum) {
+    vectorPart(f.sum, _s);
+    parts.edgeX.set(f.x, _s, r * 0.35);
+    parts.edgeY.set(f.y, _s, r * 0.35);
+    parts.edgeX.paint(text);
+    parts.edgeY.paint(text);
+  }
+}
+
+/** The two units picked in the table and their product, with the right-hand-rule arc (step 7). */
+function drawUnits(parts: Parts, snap: AlgebraSnapshot, r: number, tube: number): void {
+  const { labels } = parts;
+  const on = shows(snap.step).units;
+  const m = snap.model;
+  const text = THEME_VIEW[snap.theme].text;
+  const colorOf = (u: string): string =>
+    u === 'i' ? COLORS.i : u === 'j' ? COLORS.j : u === 'k' ? COLORS.k : text;
+  const u1 = UNIT_QUAT[m.u1];
+  const u2 = UNIT_QUAT[m.u2];
+  const up = m.unitProduct;
+  parts.u1.set(vectorPart(u1, _v, 1.2), r * 1.4, on);
+  parts.u2.set(vectorPart(u2, _v, 1.2), r * 1.4, on);
+  parts.up.set(vectorPart(up, _v, 1.65), r * 1.4, on);
+  const prodName = unitName(up);
+  parts.u1.paint(colorOf(m.u1));
+  parts.u2.paint(colorOf(m.u2));
+  parts.up.paint(colorOf(prodName.replace('−', '')));
+  // Hidden labels keep no text (a hidden "i" is not the axis' i).
+  labels.setText(parts.u1.label, on ? m.u1 : '');
+  labels.setText(parts.u2.label, on ? m.u2 : '');
+  labels.setText(parts.up.label, on ? `${m.u1}${m.u2} = ${prodName}` : '');
+  const handOn = on && parts.u1.group.visible && parts.u2.group.visible && m.u1 !== m.u2;
+  parts.handArc.group.visible = handOn;
+  if (handOn) parts.handArc.set(vectorPart(up, _v), vectorPart(u1, _w), 0.9, Math.PI / 2, 0, tube);
+}
+
+export function createView(viewport: Viewport, snap: AlgebraSnapshot): View {
+  const root = new THREE.Group();
+  root.name = 'algebra';
+  viewport.scene.add(root);
+  const labels = createLabelLayer(viewport);
+  const axes = createAxesWithLabels(labels);
+  root.add(axes);
+  const body = createChiralBody();
+  root.add(body);
+  labels.avoid([body]);
+  const parts = createParts(root, labels, THEME_VIEW[snap.theme].text);
+
+  let current = snap;
+  let frame = snap.model.frame;
+  let turnT = 1;
 
   /** The body turned by tθ about n: the great-circle arc of S³ from 1 to q/|q|. */
   function placeBody(): void {
@@ -215,6 +280,7 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
 
   /** The angle θ of q/|q|: the arc, its arrowhead where the body's turn has reached, and its label. */
   function placeArc(tube: number, withText: boolean): void {
+    const { angleArc, angleLabel } = parts;
     const on = shows(current.step).rotation && frame.turn.angleRad > 1e-9;
     angleArc.group.visible = on;
     angleLabel.visible = on;
@@ -238,99 +304,23 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
   /** Draws the current frame; `withText` rewrites the labels' numbers (not every animation frame). */
   function draw(withText: boolean): void {
     const s = shows(current.step);
-    const lang = current.lang;
     const projector = current.theme === 'projector';
     const r = projector ? 0.045 : 0.026;
     const tube = projector ? 0.05 : 0.03;
-    const f = frame;
-
     // The axes reach just past the step's objects, so that the arrows fill the view.
-    axes.scale.setScalar(stepReach(current.step, f) / AXIS_BUILT);
-
+    axes.scale.setScalar(stepReach(current.step, frame) / AXIS_BUILT);
     body.visible = s.rotation;
-    // Step 1 draws p, q and pq themselves (vector parts, the scalar part in the label).
-    arrowX.set(f.x, r, s.x || s.pqArrows);
-    arrowY.set(f.y, r, s.y || s.pqArrows);
-    if (withText) {
-      labels.setText(arrowX.label, s.pqArrows ? fill(tr(LABELS.p, lang), { s: fmt(f.p[0]) }) : 'x');
-      labels.setText(arrowY.label, s.pqArrows ? fill(tr(LABELS.q, lang), { s: fmt(f.q[0]) }) : 'y');
-      labels.setText(arrowPQ.label, s.pqArrows ? fill(tr(LABELS.pq, lang), { s: fmt(f.pq[0]) }) : 'pq');
-    }
-    arrowCross.set(f.cross, r, s.cross);
-    _v[0] = f.sum[1];
-    _v[1] = f.sum[2];
-    _v[2] = f.sum[3];
-    arrowSum.set(_v, r * 0.8, s.sum);
-    _v[0] = f.pq[1];
-    _v[1] = f.pq[2];
-    _v[2] = f.pq[3];
-    arrowPQ.set(_v, r * 0.8, s.products || s.pqArrows);
-    _v[0] = f.qp[1];
-    _v[1] = f.qp[2];
-    _v[2] = f.qp[3];
-    arrowQP.set(_v, r * 0.8, s.products);
-    arrowSum.paint(text());
-    arrowRx.set(f.rx, r, s.rx);
-
-    // The parallelogram of the sum: x → x + y ← y.
-    edgeX.mesh.visible = s.sum;
-    edgeY.mesh.visible = s.sum;
-    if (s.sum) {
-      _s[0] = f.sum[1];
-      _s[1] = f.sum[2];
-      _s[2] = f.sum[3];
-      edgeX.set(f.x, _s, r * 0.35);
-      edgeY.set(f.y, _s, r * 0.35);
-      edgeX.paint(text());
-      edgeY.paint(text());
-    }
-
+    drawVectors(parts, current, frame, r, withText);
     // The axis n of q/|q|, its angle θ, and the body turned by it.
-    const n = f.turn.axis;
+    const n = frame.turn.axis;
     _v[0] = n[0] * N_LENGTH;
     _v[1] = n[1] * N_LENGTH;
     _v[2] = n[2] * N_LENGTH;
-    arrowAxis.set(_v, r, s.rotation);
+    parts.axis.set(_v, r, s.rotation);
     placeArc(tube, withText);
     if (s.rotation) placeBody();
     else body.quaternion.identity();
-
-    // The two units picked and their product, with the right-hand-rule arc.
-    const u1 = UNIT_QUAT[current.model.u1];
-    const u2 = UNIT_QUAT[current.model.u2];
-    const up = current.model.unitProduct;
-    _v[0] = u1[1] * 1.2;
-    _v[1] = u1[2] * 1.2;
-    _v[2] = u1[3] * 1.2;
-    arrowU1.set(_v, r * 1.4, s.units);
-    _v[0] = u2[1] * 1.2;
-    _v[1] = u2[2] * 1.2;
-    _v[2] = u2[3] * 1.2;
-    arrowU2.set(_v, r * 1.4, s.units);
-    _v[0] = up[1] * 1.65;
-    _v[1] = up[2] * 1.65;
-    _v[2] = up[3] * 1.65;
-    arrowUP.set(_v, r * 1.4, s.units);
-    const prodName = unitName(up);
-    arrowU1.paint(colorOf(current.model.u1));
-    arrowU2.paint(colorOf(current.model.u2));
-    arrowUP.paint(colorOf(prodName.replace('−', '')));
-    // Hidden labels keep no text (a hidden "i" is not the axis' i).
-    labels.setText(arrowU1.label, s.units ? current.model.u1 : '');
-    labels.setText(arrowU2.label, s.units ? current.model.u2 : '');
-    labels.setText(arrowUP.label, s.units ? `${current.model.u1}${current.model.u2} = ${prodName}` : '');
-    const handOn =
-      s.units && arrowU1.group.visible && arrowU2.group.visible && current.model.u1 !== current.model.u2;
-    handArc.group.visible = handOn;
-    if (handOn) {
-      _v[0] = up[1];
-      _v[1] = up[2];
-      _v[2] = up[3];
-      _w[0] = u1[1];
-      _w[1] = u1[2];
-      _w[2] = u1[3];
-      handArc.set(_v, _w, 0.9, Math.PI / 2, 0, tube);
-    }
+    drawUnits(parts, current, r, tube);
     viewport.requestRender();
   }
 
@@ -350,17 +340,17 @@ export function createView(viewport: Viewport, snap: AlgebraSnapshot): AlgebraVi
       turnT = t;
       if (!shows(current.step).rotation) return;
       placeBody();
-      angleArc.reveal(t);
+      parts.angleArc.reveal(t);
       viewport.requestRender();
     },
     dispose() {
-      angleArc.dispose();
-      handArc.dispose();
+      parts.angleArc.dispose();
+      parts.handArc.dispose();
       labels.dispose();
       root.removeFromParent();
       disposeObject(root);
-      shaftGeo.dispose();
-      headGeo.dispose();
+      parts.shaftGeo.dispose();
+      parts.headGeo.dispose();
     },
   };
 }
