@@ -1,5 +1,5 @@
 /**
- * The slerp scene's steps (issue 12): each step opened by URL with only `step=N` shows its own figure
+ * The slerp scene's steps: each step opened by URL with only `step=N` shows its own figure
  * (its preset; the S³ in a panel of the view at steps 2 and 4, at least 40 % of the view's height;
  * the step's chart in the view at steps 3 and 5, visible without scrolling at 1280x720); the drawn
  * bodies fill at least half of their part's shorter side; labels do not overlap; while playing, the

@@ -10,7 +10,7 @@ import * as scene from '../../src/scenes/slerp/scene';
 import { derive, derivation, describe as describeScene } from '../../src/scenes/slerp/scene';
 import { createSample, pathModel, sampleAt, SAMPLES, type SlerpSnapshot } from '../../src/scenes/slerp/model';
 import { sceneState, defaultsOf, snapshotOf } from './helpers';
-import { richParts, TEXT } from '../../src/scenes/slerp/strings';
+import { PANEL, richParts, VIEW } from '../../src/scenes/slerp/strings';
 
 /** The snapshot the shell would hand the scene: the state over the defaults, with its model. */
 const state = (params: Record<string, ParamValue> = {}, extra: Partial<SceneState> = {}): SlerpSnapshot =>
@@ -259,7 +259,7 @@ describe('slerp scene: inputs and frame sampling', () => {
   });
 });
 
-describe('slerp scene: what a student reads (issue 13)', () => {
+describe('slerp scene: what a student reads', () => {
   const cases: Record<string, ParamValue>[] = [
     {},
     { shortest: false },
@@ -312,7 +312,7 @@ describe('slerp scene: what a student reads (issue 13)', () => {
       expect(t).not.toMatch(/\b(escribe|da un valor|mira|pulsa)\b/i);
       expect(t).not.toMatch(/rotación/);
     }
-    for (const t of Object.values(TEXT).flatMap((v) =>
+    for (const t of [...Object.values(PANEL), ...Object.values(VIEW)].flatMap((v) =>
       Array.isArray(v) ? v : 'es' in v ? [v] : Object.values(v),
     ))
       expect((t as { es: string }).es).not.toMatch(/[“”]|\b(escribe|da un valor)\b/i);
@@ -346,7 +346,7 @@ describe('slerp scene: what a student reads (issue 13)', () => {
     expect(short.note!.es).toMatch(/a lo sumo π\/2/);
     const speed = derivation(state({}, { step: 3 })).find((l) => l.title?.en.startsWith('Angular speed'))!;
     expect(`${speed.note!.en}${speed.tex}`).not.toMatch(/R[xyz]\(θ\)|\\theta\)/);
-    const how = TEXT.how.map((t) => t.en).join(' ');
+    const how = PANEL.how.map((t) => t.en).join(' ');
     expect(how).toMatch(/accurate/);
     expect(how).not.toMatch(/\bexact\b/);
     // The tie and the kept end, in Spanish, in Spanish words.
@@ -371,7 +371,7 @@ describe('slerp scene: what a student reads (issue 13)', () => {
   });
 });
 
-describe('slerp scene: steps are presets (issue 12)', () => {
+describe('slerp scene: steps are presets', () => {
   it('every step declares its preset; derived says what the step shows', () => {
     for (const [i, s] of slerpScene.steps.entries()) {
       expect(s.preset, `step ${i + 1}`).toBeDefined();

@@ -6,9 +6,9 @@
  */
 import type { DerivationLine, Lang, Text } from '../../kit/types';
 import { fill, fmt } from '../../kit/format';
-import { colored, degTex, num, quatTex } from '../../kit/tex';
+import { colored, degTex, gathered, num, quatTex, sinTex, textTex } from '../../kit/tex';
 import { maxOf, PRECISION_FRAMES, showsEuler, showsNlerp, type SlerpSnapshot } from './model';
-import { DERIV } from './strings';
+import { DERIVATION } from './strings';
 
 /** Scientific notation for tiny errors, as TeX: 3.1 \times 10^{-7}. */
 export function sciTex(x: number, digits = 1): string {
@@ -40,164 +40,181 @@ function filled(text: Text, slots: Readonly<Record<string, string | number>>): T
   return { en: fill(text.en, slots), es: fill(text.es, slots) };
 }
 
-/** `\sin` in English, `\operatorname{sen}` in Spanish (the Spanish name of the sine). */
-function sinTex(lang: Lang): string {
-  return lang === 'es' ? '\\operatorname{sen}' : '\\sin';
+/** A Text with slots that differ by language (a phrase of the catalogue in each), filled. */
+function filledEach(text: Text, slots: (lang: Lang) => Readonly<Record<string, string | number>>): Text {
+  return { en: fill(text.en, slots('en')), es: fill(text.es, slots('es')) };
 }
 
-/** `\text{...}` of a phrase in the reader's language. */
-function textTex(t: Text, lang: Lang): string {
-  return `\\text{${t[lang]}}`;
+/** Step 1: the two orientations. */
+function endsLines({ step, params, model: m }: SlerpSnapshot): DerivationLine[] {
+  return [
+    {
+      title: DERIVATION.endsTitle,
+      get tex() {
+        return `q_s = ${quatTex(params.qs)},\\quad q_f = ${quatTex(params.qf)}`;
+      },
+      note: filled(DERIVATION.endsNote, { deg: deg(m.path.rotationBetween) }),
+      highlight: step === 1,
+    },
+  ];
 }
 
-export function derivation(snap: SlerpSnapshot): DerivationLine[] {
-  const { step, lang, params } = snap;
-  const m = snap.model;
-  const { path } = m;
-  const { arc } = path;
+/** Step 2: the angle on S³, the lecture's system, the weights, q_t and its norm. */
+function arcLines({ step, params, lang, model: m }: SlerpSnapshot): DerivationLine[] {
+  const { arc } = m.path;
   const sin = sinTex(lang);
-  const fmtT = num(params.t, 2);
-  const lines: DerivationLine[] = [];
-
-  // Step 1: the two orientations.
-  lines.push({
-    title: DERIV.endsTitle,
-    get tex() {
-      return `q_s = ${quatTex(params.qs)},\\quad q_f = ${quatTex(params.qf)}`;
-    },
-    note: filled(DERIV.endsNote, { deg: deg(path.rotationBetween) }),
-    highlight: step === 1,
-  });
-
-  // Step 2: the angle on S³, the weights, q_t and its norm.
+  const highlight = step === 2;
   const flipTex = arc.flipped ? '(-q_f)' : 'q_f';
-  lines.push({
-    title: DERIV.angleTitle,
-    get tex() {
-      return `\\cos\\theta = q_s\\cdot ${flipTex} = ${num(arc.flipped ? -arc.dot : arc.dot, 4)},\\qquad \\theta = ${degTex(arc.theta, 2)}`;
+  const lines: DerivationLine[] = [
+    {
+      title: DERIVATION.angleTitle,
+      get tex() {
+        return `\\cos\\theta = q_s\\cdot ${flipTex} = ${num(arc.flipped ? -arc.dot : arc.dot, 4)},\\qquad \\theta = ${degTex(arc.theta, 2)}`;
+      },
+      note: filled(DERIVATION.angleNote, { turn: deg(2 * arc.theta) }),
+      highlight,
     },
-    note: filled(DERIV.angleNote, { turn: deg(2 * arc.theta) }),
-    highlight: step === 2,
-  });
-  lines.push({
-    title: DERIV.systemTitle,
-    tex: `\\cos(t\\theta) = \\alpha + \\mu\\cos\\theta,\\qquad \\cos((1-t)\\theta) = \\alpha\\cos\\theta + \\mu`,
-    note: DERIV.systemNote,
-    highlight: step === 2,
-  });
-  if (arc.regime === 'antipodal') {
+    {
+      title: DERIVATION.systemTitle,
+      tex: `\\cos(t\\theta) = \\alpha + \\mu\\cos\\theta,\\qquad \\cos((1-t)\\theta) = \\alpha\\cos\\theta + \\mu`,
+      note: DERIVATION.systemNote,
+      highlight,
+    },
+  ];
+  if (arc.regime === 'antipodal')
     lines.push({
-      title: DERIV.antipodalTitle,
+      title: DERIVATION.antipodalTitle,
       get tex() {
         return `q_f = -q_s:\\quad q_t = \\cos(\\pi t)\\,q_s + ${sin}(\\pi t)\\,q_s\\mathbf{i} = ${quatTex(m.sample.slerp)}`;
       },
-      note: DERIV.antipodalNote,
-      highlight: step === 2,
+      note: DERIVATION.antipodalNote,
+      highlight,
     });
-  } else {
-    lines.push({
-      title: filled(DERIV.weightsTitle, { t: fmtT }),
-      get tex() {
-        return `\\alpha(t) = \\frac{${sin}((1-t)\\theta)}{${sin}\\theta} = ${num(m.alpha, 4)},\\qquad \\mu(t) = \\frac{${sin}(t\\theta)}{${sin}\\theta} = ${num(m.mu, 4)}`;
+  else
+    lines.push(
+      {
+        title: filled(DERIVATION.weightsTitle, { t: num(params.t, 2) }),
+        get tex() {
+          return `\\alpha(t) = \\frac{${sin}((1-t)\\theta)}{${sin}\\theta} = ${num(m.alpha, 4)},\\qquad \\mu(t) = \\frac{${sin}(t\\theta)}{${sin}\\theta} = ${num(m.mu, 4)}`;
+        },
+        note: arc.regime === 'near-equal' ? DERIVATION.nearEqualNote : undefined,
+        highlight,
       },
-      note: arc.regime === 'near-equal' ? DERIV.nearEqualNote : undefined,
-      highlight: step === 2,
-    });
-    lines.push({
-      title: DERIV.pointTitle,
-      get tex() {
-        return `q_t = \\alpha\\,q_s + \\mu\\,${flipTex} = ${colored('slerp', quatTex(m.sample.slerp))}`;
+      {
+        title: DERIVATION.pointTitle,
+        get tex() {
+          return `q_t = \\alpha\\,q_s + \\mu\\,${flipTex} = ${colored('slerp', quatTex(m.sample.slerp))}`;
+        },
+        highlight,
       },
-      highlight: step === 2,
-    });
-  }
+    );
   lines.push({
-    title: DERIV.normTitle,
+    title: DERIVATION.normTitle,
     get tex() {
       return arc.regime === 'antipodal'
         ? `|q_t|^2 = \\cos^2(\\pi t) + ${sin}^2(\\pi t) = ${num(m.normIdentity, 6)},\\qquad |q_t| = ${num(m.norm, 12)}`
         : `|q_t|^2 = \\alpha\\cos(t\\theta) + \\mu\\cos((1-t)\\theta) = \\frac{${sin}\\theta}{${sin}\\theta} = ${num(m.normIdentity, 6)},\\qquad |q_t| = ${num(m.norm, 12)}`;
     },
-    note: filled(DERIV.normNote, { err: sciText(m.norm - 1) }),
-    highlight: step === 2,
+    note: filled(DERIVATION.normNote, { err: sciText(m.norm - 1) }),
+    highlight,
   });
+  return lines;
+}
 
-  // Step 3: constant speed.
-  lines.push({
-    title: filled(DERIV.speedTitle, { t: fmtT }),
-    get tex() {
-      const parts = [
-        `|\\omega_{\\mathrm{SLERP}}| = 2|\\dot q_t| = 2\\theta = ${colored('slerp', num(m.speeds.slerp, 3))}`,
-      ];
-      if (showsNlerp(params.compare))
-        parts.push(`|\\omega_{\\mathrm{NLERP}}| = ${colored('nlerp', num(m.speeds.nlerp, 3))}`);
-      if (showsEuler(params.compare))
-        parts.push(`|\\omega_{\\mathrm{Euler}}| = ${colored('euler', num(m.speeds.euler, 3))}`);
-      return parts.join(',\\quad ');
+/** Step 3: constant speed, against NLERP and Euler angles. */
+function speedLines({ step, params, model: m }: SlerpSnapshot): DerivationLine[] {
+  const { totals } = m.path;
+  return [
+    {
+      title: filled(DERIVATION.speedTitle, { t: num(params.t, 2) }),
+      get tex() {
+        const parts = [
+          `|\\omega_{\\mathrm{SLERP}}| = 2|\\dot q_t| = 2\\theta = ${colored('slerp', num(m.speeds.slerp, 3))}`,
+        ];
+        if (showsNlerp(params.compare))
+          parts.push(`|\\omega_{\\mathrm{NLERP}}| = ${colored('nlerp', num(m.speeds.nlerp, 3))}`);
+        if (showsEuler(params.compare))
+          parts.push(`|\\omega_{\\mathrm{Euler}}| = ${colored('euler', num(m.speeds.euler, 3))}`);
+        return parts.join(',\\quad ');
+      },
+      note: filled(DERIVATION.speedNote, {
+        slerp: deg(totals.slerp),
+        nlerp: deg(totals.nlerp),
+        euler: deg(totals.euler),
+      }),
+      erratum: DERIVATION.speedErratum,
+      highlight: step === 3,
     },
-    note: filled(DERIV.speedNote, {
-      slerp: deg(path.totals.slerp),
-      nlerp: deg(path.totals.nlerp),
-      euler: deg(path.totals.euler),
-    }),
-    erratum: DERIV.speedErratum,
-    highlight: step === 3,
-  });
+  ];
+}
 
-  // Step 4: the short arc.
+/** Step 4: the short arc, and the "double" family x ↦ q_t x q̄_t. */
+function shortArcLines({ step, params, lang, model: m }: SlerpSnapshot): DerivationLine[] {
+  const { arc, qfEnd } = m.path;
   const d = arc.dot;
   const long = 2 * arc.theta > Math.PI + 1e-12;
-  lines.push({
-    title: DERIV.shortTitle,
-    get tex() {
-      return params.shortest
-        ? d < 0
-          ? `q_s\\cdot q_f = ${num(d, 4)} < 0 \\;\\Rightarrow\\; q_f \\to ${colored('minusQ', '-q_f')} = ${quatTex(path.qfEnd)}`
-          : d === 0
-            ? `q_s\\cdot q_f = 0:\\ ${textTex(DERIV.tie, lang)}`
-            : `q_s\\cdot q_f = ${num(d, 4)} \\ge 0:\\ q_f\\ ${textTex(DERIV.kept, lang)}`
-        : `${textTex(DERIV.raw, lang)} q_s\\cdot q_f = ${num(d, 4)},\\quad 2\\theta = ${degTex(2 * arc.theta, 1)}`;
+  return [
+    {
+      title: DERIVATION.shortTitle,
+      get tex() {
+        if (!params.shortest)
+          return `${textTex(DERIVATION.raw, lang)} q_s\\cdot q_f = ${num(d, 4)},\\quad 2\\theta = ${degTex(2 * arc.theta, 1)}`;
+        if (d < 0)
+          return `q_s\\cdot q_f = ${num(d, 4)} < 0 \\;\\Rightarrow\\; q_f \\to ${colored('minusQ', '-q_f')} = ${quatTex(qfEnd)}`;
+        if (d === 0) return `q_s\\cdot q_f = 0:\\ ${textTex(DERIVATION.tie, lang)}`;
+        return `q_s\\cdot q_f = ${num(d, 4)} \\ge 0:\\ q_f\\ ${textTex(DERIVATION.kept, lang)}`;
+      },
+      note: filledEach(DERIVATION.shortNote, (l) => ({
+        turn: deg(2 * arc.theta),
+        long: long ? DERIVATION.longWay[l] : '',
+      })),
+      erratum: DERIVATION.shortErratum,
+      highlight: step === 4,
     },
-    note: {
-      en: fill(DERIV.shortNote.en, { turn: deg(2 * arc.theta), long: long ? DERIV.longWay.en : '' }),
-      es: fill(DERIV.shortNote.es, { turn: deg(2 * arc.theta), long: long ? DERIV.longWay.es : '' }),
+    {
+      title: DERIVATION.familyTitle,
+      tex: `\\mathbf{x} \\mapsto q_t\\,\\mathbf{x}\\,\\bar q_t`,
+      note: DERIVATION.familyNote,
+      highlight: step === 4,
     },
-    erratum: DERIV.shortErratum,
-    highlight: step === 4,
-  });
-  lines.push({
-    title: DERIV.familyTitle,
-    tex: `\\mathbf{x} \\mapsto q_t\\,\\mathbf{x}\\,\\bar q_t`,
-    note: DERIV.familyNote,
-    highlight: step === 4,
-  });
+  ];
+}
 
-  // Step 5: precision.
+/** Step 5: the precision experiment, float32 against float64. */
+function precisionLines({ step, params, model: m }: SlerpSnapshot): DerivationLine[] {
   const dr = m.drift;
   const direct = maxOf(dr.direct32);
   const acc32 = dr.accumulated32[dr.accumulated32.length - 1];
   const acc64 = dr.accumulated64[dr.accumulated64.length - 1];
   const body = params.precision === '32';
-  lines.push({
-    title: DERIV.precisionTitle,
-    get tex() {
-      return `\\begin{gathered}\\varepsilon(q_t,\\ \\text{f32}) \\le ${sciTex(direct)}\\ \\text{rad} \\\\ \\varepsilon(q\\leftarrow q\\,dq,\\ \\text{f32}) = ${sciTex(acc32)}\\ \\text{rad} \\\\ \\varepsilon(q\\leftarrow q\\,dq,\\ \\text{f64}) = ${sciTex(acc64)}\\ \\text{rad}\\end{gathered}`;
-    },
-    note: {
-      en: fill(DERIV.precisionNote.en, {
-        frames: FRAMES.en,
+  return [
+    {
+      title: DERIVATION.precisionTitle,
+      get tex() {
+        return gathered(
+          `\\varepsilon(q_t,\\ \\text{f32}) \\le ${sciTex(direct)}\\ \\text{rad}`,
+          `\\varepsilon(q\\leftarrow q\\,dq,\\ \\text{f32}) = ${sciTex(acc32)}\\ \\text{rad}`,
+          `\\varepsilon(q\\leftarrow q\\,dq,\\ \\text{f64}) = ${sciTex(acc64)}\\ \\text{rad}`,
+        );
+      },
+      note: filledEach(DERIVATION.precisionNote, (l) => ({
+        frames: FRAMES[l],
         direct: sciText(direct),
         acc: sciText(acc32),
-        body: body ? DERIV.bodyF32.en : '',
-      }),
-      es: fill(DERIV.precisionNote.es, {
-        frames: FRAMES.es,
-        direct: sciText(direct),
-        acc: sciText(acc32),
-        body: body ? DERIV.bodyF32.es : '',
-      }),
+        body: body ? DERIVATION.bodyF32[l] : '',
+      })),
+      highlight: step === 5,
     },
-    highlight: step === 5,
-  });
-  return lines;
+  ];
+}
+
+/** Every step's lines, all shown, the current step's highlighted. */
+export function derivation(snap: SlerpSnapshot): DerivationLine[] {
+  return [
+    ...endsLines(snap),
+    ...arcLines(snap),
+    ...speedLines(snap),
+    ...shortArcLines(snap),
+    ...precisionLines(snap),
+  ];
 }

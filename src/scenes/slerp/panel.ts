@@ -1,8 +1,8 @@
 /**
  * The `slerp` scene's own DOM in the shell's panel (no three.js): play / pause / back to the start
- * with the live t, the axis–angle form for the ends (axisform.ts), the three figures (the speed and
- * precision charts of plots.ts, the great circle of circle.ts) and a collapsed "How this is
- * computed". The figure of the current step comes first and is marked.
+ * with the live t, the axis–angle form for the ends (panel-axisform.ts), the three figures (the
+ * speed and precision charts of panel-charts.ts, the great circle of panel-circle.ts) and a
+ * collapsed "How this is computed". The figure of the current step comes first and is marked.
  *
  * The figures are rebuilt only when what they show changes (the ends, the comparison, the arithmetic,
  * the language, the step), never per frame; per frame `setFrame` moves the cursor and markers
@@ -11,13 +11,13 @@
 import { h } from '../../kit/dom';
 import { fmt } from '../../kit/format';
 import type { Lang, SceneContext } from '../../kit/types';
-import { createAxisAngleForm } from './axisform';
-import { circleFigure, type CircleFigure } from './circle';
+import { createAxisAngleForm } from './panel-axisform';
+import { circleFigure, type CircleFigure } from './panel-circle';
 import { chartOf, type Sample, type SlerpSnapshot } from './model';
 import type { Params } from './params';
-import { precisionChart, speedChart, type SpeedChart } from './plots';
-import { richNodes, setRich } from './rich';
-import { TEXT } from './strings';
+import { precisionChart, speedChart, type SpeedChart } from './panel-charts';
+import { richNodes, setRich } from './panel-rich';
+import { PANEL } from './strings';
 
 export interface PanelHandlers {
   onPlay(): void;
@@ -97,9 +97,9 @@ export function createPanel(host: HTMLElement, ctx: SceneContext<Params>, handle
   function setPlaying(playing: boolean, lang: Lang): void {
     if (playing === lastPlaying && lang === lastLang) return;
     lastPlaying = playing;
-    playBtn.textContent = playing ? `⏸ ${TEXT.pause[lang]}` : `▶ ${TEXT.play[lang]}`;
+    playBtn.textContent = playing ? `⏸ ${PANEL.pause[lang]}` : `▶ ${PANEL.play[lang]}`;
     playBtn.setAttribute('aria-pressed', playing ? 'true' : 'false');
-    playBtn.setAttribute('aria-label', playing ? TEXT.pause[lang] : TEXT.play[lang]);
+    playBtn.setAttribute('aria-label', playing ? PANEL.pause[lang] : PANEL.play[lang]);
   }
 
   return {
@@ -108,13 +108,13 @@ export function createPanel(host: HTMLElement, ctx: SceneContext<Params>, handle
       setPlaying(playing, lang);
       if (lang !== lastLang) {
         lastLang = lang;
-        rewindBtn.textContent = TEXT.toStart[lang];
-        caption.speed.textContent = `${TEXT.speedTitle[lang]}`;
-        setRich(caption.circle, TEXT.circleTitle[lang]);
-        setRich(circleNote, TEXT.circleDesc[lang]);
-        caption.precision.textContent = TEXT.precisionTitle[lang];
-        howSummary.textContent = TEXT.howTitle[lang];
-        howList.replaceChildren(...TEXT.how.map((t) => h('li', {}, ...richNodes(t[lang]))));
+        rewindBtn.textContent = PANEL.toStart[lang];
+        caption.speed.textContent = `${PANEL.speedTitle[lang]}`;
+        setRich(caption.circle, PANEL.circleTitle[lang]);
+        setRich(circleNote, PANEL.circleDesc[lang]);
+        caption.precision.textContent = PANEL.precisionTitle[lang];
+        howSummary.textContent = PANEL.howTitle[lang];
+        howList.replaceChildren(...PANEL.how.map((t) => h('li', {}, ...richNodes(t[lang]))));
       }
       const k = m.path.key;
       const next = {

@@ -4,7 +4,7 @@
  * of q_s and q_f at each; a cloud of points on the SLERP body moved by x ↦ q_t x q̄_t (src/math
  * `rotatePoints` into the Points geometry's own Float32Array); the i, j, k axes. At steps 2 and 4 the
  * projected S³ (src/render/s3-frame) with the SLERP arc, the arc not taken, q_s, q_f, −q_f and the
- * moving q_t, in the view's second panel (split.ts).
+ * moving q_t, in the view's second panel (view-split.ts).
  *
  * `setFrame` is the frame loop's hot path: it writes module-level scratch objects and preallocated
  * buffers only. The camera frames the step's objects with `viewport.frameBox` when the step or what
@@ -13,20 +13,20 @@
  */
 import * as THREE from 'three';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
-import { rotatePoints, type Quat } from '../../math';
+import type { Quat } from '../../math';
 import { toThreeQuaternion } from '../../render/adapters';
 import { createAxes } from '../../render/axes';
 import { createChiralBody } from '../../render/chiral-body';
 import { COLORS, THEME_VIEW, type ThemeName } from '../../render/colors';
-import { createLabelLayer, LABEL_PRIORITY } from '../../render/labels';
+import { createLabelLayer, LABEL_PRIORITY, type LabelLayer } from '../../render/labels';
 import { createS3Frame, createS3Trace } from '../../render/s3-frame';
 import { disposeObject } from '../../render/dispose';
 import type { Viewport } from '../../render/viewport';
-import { sampleBodySurface } from './cloud';
+import { createCloud } from './view-cloud';
 import { SAMPLES, showsEuler, showsNlerp, type Sample, type SlerpSnapshot } from './model';
 import { S3_STEPS } from './params';
-import { createSplit, type Split, type SplitMode } from './split';
-import { TEXT } from './strings';
+import { createSplit, type Split, type SplitMode } from './view-split';
+import { VIEW } from './strings';
 
 /** Where the three bodies stand (world x); the camera looks from +y, so +x is on the screen's left. */
 const SPACING = 3.0;
@@ -38,8 +38,6 @@ const BODY_BELOW = 1.8;
 const AXES_HALF = 1.95;
 /** Share of the bodies' part the row fills (of its width or its height, whichever binds). */
 const FILL = 0.92;
-/** Points in the cloud on the SLERP body. */
-export const CLOUD_POINTS = 260;
 /** The S³ frame's bounded region (radius), and the radius its panel frames (the labels included). */
 const S3_BOUND = 1.5;
 const S3_RADIUS = 1.45;
@@ -78,36 +76,28 @@ export interface View {
   dispose(): void;
 }
 
-export function createView(viewport: Viewport): View {
-  const root = new THREE.Group();
-  root.name = 'slerp-scene';
-  viewport.scene.add(root);
-  const savedView = viewport.getView();
-  const labels = createLabelLayer(viewport);
-  const split = createSplit(viewport, S3_RADIUS);
+type Method = 'slerp' | 'nlerp' | 'euler';
+const METHODS: readonly Method[] = ['slerp', 'nlerp', 'euler'];
 
+/**
+ * The three bodies in a row, each on its anchor with the grey outlines of q_s and q_f and its
+ * method's label; q_s and q_f named at the SLERP body's outlines.
+ */
+function createBodies(root: THREE.Group, labels: LabelLayer) {
   const anchors = { slerp: new THREE.Group(), nlerp: new THREE.Group(), euler: new THREE.Group() };
   const bodies = {
     slerp: createChiralBody({ color: COLORS.slerp, accent: COLORS.slerp }),
     nlerp: createChiralBody({ color: COLORS.nlerp, accent: COLORS.nlerp }),
     euler: createChiralBody({ color: COLORS.euler, accent: COLORS.euler }),
   };
-  const ghostStart = new THREE.LineBasicMaterial({
-    color: COLORS.body,
-    transparent: true,
-    opacity: 0.35,
-    depthWrite: false,
-  });
-  const ghostEnd = new THREE.LineBasicMaterial({
-    color: COLORS.body,
-    transparent: true,
-    opacity: 0.7,
-    depthWrite: false,
-  });
+  const ghost = (opacity: number): THREE.LineBasicMaterial =>
+    new THREE.LineBasicMaterial({ color: COLORS.body, transparent: true, opacity, depthWrite: false });
+  const ghostStart = ghost(0.35);
+  const ghostEnd = ghost(0.7);
   const ghostsS: THREE.Group[] = [];
   const ghostsF: THREE.Group[] = [];
-  const methodLabels = {} as Record<'slerp' | 'nlerp' | 'euler', ReturnType<typeof labels.add>>;
-  for (const key of ['slerp', 'nlerp', 'euler'] as const) {
+  const methodLabels = {} as Record<Method, ReturnType<LabelLayer['add']>>;
+  for (const key of METHODS) {
     const a = anchors[key];
     a.position.set(POS[key], 0, 0);
     a.add(bodies[key]);
@@ -117,7 +107,7 @@ export function createView(viewport: Viewport): View {
     ghostsF.push(gf);
     a.add(gs, gf);
     root.add(a);
-    const l = labels.add(a, TEXT.method[key].en, COLORS[key], new THREE.Vector3(0, 0, -1.5), {
+    const l = labels.add(a, VIEW.method[key].en, COLORS[key], new THREE.Vector3(0, 0, -1.5), {
       priority: LABEL_PRIORITY.key,
     });
     l.element.classList.add('slerp-method-label');
@@ -129,7 +119,11 @@ export function createView(viewport: Viewport): View {
   const labelF = labels.add(ghostsF[0], 'q_f', undefined, new THREE.Vector3(0.75, 0, 0.75));
   labelS.element.classList.add('slerp-end-label');
   labelF.element.classList.add('slerp-end-label');
+  return { anchors, bodies, ghostsS, ghostsF, methodLabels };
+}
 
+/** The i, j, k axes at the SLERP body, with their labels. */
+function createLabelledAxes(root: THREE.Group, labels: LabelLayer): void {
   const axes = createAxes(1.5);
   root.add(axes);
   for (const [i, name] of (['i', 'j', 'k'] as const).entries()) {
@@ -141,25 +135,14 @@ export function createView(viewport: Viewport): View {
     );
     l.element.classList.add('slerp-axis-label');
   }
+}
 
-  // The point cloud of the "double family" x ↦ q_t x q̄_t on the SLERP body.
-  const cloudBase = sampleBodySurface(CLOUD_POINTS);
-  const cloudPositions = new Float32Array(CLOUD_POINTS * 3);
-  const cloudGeometry = new THREE.BufferGeometry();
-  const cloudAttr = new THREE.BufferAttribute(cloudPositions, 3);
-  cloudAttr.setUsage(THREE.DynamicDrawUsage);
-  cloudGeometry.setAttribute('position', cloudAttr);
-  cloudGeometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), 1.6);
-  const cloudMaterial = new THREE.PointsMaterial({ size: 4, sizeAttenuation: false });
-  const cloud = new THREE.Points(cloudGeometry, cloudMaterial);
-  cloud.name = 'slerp-cloud';
-  anchors.slerp.add(cloud);
-  // Labels keep off the bodies.
-  labels.avoid([bodies.slerp, bodies.nlerp, bodies.euler]);
-
-  // The projected S³ in the second panel: the SLERP arc, the arc not taken, the ends and q_t.
-  // The S³ panel leaves out "−1 (at infinity)": SLERP's arcs never go there, and on a phone the
-  // label fell over the bodies' labels. The double-cover scene is where −1 at infinity is explained.
+/**
+ * The projected S³ in the second panel: the SLERP arc, the arc not taken, the ends and q_t. It
+ * leaves out "−1 (at infinity)": SLERP's arcs never go there, and on a phone the label fell over the
+ * bodies' labels. The double-cover scene is where −1 at infinity is explained.
+ */
+function createS3Panel(split: Split) {
   const s3 = createS3Frame({ bound: S3_BOUND, labels: split.labels, infinityText: '' });
   split.scene.add(s3.group);
   const trace = createS3Trace(s3, { color: COLORS.slerp, maxPoints: SAMPLES, widthPx: 4 });
@@ -172,26 +155,106 @@ export function createView(viewport: Viewport): View {
   });
   s3.group.add(trace.object, otherTrace.object);
   const dotGeometry = new THREE.SphereGeometry(0.075, 20, 14);
-  const mkDot = (color: string, label: string | null): THREE.Mesh => {
+  const mkDot = (color: string, label: string): THREE.Mesh => {
     const m = new THREE.Mesh(dotGeometry, new THREE.MeshBasicMaterial({ color }));
     s3.group.add(m);
-    if (label) {
-      const l = split.labels.add(m, label, color, new THREE.Vector3(0.14, 0, 0.16), {
-        priority: LABEL_PRIORITY.key,
-      });
-      l.element.classList.add('slerp-s3-label');
-    }
+    const l = split.labels.add(m, label, color, new THREE.Vector3(0.14, 0, 0.16), {
+      priority: LABEL_PRIORITY.key,
+    });
+    l.element.classList.add('slerp-s3-label');
     return m;
   };
-  const dotQs = mkDot(COLORS.q, 'q_s');
-  const dotQf = mkDot(COLORS.q, 'q_f');
-  const dotMinusQf = mkDot(COLORS.minusQ, '−q_f');
-  const dotQt = mkDot(COLORS.slerp, 'q_t');
-  dotQt.scale.setScalar(1.3);
+  const dots = {
+    qs: mkDot(COLORS.q, 'q_s'),
+    qf: mkDot(COLORS.q, 'q_f'),
+    minusQf: mkDot(COLORS.minusQ, '−q_f'),
+    qt: mkDot(COLORS.slerp, 'q_t'),
+  };
+  dots.qt.scale.setScalar(1.3);
   const place = (m: THREE.Mesh, q: Quat): void => {
     m.visible = s3.project(q, _v) !== 'infinity';
     m.position.copy(_v);
   };
+  return {
+    dots,
+    place,
+    /** The paths and the ends of a new pair of ends. */
+    setPath(path: SlerpSnapshot['model']['path']): void {
+      trace.setPath(path.slerpQuats, SAMPLES);
+      if (path.otherQuats) otherTrace.setPath(path.otherQuats, SAMPLES);
+      otherTrace.object.visible = path.otherQuats !== null;
+      place(dots.qs, path.qs);
+      place(dots.qf, path.qf);
+      place(dots.minusQf, path.minusQf);
+    },
+    setTheme(th: ThemeName): void {
+      const px = THEME_VIEW[th].lineWidthPx;
+      s3.setLineWidth(px);
+      trace.setWidth(px + 2);
+      otherTrace.setWidth(px);
+    },
+    dispose(): void {
+      trace.dispose();
+      otherTrace.dispose();
+      s3.dispose();
+      dotGeometry.dispose();
+    },
+  };
+}
+
+/**
+ * Frames the visible bodies (and their labels) in the bodies' part of the view (`animate`: a
+ * glide; `canonical`: from VIEW_DIR, else from where the reader looks).
+ */
+function frameBodies(
+  viewport: Viewport,
+  split: Split,
+  anchors: Record<Method, THREE.Group>,
+  animate: boolean,
+  canonical: boolean,
+): void {
+  let x0 = Infinity;
+  let x1 = -Infinity;
+  for (const key of METHODS)
+    if (anchors[key].visible) {
+      // The SLERP body carries the i, j, k axes and their labels: a little more room.
+      const half = key === 'slerp' ? AXES_HALF : BODY_HALF;
+      x0 = Math.min(x0, POS[key] - half);
+      x1 = Math.max(x1, POS[key] + half);
+    }
+  const b = split.bodies;
+  const w = Math.max(1, viewport.host.clientWidth);
+  const h = Math.max(1, viewport.host.clientHeight);
+  // The row is wide and short: frame a sphere (frameBox fits one to the shorter side) of the radius
+  // at which the row's half-width fits the bodies' part's width and its half-height its height.
+  const halfW = (x1 - x0) / 2;
+  const halfH = (AXES_HALF + BODY_BELOW) / 2;
+  const S = Math.min(b.w, b.h);
+  const R = Math.max((halfW * S) / b.w, (halfH * S) / b.h);
+  const cx = (x0 + x1) / 2;
+  const cz = (AXES_HALF - BODY_BELOW) / 2;
+  const fill = Math.min(1, (FILL * S) / Math.min(w, h));
+  viewport.frameBox(
+    { min: [cx - R, 0, cz], max: [cx + R, 0, cz] },
+    { fill, animate, durationMs: 700, direction: canonical ? VIEW_DIR : undefined },
+  );
+}
+
+export function createView(viewport: Viewport): View {
+  const root = new THREE.Group();
+  root.name = 'slerp-scene';
+  viewport.scene.add(root);
+  const savedView = viewport.getView();
+  const labels = createLabelLayer(viewport);
+  const split = createSplit(viewport, S3_RADIUS);
+  const { anchors, bodies, ghostsS, ghostsF, methodLabels } = createBodies(root, labels);
+  createLabelledAxes(root, labels);
+  // The point cloud of the "double family" x ↦ q_t x q̄_t on the SLERP body.
+  const cloud = createCloud();
+  anchors.slerp.add(cloud.points);
+  // Labels keep off the bodies.
+  labels.avoid([bodies.slerp, bodies.nlerp, bodies.euler]);
+  const s3 = createS3Panel(split);
 
   let pathKey = '';
   let shownKey = '';
@@ -201,35 +264,10 @@ export function createView(viewport: Viewport): View {
   let lastW = -1;
   let lastH = -1;
 
-  /** Frames the visible bodies (and their labels) in the bodies' part of the view. */
   function frame(animate: boolean, canonical: boolean): void {
-    let x0 = Infinity;
-    let x1 = -Infinity;
-    for (const key of ['slerp', 'nlerp', 'euler'] as const)
-      if (anchors[key].visible) {
-        // The SLERP body carries the i, j, k axes and their labels: a little more room.
-        const half = key === 'slerp' ? AXES_HALF : BODY_HALF;
-        x0 = Math.min(x0, POS[key] - half);
-        x1 = Math.max(x1, POS[key] + half);
-      }
-    const b = split.bodies;
-    const w = Math.max(1, viewport.host.clientWidth);
-    const h = Math.max(1, viewport.host.clientHeight);
-    // The row is wide and short: frame a sphere (frameBox fits one to the shorter side) of the radius
-    // at which the row's half-width fits the bodies' part's width and its half-height its height.
-    const halfW = (x1 - x0) / 2;
-    const halfH = (AXES_HALF + BODY_BELOW) / 2;
-    const S = Math.min(b.w, b.h);
-    const R = Math.max((halfW * S) / b.w, (halfH * S) / b.h);
-    const cx = (x0 + x1) / 2;
-    const cz = (AXES_HALF - BODY_BELOW) / 2;
-    const fill = Math.min(1, (FILL * S) / Math.min(w, h));
-    viewport.frameBox(
-      { min: [cx - R, 0, cz], max: [cx + R, 0, cz] },
-      { fill, animate, durationMs: 700, direction: canonical ? VIEW_DIR : undefined },
-    );
-    lastW = w;
-    lastH = h;
+    frameBodies(viewport, split, anchors, animate, canonical);
+    lastW = Math.max(1, viewport.host.clientWidth);
+    lastH = Math.max(1, viewport.host.clientHeight);
   }
   // A resize (or the split) changes the space: frame again, from where the reader looks.
   const stopResize = viewport.onAfterRender(() => {
@@ -238,29 +276,19 @@ export function createView(viewport: Viewport): View {
     if ((w !== lastW || h !== lastH) && lastW > 0) frame(false, false);
   });
 
-  function setTheme(th: ThemeName): void {
-    cloudMaterial.color.set(THEME_VIEW[th].text);
-    cloudMaterial.size = th === 'projector' ? 5 : 3.5;
-    const px = THEME_VIEW[th].lineWidthPx;
-    s3.setLineWidth(px);
-    trace.setWidth(px + 2);
-    otherTrace.setWidth(px);
-    split.setTheme(th);
-  }
-
   return {
     split,
     update(snap) {
       const { params, step, lang, theme, model: m } = snap;
       if (theme !== lastTheme) {
         lastTheme = theme;
-        setTheme(theme);
+        cloud.setTheme(theme);
+        s3.setTheme(theme);
+        split.setTheme(theme);
       }
       if (lang !== lastLang) {
         lastLang = lang;
-        for (const key of ['slerp', 'nlerp', 'euler'] as const)
-          labels.setText(methodLabels[key], TEXT.method[key][lang]);
-        s3.setInfinityText(TEXT.infinity[lang]);
+        for (const key of METHODS) labels.setText(methodLabels[key], VIEW.method[key][lang]);
       }
       if (m.path.key !== pathKey) {
         pathKey = m.path.key;
@@ -268,12 +296,7 @@ export function createView(viewport: Viewport): View {
         for (const g of ghostsS) g.quaternion.copy(_q);
         toThreeQuaternion(params.qf, _q);
         for (const g of ghostsF) g.quaternion.copy(_q);
-        trace.setPath(m.path.slerpQuats, SAMPLES);
-        if (m.path.otherQuats) otherTrace.setPath(m.path.otherQuats, SAMPLES);
-        otherTrace.object.visible = m.path.otherQuats !== null;
-        place(dotQs, m.path.qs);
-        place(dotQf, m.path.qf);
-        place(dotMinusQf, m.path.minusQf);
+        s3.setPath(m.path);
       }
       const s3Step = S3_STEPS.includes(step);
       const nlerp = showsNlerp(params.compare);
@@ -300,19 +323,15 @@ export function createView(viewport: Viewport): View {
       bodies.nlerp.quaternion.copy(_q);
       toThreeQuaternion(s.euler, _q);
       bodies.euler.quaternion.copy(_q);
-      if (split.mode === 's3') place(dotQt, s.slerp);
-      rotatePoints(s.body, cloudBase, cloudPositions, CLOUD_POINTS);
-      cloudAttr.needsUpdate = true;
+      if (split.mode === 's3') s3.place(s3.dots.qt, s.slerp);
+      cloud.setOrientation(s.body);
       viewport.requestRender();
     },
     dispose() {
       stopResize();
-      trace.dispose();
-      otherTrace.dispose();
       s3.dispose();
       split.dispose();
       labels.dispose();
-      dotGeometry.dispose();
       root.removeFromParent();
       disposeObject(root);
       viewport.setView(savedView);
