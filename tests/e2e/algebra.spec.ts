@@ -85,7 +85,7 @@ test('a zero q from the URL falls back to the default with a notice; the erratum
   await openScene(page, 'scene=algebra&q=0,0,0,0&step=9&lang=en', 'algebra');
   await expect(page.locator('.notice')).toContainText('“q”');
   expect((await getState(page)).params.q).toEqual([1, 0, 1, 1]);
-  await expect(page.locator('.deriv-erratum').first()).toContainText('R̂_q');
+  await expect(page.locator('.deriv-erratum').first()).toContainText('R̂');
   await expect(page.locator('.deriv-erratum', { hasText: 'shear' })).toHaveCount(1);
   await setState(page, { step: 6 });
   await expect(page.locator('.deriv-erratum:visible')).toContainText('a₀');

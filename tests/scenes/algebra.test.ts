@@ -6,7 +6,18 @@
 import fc from 'fast-check';
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
-import { conj, leftMatrix, mul, norm, rightMatrix, rotationMatrix4 } from '../../src/math';
+import {
+  conj,
+  leftMatrix,
+  mul,
+  norm,
+  normSq,
+  rightMatrix,
+  rotationMatrix4,
+  scale,
+  vec3Cross,
+  vec3Dot,
+} from '../../src/math';
 import type { SceneState } from '../../src/kit/types';
 import { maxDiff, snapshotOf } from './helpers';
 import { D_SYMBOLIC, evalMatrix, L_SYMBOLIC, R_SYMBOLIC } from '../../src/scenes/algebra/derivation-symbolic';
@@ -152,7 +163,10 @@ describe('algebra scene: what the lecture prints and the page shows', () => {
     expect(s8[1]).toContain('D_q &= \\begin{pmatrix}a_0 & -a_1 & -a_2 & -a_3 \\\\ a_1 & a_0 & a_3 & -a_2');
     // Beside each: the live matrix (q = (1, (0, 1, 1)): the first row of L_q is 1, 0, −1, −1).
     expect(s8[0]).toContain('\\begin{pmatrix}1 & 0 & -1 & -1');
-    const s9 = scene.derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 9)).map((l) => l.tex);
+    // The block Â is set a size smaller with its columns a little closer (kerns between the entries).
+    const s9 = scene
+      .derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 9))
+      .map((l) => l.tex.replace(/\\mkern-?\d+mu /g, ''));
     expect(s9[0]).toContain('\\frac{1}{|q|^2}');
     expect(s9[0]).toContain('a_0^2 +a_1^2 -a_2^2 -a_3^2 & 2a_1a_2 -2a_0a_3 & 2a_1a_3 +2a_0a_2');
     expect(s9[0]).toContain('2a_1a_3 -2a_0a_2 & 2a_0a_1 +2a_2a_3 & a_0^2 -a_1^2 -a_2^2 +a_3^2');
@@ -213,7 +227,7 @@ describe('algebra scene: what the lecture prints and the page shows', () => {
       .derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 1))
       .map((l) => l.tex)
       .join(' ');
-    expect(s1).toMatch(/pq = \(p_0, .*\)\\,\(q_0, .*\) = \\bigl\(p_0 q_0 - /);
+    expect(s1).toMatch(/pq &= \(p_0, .*\)\\,\(q_0, .*\) \\\\ &= \\bigl\(p_0 q_0 - /);
     const s3 = scene
       .derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 3))
       .map((l) => l.tex)
@@ -267,5 +281,119 @@ describe('algebra scene: what the lecture prints and the page shows', () => {
     const pure = algebra.steps[5].preset as { p: number[]; q: number[] };
     expect(pure.p[0]).toBe(0);
     expect(pure.q[0]).toBe(0);
+  });
+});
+
+const vec = fc.tuple(comp, comp, comp);
+const lambda = fc.double({ min: -50, max: 50, noNaN: true }).filter((l) => Math.abs(l) > 1e-2);
+const texts = (step: number, lang: 'en' | 'es'): string =>
+  scene
+    .derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], step, lang))
+    .map((l) => `${l.title?.[lang]} ${l.note?.[lang] ?? ''} ${l.erratum?.[lang] ?? ''}`)
+    .join(' ');
+
+describe('algebra scene: the arguments and remarks the page adds to the lecture', () => {
+  it('|pq|² = pq·conj(pq) = p q q̄ p̄ = p |q|² p̄ = |p|²|q|², each link on src/math', () => {
+    fc.assert(
+      fc.property(quat, quat, (p, q) => {
+        const pq = mul(p, q);
+        const links = [
+          mul(pq, conj(pq)),
+          mul(mul(p, mul(q, conj(q))), conj(p)),
+          mul(scale(p, normSq(q)), conj(p)),
+          [normSq(p) * normSq(q), 0, 0, 0],
+        ];
+        const tol = 1e-9 * (1 + normSq(p) * normSq(q));
+        for (const l of links) expect(maxDiff(l, [normSq(pq), 0, 0, 0])).toBeLessThan(tol);
+        // The middle link: q q̄ is real, so it moves past p̄.
+        expect(maxDiff(mul(q, conj(q)), [normSq(q), 0, 0, 0])).toBeLessThan(1e-9 * (1 + normSq(q)));
+      }),
+    );
+  });
+  it('the multiplicative norm is argued by that chain, not by taking norms of (1), in both languages', () => {
+    const line = scene.derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 5)).find((l) => l.highlight)!;
+    expect(line.tex).toContain(
+      '|pq|^2 = pq\\,\\overline{pq} = p\\,q\\,\\bar q\\,\\bar p = p\\,|q|^2\\,\\bar p',
+    );
+    expect(line.note!.en).toMatch(
+      /the conjugate of a product is the product of the conjugates in the other order/,
+    );
+    expect(line.note!.es).toMatch(
+      /el conjugado de un producto es el producto de los conjugados en el otro orden/,
+    );
+    for (const lang of ['en', 'es'] as const)
+      expect(line.note![lang]).not.toMatch(/Taking norms|Tomando normas/);
+  });
+  it('(6) in mechanics: (0, r)(0, F) has the vector part r × F, the moment; (0, F)(0, d) the scalar part −F·d, minus the work', () => {
+    fc.assert(
+      fc.property(vec, vec, (a, b) => {
+        const prod = mul([0, ...a], [0, ...b]);
+        expect(maxDiff(prod, [-vec3Dot(a, b), ...vec3Cross(a, b)])).toBeLessThan(1e-9);
+      }),
+    );
+    const line = scene
+      .derivation(state([0, 1, 0, 0], [0, 0.5, 1, 1], 6))
+      .find((l) => l.title?.en.startsWith('The lecture’s remark on (6)'))!;
+    expect(line.tex).toContain('\\mathbf{M} = \\mathbf{r}\\times\\mathbf{F}');
+    expect(line.tex).toContain('W = \\mathbf{F}\\cdot\\mathbf{d}');
+    expect(line.note!.en).toContain('“the energy and the moment in mechanics”');
+    expect(line.note!.es).toContain('«la energía y el momento en mecánica»');
+  });
+  it('(b): R_λq = R_q for real λ ≠ 0, R_q = I only for real q, so R_p = R_q only for p ∥ q (ℝP³ goes one-to-one into SO(3))', () => {
+    fc.assert(
+      fc.property(nonzero, lambda, (q, l) => {
+        expect(maxDiff(rotationMatrix4(scale(q, l)), rotationMatrix4(q))).toBeLessThan(1e-9);
+      }),
+    );
+    const identity = rotationMatrix4([1, 0, 0, 0]);
+    fc.assert(
+      fc.property(nonzero, (q) => {
+        const real = Math.hypot(q[1], q[2], q[3]) <= 1e-12 * norm(q);
+        if (real) expect(maxDiff(rotationMatrix4(q), identity)).toBeLessThan(1e-12);
+        else if (Math.hypot(q[1], q[2], q[3]) > 1e-3 * norm(q))
+          expect(maxDiff(rotationMatrix4(q), identity)).toBeGreaterThan(1e-7);
+      }),
+    );
+    fc.assert(
+      fc.property(nonzero, nonzero, (p, q) => {
+        const cos = Math.abs(p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3]) / (norm(p) * norm(q));
+        fc.pre(cos < 0.999);
+        expect(maxDiff(rotationMatrix4(p), rotationMatrix4(q))).toBeGreaterThan(1e-6);
+      }),
+    );
+    for (const [lang, question, space] of [
+      [
+        'en',
+        '“Have you seen this kind of quotient in general topology or linear geometry?”',
+        'the real projective space of dimension 3, ℝP³',
+      ],
+      [
+        'es',
+        '«¿Han visto este tipo de cociente en topología general o en geometría lineal?»',
+        'el espacio proyectivo real de dimensión 3, ℝP³',
+      ],
+    ] as const) {
+      expect(texts(9, lang)).toContain(question);
+      expect(texts(9, lang)).toContain(space);
+    }
+    const tex = scene
+      .derivation(state([0.5, 1, 0, 0], [1, 0, 1, 1], 9))
+      .map((l) => l.tex)
+      .join(' ');
+    expect(tex).toContain('R_{\\lambda q} = R_q');
+    expect(tex).toContain('(\\mathbb{H}\\setminus\\{0\\})/\\mathbb{R}^* = \\mathbb{R}P^3');
+  });
+  it('no raw subscript, no e-notation, no a0 in what a student reads of the scene, in both languages', () => {
+    for (const lang of ['en', 'es'] as const) {
+      const all = [algebra.title[lang], algebra.summary[lang], ...algebra.steps.map((s) => s.title[lang])];
+      for (let step = 1; step <= algebra.steps.length; step++) {
+        all.push(texts(step, lang), scene.describe(state([0.5, 1, 0, 0], [1, 0, 1, 1], step, lang)));
+      }
+      for (const t of all) {
+        expect(t).not.toMatch(/[A-Za-zα-ω]_[A-Za-z0-9{]/);
+        expect(t).not.toMatch(/\d(?:\.\d+)?e[-+−]?\d/i);
+        expect(t).not.toMatch(/\b[a-z]\d\b/);
+      }
+    }
   });
 });

@@ -120,3 +120,19 @@ export function entryTex(e: Entry): string {
 export function symbolicTex(m: SymbolicMatrix): string {
   return `\\begin{pmatrix}${m.map((row) => row.map(entryTex).join(' & ')).join(' \\\\ ')}\\end{pmatrix}`;
 }
+
+/** Pulls a column's entries this far towards the one before (a narrow panel's matrix, KaTeX mu). */
+const TIGHT_COLUMN_MU = -8;
+
+/**
+ * The lower-right 3×3 block of a 4×4 matrix (the Â of R_q), set a size smaller and its columns a
+ * little closer, so that the printed entries fit a side panel's column without sideways scrolling.
+ */
+export function symbolicBlockTex(m: SymbolicMatrix): string {
+  const rows = m
+    .slice(1)
+    .map((row) =>
+      row.slice(1).map((e, c) => (c === 0 ? entryTex(e) : `\\mkern${TIGHT_COLUMN_MU}mu ${entryTex(e)}`)),
+    );
+  return `{\\small\\begin{pmatrix}${rows.map((r) => r.join(' & ')).join(' \\\\ ')}\\end{pmatrix}}`;
+}

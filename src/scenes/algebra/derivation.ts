@@ -21,7 +21,7 @@ import {
 import type { DerivationLine, Text } from '../../kit/types';
 import { unitName, type AlgebraSnapshot } from './model';
 import { DERIVATION, DERIVATION_TEX } from './strings';
-import { D_SYMBOLIC, L_SYMBOLIC, R_SYMBOLIC, symbolicTex } from './derivation-symbolic';
+import { D_SYMBOLIC, L_SYMBOLIC, R_SYMBOLIC, symbolicBlockTex, symbolicTex } from './derivation-symbolic';
 
 const I = colored('i', '\\mathbf{i}');
 const J = colored('j', '\\mathbf{j}');
@@ -91,7 +91,7 @@ function definitionLines({ model: m }: AlgebraSnapshot): DerivationLine[] {
     ),
     line(
       DERIVATION.productTitle,
-      `pq = (p_0, ${X})\\,(q_0, ${Y}) = \\bigl(p_0 q_0 - ${X}\\cdot${Y},\\; p_0 ${Y} + q_0 ${X} + ${XY}\\bigr)`,
+      `\\begin{aligned} pq &= (p_0, ${X})\\,(q_0, ${Y}) \\\\ &= \\bigl(p_0 q_0 - ${X}\\cdot${Y},\\; p_0 ${Y} + q_0 ${X} + ${XY}\\bigr) \\end{aligned}`,
       { highlight: true, note: DERIVATION.productNote },
     ),
     line(
@@ -145,10 +145,7 @@ function polarLines({ model: m, lang }: AlgebraSnapshot): DerivationLine[] {
     ),
     line(
       DERIVATION.polarTitle,
-      gathered(
-        `\\frac{q}{|q|} = ${quatTex(m.qUnit)} = \\Bigl(\\cos\\tfrac{\\theta}{2},\\ ${sin}\\tfrac{\\theta}{2}\\,\\mathbf{n}\\Bigr)`,
-        `\\theta = ${degTex(m.angleRad)}, \\qquad \\mathbf{n} = ${colored('axis', vecTex(m.axis))}`,
-      ),
+      `\\begin{aligned} \\frac{q}{|q|} &= \\Bigl(\\cos\\tfrac{\\theta}{2},\\ ${sin}\\tfrac{\\theta}{2}\\,\\mathbf{n}\\Bigr) \\\\ &= ${quatTex(m.qUnit)} \\\\ \\theta &= ${degTex(m.angleRad)}, \\qquad \\mathbf{n} = ${colored('axis', vecTex(m.axis))} \\end{aligned}`,
       { highlight: true, note: polarNote },
     ),
   ];
@@ -187,15 +184,17 @@ function groupLines({ model: m }: AlgebraSnapshot): DerivationLine[] {
     line(
       DERIVATION.multTitle,
       gathered(
-        `|pq| = ${num(m.normPQ)} = |p|\\,|q| = ${num(m.normP)} \\cdot ${num(m.normQ)}`,
+        '|pq|^2 = pq\\,\\overline{pq} = p\\,q\\,\\bar q\\,\\bar p = p\\,|q|^2\\,\\bar p = |p|^2\\,|q|^2',
         `\\overline{pq} = \\bar q\\,\\bar p = ${quatTex(m.qBarpBar)}`,
+        `|pq| = ${num(m.normPQ)} = |p|\\,|q| = ${num(m.normP)} \\cdot ${num(m.normQ)}`,
       ),
       { highlight: true, note: DERIVATION.multNote },
     ),
     line(
       DERIVATION.groupTitle,
       gathered(
-        `q = z + w\\,${J} \\;\\longmapsto\\; \\begin{pmatrix} z & w \\\\ -\\bar w & \\bar z \\end{pmatrix} = \\begin{pmatrix} ${complexTex(q[0], q[1])} & ${complexTex(q[2], q[3])} \\\\ ${complexTex(-q[2], q[3])} & ${complexTex(q[0], -q[1])} \\end{pmatrix}`,
+        `q = z + w\\,${J} \\;\\longmapsto\\; \\begin{pmatrix} z & w \\\\ -\\bar w & \\bar z \\end{pmatrix}`,
+        `= \\begin{pmatrix} ${complexTex(q[0], q[1])} & ${complexTex(q[2], q[3])} \\\\ ${complexTex(-q[2], q[3])} & ${complexTex(q[0], -q[1])} \\end{pmatrix}`,
         '\\det = |z|^2 + |w|^2 = |q|^2, \\qquad \\mathbb{S}^3 \\cong SU(2)',
       ),
       { note: DERIVATION.groupNote },
@@ -216,8 +215,17 @@ function pureLines({ model: m, lang }: AlgebraSnapshot): DerivationLine[] {
     ),
     line(
       DERIVATION.pureTitle,
-      `\\begin{aligned} (0, ${X})(0, ${Y}) &= (-${X}\\cdot${Y},\\ ${XY}) = ${quatTex(m.xy)} \\\\ (0, ${Y})(0, ${X}) &= (-${X}\\cdot${Y},\\ -${XY}) = ${quatTex(m.yx)} \\end{aligned}`,
+      `\\begin{aligned} (0, ${X})(0, ${Y}) &= (-${X}\\cdot${Y},\\ ${XY}) \\\\ &= ${quatTex(m.xy)} \\\\ (0, ${Y})(0, ${X}) &= (-${X}\\cdot${Y},\\ -${XY}) \\\\ &= ${quatTex(m.yx)} \\end{aligned}`,
       { highlight: true, note: filled(DERIVATION.pureNote, { dot: fmt(-m.dotXY) }) },
+    ),
+    line(
+      DERIVATION.mechanicsTitle,
+      gathered(
+        '(0, \\mathbf{r})\\,(0, \\mathbf{F}) = (-\\mathbf{r}\\cdot\\mathbf{F},\\ \\mathbf{M})',
+        '(0, \\mathbf{F})\\,(0, \\mathbf{d}) = (-W,\\ \\mathbf{F}\\times\\mathbf{d})',
+        '\\mathbf{M} = \\mathbf{r}\\times\\mathbf{F}, \\qquad W = \\mathbf{F}\\cdot\\mathbf{d}',
+      ),
+      { note: DERIVATION.mechanicsNote },
     ),
   ];
 }
@@ -267,8 +275,9 @@ function rotationLines({ model: m }: AlgebraSnapshot): DerivationLine[] {
     line(
       DERIVATION.rotTitle,
       gathered(
-        `R_q = \\frac{1}{|q|^2} ${symbolicTex(R_SYMBOLIC)}`,
-        `= ${matTex(m.Rq, 4, 4)} = L_q D_{q^{-1}}`,
+        `R_q = \\begin{pmatrix} 1 & 0 \\\\ 0 & \\hat A \\end{pmatrix} = L_q D_{q^{-1}}, \\qquad \\hat A = \\frac{1}{|q|^2}\\,\\times`,
+        symbolicBlockTex(R_SYMBOLIC),
+        `R_q = ${matTex(m.Rq, 4, 4)}`,
       ),
       { highlight: true, note: DERIVATION.rotNote, erratum: DERIVATION.rotErratum },
     ),
@@ -281,13 +290,28 @@ function rotationLines({ model: m }: AlgebraSnapshot): DerivationLine[] {
       { note: DERIVATION.pureStayNote, erratum: DERIVATION.pureStayErratum },
     ),
     line(
+      DERIVATION.quotientTitle,
+      gathered(
+        'R_{\\lambda q} = R_q \\quad (\\lambda \\in \\mathbb{R},\\ \\lambda \\ne 0)',
+        '(\\mathbb{H}\\setminus\\{0\\})/\\mathbb{R}^* = \\mathbb{R}P^3 \\cong \\mathbb{S}^3/\\{\\pm 1\\}',
+        '[q] \\longmapsto R_q :\\ \\mathbb{R}P^3 \\hookrightarrow SO(3)',
+      ),
+      { note: DERIVATION.quotientNote },
+    ),
+    line(
       DERIVATION.blockTitle,
-      `\\hat A = ${matTex(m.Ahat, 3, 3)}, \\qquad \\hat A^{\\mathsf T}\\hat A = I, \\quad \\det \\hat A = ${num(m.detA)}`,
+      gathered(
+        `\\hat A = ${matTex(m.Ahat, 3, 3)}`,
+        `\\hat A^{\\mathsf T}\\hat A = I, \\qquad \\det \\hat A = ${num(m.detA)}`,
+      ),
       { note: filled(DERIVATION.blockNote, { deg: fmt(deg, 1) }), erratum: DERIVATION.blockErratum },
     ),
     line(
       DERIVATION.kindsTitle,
-      `\\underbrace{\\begin{pmatrix} 1 & 0 \\\\ 0 & \\hat A \\end{pmatrix}}_{R_q :\\, \\mathbb{H} \\to \\mathbb{H}} \\begin{pmatrix} r_0 \\\\ \\mathbf{r} \\end{pmatrix} = \\begin{pmatrix} r_0 \\\\ \\hat A\\,\\mathbf{r} \\end{pmatrix} \\qquad \\underbrace{\\begin{pmatrix} 1 & 0 \\\\ \\mathbf{v} & \\hat A \\end{pmatrix}}_{T :\\, \\mathbb{R}^3 \\to \\mathbb{R}^3} \\begin{pmatrix} 1 \\\\ \\mathbf{P} \\end{pmatrix} = \\begin{pmatrix} 1 \\\\ \\hat A\\,\\mathbf{P} + \\mathbf{v} \\end{pmatrix}`,
+      gathered(
+        '\\underbrace{\\begin{pmatrix} 1 & 0 \\\\ 0 & \\hat A \\end{pmatrix}}_{R_q :\\, \\mathbb{H} \\to \\mathbb{H}} \\begin{pmatrix} r_0 \\\\ \\mathbf{r} \\end{pmatrix} = \\begin{pmatrix} r_0 \\\\ \\hat A\\,\\mathbf{r} \\end{pmatrix}',
+        '\\underbrace{\\begin{pmatrix} 1 & 0 \\\\ \\mathbf{v} & \\hat A \\end{pmatrix}}_{T :\\, \\mathbb{R}^3 \\to \\mathbb{R}^3} \\begin{pmatrix} 1 \\\\ \\mathbf{P} \\end{pmatrix} = \\begin{pmatrix} 1 \\\\ \\hat A\\,\\mathbf{P} + \\mathbf{v} \\end{pmatrix}',
+      ),
       { note: DERIVATION.kindsNote },
     ),
   ];

@@ -10,8 +10,8 @@ export default defineScene({
   order: 1,
   title: { en: 'Quaternion algebra', es: 'Álgebra de cuaterniones' },
   summary: {
-    en: 'Lecture 1.1–1.2: the product, norms, i, j, k, and the matrices L_q, D_q, R_q.',
-    es: 'Lección 1.1–1.2: el producto, las normas, i, j, k y las matrices L_q, D_q, R_q.',
+    en: 'Lecture 1.1–1.2: the product, norms, i, j, k, and the matrices of p ↦ qp, p ↦ pq and r ↦ q r q⁻¹.',
+    es: 'Lección 1.1–1.2: el producto, las normas, i, j, k y las matrices de p ↦ qp, p ↦ pq y r ↦ q r q⁻¹.',
   },
   params: PARAMS,
   steps: STEPS,
