@@ -8,6 +8,7 @@ import { PARAMS, type Params } from '../../src/scenes/slerp/params';
 import { unitQuat as unitQuatArb } from '../arbitraries';
 import * as scene from '../../src/scenes/slerp/scene';
 import { derive, derivation, describe as describeScene } from '../../src/scenes/slerp/scene';
+import { sciText } from '../../src/scenes/slerp/derivation';
 import { createSample, pathModel, sampleAt, SAMPLES, type SlerpSnapshot } from '../../src/scenes/slerp/model';
 import { sceneState, defaultsOf, snapshotOf } from './helpers';
 import { PANEL, richParts, VIEW } from '../../src/scenes/slerp/strings';
@@ -356,6 +357,84 @@ describe('slerp scene: what a student reads', () => {
     expect(kept.map((l) => l.tex).join(' ')).toContain('\\text{se conserva}');
     const raw = derivation(state({ shortest: false }, { step: 4, lang: 'es' }));
     expect(raw.map((l) => l.tex).join(' ')).toContain('\\text{la fórmula tal cual: }');
+  });
+
+  it('no programmer notation in plain text or the panel: 3.1·10⁻⁷, not 3.1e-7; a₀, not a0', () => {
+    const panel = [...Object.values(PANEL), ...Object.values(VIEW)].flatMap((v) =>
+      Array.isArray(v) ? v : 'es' in v ? [v] : Object.values(v),
+    ) as { en: string; es: string }[];
+    for (const lang of ['en', 'es'] as const)
+      for (const t of [...all(lang).text, ...panel.map((p) => p[lang])]) {
+        expect(t, t).not.toMatch(/\d(?:\.\d+)?e[-+−]?\d/i);
+        expect(t, t).not.toMatch(/\b[a-z]\d\b/);
+      }
+    expect(sciText(3.04e-7)).toBe('3.0·10⁻⁷');
+    expect(sciText(-1.1e-16)).toBe('−1.1·10⁻¹⁶');
+    expect(sciText(2.5e12)).toBe('2.5·10¹²');
+    expect(sciText(0)).toBe('0');
+    const norm = derivation(state({}, { step: 2 })).find((l) => l.title?.en.startsWith('The path stays'))!;
+    expect(norm.note!.en).toMatch(/Its norm minus 1 is (0|−?\d\.\d·10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+) in float64/);
+  });
+
+  it('the lecture’s basketball remark, at the first step, in both languages', () => {
+    const ends = derivation(state({}, { step: 1 }))[0];
+    expect(ends.highlight).toBe(true);
+    expect(ends.note!.en).toContain('the most probable trajectory of a basketball throw');
+    expect(ends.note!.en).toContain('a parabola, is a path of positions, which SLERP does not give');
+    expect(ends.note!.es).toContain('la trayectoria más probable de un lanzamiento a canasta');
+    expect(ends.note!.es).toContain('una parábola, es un camino de posiciones, que SLERP no da');
+  });
+
+  it('the weights’ Taylor series s(1 + (1 − s²)θ²/6) is sin(sθ)/sin θ to order θ⁴ (the near-equal note)', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: 1e-4, max: 1e-2, noNaN: true }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (th, s) => {
+          const series = s * (1 + ((1 - s * s) * th * th) / 6);
+          expect(Math.abs(series - Math.sin(s * th) / Math.sin(th))).toBeLessThan(th ** 4);
+        },
+      ),
+    );
+  });
+
+  it('|q_t|² = α cos(tθ) + μ cos((1 − t)θ) = (sin((1 − t)θ) cos(tθ) + cos((1 − t)θ) sin(tθ))/sin θ = 1', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: 1e-3, max: Math.PI - 1e-3, noNaN: true }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (th, t) => {
+          const a = Math.sin((1 - t) * th) / Math.sin(th);
+          const m = Math.sin(t * th) / Math.sin(th);
+          const middle =
+            (Math.sin((1 - t) * th) * Math.cos(t * th) + Math.cos((1 - t) * th) * Math.sin(t * th)) /
+            Math.sin(th);
+          expect(a * Math.cos(t * th) + m * Math.cos((1 - t) * th)).toBeCloseTo(middle, 9);
+          expect(middle).toBeCloseTo(1, 9);
+        },
+      ),
+    );
+  });
+
+  it('where |q_s·q_f| < 0.7 (sin θ > 0.7) slerp is the lecture’s formula as printed', () => {
+    fc.assert(
+      fc.property(unitQuatArb, unitQuatArb, fc.double({ min: 0, max: 1, noNaN: true }), (qs, qf, t) => {
+        const c = qs[0] * qf[0] + qs[1] * qf[1] + qs[2] * qf[2] + qs[3] * qf[3];
+        fc.pre(Math.abs(c) < 0.7);
+        const th = Math.acos(c);
+        const a = Math.sin((1 - t) * th) / Math.sin(th);
+        const m = Math.sin(t * th) / Math.sin(th);
+        const f = c < 0 ? -1 : 1;
+        // The short arc: the printed formula with the end flipped when the dot product is negative.
+        const thf = Math.acos(f * c);
+        const af = Math.sin((1 - t) * thf) / Math.sin(thf);
+        const mf = Math.sin(t * thf) / Math.sin(thf);
+        const got = slerp(qs, qf, t, { shortestArc: false });
+        for (let i = 0; i < 4; i++) expect(got[i]).toBeCloseTo(a * qs[i] + m * qf[i], 12);
+        const short = slerp(qs, qf, t);
+        for (let i = 0; i < 4; i++) expect(short[i]).toBeCloseTo(af * qs[i] + mf * f * qf[i], 12);
+      }),
+    );
   });
 
   it('panel strings with subscripts are written with real subscripts (richParts)', () => {

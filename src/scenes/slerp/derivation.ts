@@ -20,10 +20,29 @@ export function sciTex(x: number, digits = 1): string {
   return `${num(m, digits)} \\times 10^{${e}}`;
 }
 
-/** Plain-text scientific notation for prose: 3.1e-7 (−0 and non-finite values as `fmt` writes them). */
+const SUPERSCRIPT: Readonly<Record<string, string>> = {
+  '-': '⁻',
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
+};
+
+/**
+ * Scientific notation for prose, as a reader writes it: 3.1·10⁻⁷, −1.1·10⁻¹⁶ (a real minus, the
+ * exponent in superscript digits); 0 and non-finite values as `fmt` writes them.
+ */
 export function sciText(x: number): string {
   if (!Number.isFinite(x) || x === 0) return fmt(x);
-  return x.toExponential(1).replace('-', '−');
+  const [mant, exp] = x.toExponential(1).split('e');
+  const power = String(Number(exp)).replace(/[-0-9]/g, (c) => SUPERSCRIPT[c]);
+  return `${mant.replace('-', '−')}·10${power}`;
 }
 
 const FRAMES: Text = {
@@ -51,7 +70,7 @@ function endsLines({ step, params, model: m }: SlerpSnapshot): DerivationLine[] 
     {
       title: DERIVATION.endsTitle,
       get tex() {
-        return `q_s = ${quatTex(params.qs)},\\quad q_f = ${quatTex(params.qf)}`;
+        return `\\begin{aligned} q_s &= ${quatTex(params.qs)} \\\\ q_f &= ${quatTex(params.qf)} \\end{aligned}`;
       },
       note: filled(DERIVATION.endsNote, { deg: deg(m.path.rotationBetween) }),
       highlight: step === 1,
@@ -76,7 +95,7 @@ function arcLines({ step, params, lang, model: m }: SlerpSnapshot): DerivationLi
     },
     {
       title: DERIVATION.systemTitle,
-      tex: `\\cos(t\\theta) = \\alpha + \\mu\\cos\\theta,\\qquad \\cos((1-t)\\theta) = \\alpha\\cos\\theta + \\mu`,
+      tex: `\\begin{aligned} \\cos(t\\theta) &= \\alpha + \\mu\\cos\\theta \\\\ \\cos((1-t)\\theta) &= \\alpha\\cos\\theta + \\mu \\end{aligned}`,
       note: DERIVATION.systemNote,
       highlight,
     },
@@ -85,7 +104,7 @@ function arcLines({ step, params, lang, model: m }: SlerpSnapshot): DerivationLi
     lines.push({
       title: DERIVATION.antipodalTitle,
       get tex() {
-        return `q_f = -q_s:\\quad q_t = \\cos(\\pi t)\\,q_s + ${sin}(\\pi t)\\,q_s\\mathbf{i} = ${quatTex(m.sample.slerp)}`;
+        return `\\begin{aligned} q_f &= -q_s: \\\\ q_t &= \\cos(\\pi t)\\,q_s + ${sin}(\\pi t)\\,q_s\\mathbf{i} \\\\ &= ${quatTex(m.sample.slerp)} \\end{aligned}`;
       },
       note: DERIVATION.antipodalNote,
       highlight,
@@ -95,7 +114,7 @@ function arcLines({ step, params, lang, model: m }: SlerpSnapshot): DerivationLi
       {
         title: filled(DERIVATION.weightsTitle, { t: num(params.t, 2) }),
         get tex() {
-          return `\\alpha(t) = \\frac{${sin}((1-t)\\theta)}{${sin}\\theta} = ${num(m.alpha, 4)},\\qquad \\mu(t) = \\frac{${sin}(t\\theta)}{${sin}\\theta} = ${num(m.mu, 4)}`;
+          return `\\begin{aligned} \\alpha(t) &= \\frac{${sin}((1-t)\\theta)}{${sin}\\theta} = ${num(m.alpha, 4)} \\\\ \\mu(t) &= \\frac{${sin}(t\\theta)}{${sin}\\theta} = ${num(m.mu, 4)} \\end{aligned}`;
         },
         note: arc.regime === 'near-equal' ? DERIVATION.nearEqualNote : undefined,
         highlight,
@@ -103,7 +122,7 @@ function arcLines({ step, params, lang, model: m }: SlerpSnapshot): DerivationLi
       {
         title: DERIVATION.pointTitle,
         get tex() {
-          return `q_t = \\alpha\\,q_s + \\mu\\,${flipTex} = ${colored('slerp', quatTex(m.sample.slerp))}`;
+          return `\\begin{aligned} q_t &= \\alpha\\,q_s + \\mu\\,${flipTex} \\\\ &= ${colored('slerp', quatTex(m.sample.slerp))} \\end{aligned}`;
         },
         highlight,
       },
@@ -111,9 +130,10 @@ function arcLines({ step, params, lang, model: m }: SlerpSnapshot): DerivationLi
   lines.push({
     title: DERIVATION.normTitle,
     get tex() {
+      const root = `|q_t| &= ${num(m.norm, 12)}`;
       return arc.regime === 'antipodal'
-        ? `|q_t|^2 = \\cos^2(\\pi t) + ${sin}^2(\\pi t) = ${num(m.normIdentity, 6)},\\qquad |q_t| = ${num(m.norm, 12)}`
-        : `|q_t|^2 = \\alpha\\cos(t\\theta) + \\mu\\cos((1-t)\\theta) = \\frac{${sin}\\theta}{${sin}\\theta} = ${num(m.normIdentity, 6)},\\qquad |q_t| = ${num(m.norm, 12)}`;
+        ? `\\begin{aligned} |q_t|^2 &= \\cos^2(\\pi t) + ${sin}^2(\\pi t) = ${num(m.normIdentity, 6)} \\\\ ${root} \\end{aligned}`
+        : `\\begin{aligned} |q_t|^2 &= \\alpha\\cos(t\\theta) + \\mu\\cos((1-t)\\theta) \\\\ &= \\frac{${sin}((1-t)\\theta)\\cos(t\\theta) + \\cos((1-t)\\theta)\\,${sin}(t\\theta)}{${sin}\\theta} \\\\ &= \\frac{${sin}\\theta}{${sin}\\theta} = ${num(m.normIdentity, 6)} \\\\ ${root} \\end{aligned}`;
     },
     note: filled(DERIVATION.normNote, { err: sciText(m.norm - 1) }),
     highlight,
@@ -128,14 +148,17 @@ function speedLines({ step, params, model: m }: SlerpSnapshot): DerivationLine[]
     {
       title: filled(DERIVATION.speedTitle, { t: num(params.t, 2) }),
       get tex() {
-        const parts = [
-          `|\\omega_{\\mathrm{SLERP}}| = 2|\\dot q_t| = 2\\theta = ${colored('slerp', num(m.speeds.slerp, 3))}`,
-        ];
+        // SLERP's speed on a row of its own, the comparisons on the next (two rows: the stage
+        // caption shows this line too, and each row costs the view height there).
+        const others: string[] = [];
         if (showsNlerp(params.compare))
-          parts.push(`|\\omega_{\\mathrm{NLERP}}| = ${colored('nlerp', num(m.speeds.nlerp, 3))}`);
+          others.push(`|\\omega_{\\mathrm{NLERP}}| = ${colored('nlerp', num(m.speeds.nlerp, 3))}`);
         if (showsEuler(params.compare))
-          parts.push(`|\\omega_{\\mathrm{Euler}}| = ${colored('euler', num(m.speeds.euler, 3))}`);
-        return parts.join(',\\quad ');
+          others.push(`|\\omega_{\\mathrm{Euler}}| = ${colored('euler', num(m.speeds.euler, 3))}`);
+        return gathered(
+          `|\\omega_{\\mathrm{SLERP}}| = 2|\\dot q_t| = 2\\theta = ${colored('slerp', num(m.speeds.slerp, 3))}`,
+          ...(others.length ? [others.join(',\\qquad ')] : []),
+        );
       },
       note: filled(DERIVATION.speedNote, {
         slerp: deg(totals.slerp),
@@ -160,7 +183,10 @@ function shortArcLines({ step, params, lang, model: m }: SlerpSnapshot): Derivat
         if (!params.shortest)
           return `${textTex(DERIVATION.raw, lang)} q_s\\cdot q_f = ${num(d, 4)},\\quad 2\\theta = ${degTex(2 * arc.theta, 1)}`;
         if (d < 0)
-          return `q_s\\cdot q_f = ${num(d, 4)} < 0 \\;\\Rightarrow\\; q_f \\to ${colored('minusQ', '-q_f')} = ${quatTex(qfEnd)}`;
+          return gathered(
+            `q_s\\cdot q_f = ${num(d, 4)} < 0`,
+            `\\Rightarrow\\; q_f \\to ${colored('minusQ', '-q_f')} = ${quatTex(qfEnd)}`,
+          );
         if (d === 0) return `q_s\\cdot q_f = 0:\\ ${textTex(DERIVATION.tie, lang)}`;
         return `q_s\\cdot q_f = ${num(d, 4)} \\ge 0:\\ q_f\\ ${textTex(DERIVATION.kept, lang)}`;
       },
@@ -192,9 +218,9 @@ function precisionLines({ step, params, model: m }: SlerpSnapshot): DerivationLi
       title: DERIVATION.precisionTitle,
       get tex() {
         return gathered(
-          `\\varepsilon(q_t,\\ \\text{f32}) \\le ${sciTex(direct)}\\ \\text{rad}`,
-          `\\varepsilon(q\\leftarrow q\\,dq,\\ \\text{f32}) = ${sciTex(acc32)}\\ \\text{rad}`,
-          `\\varepsilon(q\\leftarrow q\\,dq,\\ \\text{f64}) = ${sciTex(acc64)}\\ \\text{rad}`,
+          `\\varepsilon(q_t,\\ \\text{float32}) \\le ${sciTex(direct)}\\ \\text{rad}`,
+          `\\varepsilon(q\\leftarrow q\\,dq,\\ \\text{float32}) = ${sciTex(acc32)}\\ \\text{rad}`,
+          `\\varepsilon(q\\leftarrow q\\,dq,\\ \\text{float64}) = ${sciTex(acc64)}\\ \\text{rad}`,
         );
       },
       note: filledEach(DERIVATION.precisionNote, (l) => ({

@@ -16,8 +16,8 @@ export const PARAMS = {
     normalize: true,
     label: { en: 'Start orientation', es: 'Orientación inicial' },
     help: {
-      en: 'The start of the path (t = 0): a0,a1,a2,a3, scalar first',
-      es: 'El inicio del camino (t = 0): a0,a1,a2,a3, escalar primero',
+      en: 'The start of the path (t = 0): four numbers a₀, a₁, a₂, a₃, scalar first',
+      es: 'El inicio del camino (t = 0): cuatro números a₀, a₁, a₂, a₃, el escalar primero',
     },
   },
   qf: {
@@ -27,8 +27,8 @@ export const PARAMS = {
     normalize: true,
     label: { en: 'Final orientation', es: 'Orientación final' },
     help: {
-      en: 'The end of the path (t = 1): a0,a1,a2,a3, scalar first',
-      es: 'El final del camino (t = 1): a0,a1,a2,a3, escalar primero',
+      en: 'The end of the path (t = 1): four numbers a₀, a₁, a₂, a₃, scalar first',
+      es: 'El final del camino (t = 1): cuatro números a₀, a₁, a₂, a₃, el escalar primero',
     },
   },
   t: {
