@@ -11,8 +11,8 @@ import type { Lang } from '../../kit/types';
 import { planeCoordinates } from '../../math/interpolation';
 import { SAMPLES, showsEuler, showsNlerp, type PathModel, type Sample } from './model';
 import type { Compare } from './params';
-import { movable } from './plots';
-import { TEXT, richParts } from './strings';
+import { movable } from './panel-charts';
+import { PANEL, richParts } from './strings';
 
 const CX = 200;
 const CY = 150;
@@ -52,7 +52,7 @@ export function circleFigure(m: PathModel, compare: Compare, lang: Lang): Circle
     class: 'slerp-circle-svg',
     viewBox: '0 0 400 300',
     role: 'img',
-    'aria-label': TEXT.circleDesc[lang].replace(/_/g, ''),
+    'aria-label': PANEL.circleDesc[lang].replace(/_/g, ''),
   });
   s.append(
     svg('circle', { class: 'slerp-great-circle', cx: CX, cy: CY, r: R }),
@@ -79,7 +79,7 @@ export function circleFigure(m: PathModel, compare: Compare, lang: Lang): Circle
           y: CY - (R - 28) * Math.sin(mid) + 6,
           'text-anchor': 'middle',
         },
-        TEXT.otherArc[lang],
+        PANEL.otherArc[lang],
       ),
     );
   }
@@ -129,7 +129,7 @@ export function circleFigure(m: PathModel, compare: Compare, lang: Lang): Circle
     svg(
       'text',
       { class: 'slerp-circle-caption', x: 8, y: 292 },
-      `θ = ${fmt(th, 1, { trim: false })}°,  2θ = ${fmt(2 * th, 1, { trim: false })}°${long ? ` — ${TEXT.longWay[lang]}` : ''}`,
+      `θ = ${fmt(th, 1, { trim: false })}°,  2θ = ${fmt(2 * th, 1, { trim: false })}°${long ? ` — ${PANEL.longWay[lang]}` : ''}`,
     ),
   );
   const xy: [number, number] = [0, 0];

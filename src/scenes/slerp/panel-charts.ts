@@ -12,7 +12,7 @@ import type { Lang } from '../../kit/types';
 import type { PrecisionDrift } from '../../math/interpolation';
 import { maxOf, showsEuler, showsNlerp, type PathModel } from './model';
 import type { Compare, Precision } from './params';
-import { TEXT } from './strings';
+import { PANEL, VIEW } from './strings';
 
 type Method = 'slerp' | 'nlerp' | 'euler';
 const DASH = { slerp: 'solid', nlerp: 'dashed', euler: 'dotted' } as const;
@@ -47,7 +47,7 @@ export function speedChart(m: PathModel, compare: Compare, lang: Lang): SpeedCha
   const series: SeriesSpec[] = methods
     .map((k) => ({
       key: k,
-      label: TEXT.method[k][lang],
+      label: VIEW.method[k][lang],
       color: k,
       dash: DASH[k],
       x: m.ts,
@@ -55,9 +55,9 @@ export function speedChart(m: PathModel, compare: Compare, lang: Lang): SpeedCha
     }))
     .reverse();
   const plot = createPlot({
-    ariaLabel: TEXT.speedDesc[lang],
+    ariaLabel: PANEL.speedDesc[lang],
     x: { scale: 'linear', min: 0, max: 1, label: 't' },
-    y: { scale: 'linear', min: 0, max, label: TEXT.speedAxis[lang] },
+    y: { scale: 'linear', min: 0, max, label: PANEL.speedAxis[lang] },
     series,
     width: CHART_W,
     height: CHART_H,
@@ -70,13 +70,13 @@ export function speedChart(m: PathModel, compare: Compare, lang: Lang): SpeedCha
   const line = svg('line', { class: 'slerp-cursor', x1: x0, x2: x0, y1: y0, y2: y1 - 4 });
   plot.overlay.append(line);
   const cursor = movable(plot.svg, line);
-  const totals = h('p', { class: 'slerp-totals' }, h('strong', {}, `${TEXT.totals[lang]}:`));
+  const totals = h('p', { class: 'slerp-totals' }, h('strong', {}, `${PANEL.totals[lang]}:`));
   for (const k of methods)
     totals.append(
       h(
         'span',
         { class: `slerp-total is-${k}`, 'data-total': k },
-        `${TEXT.method[k][lang]} ${fmt((m.totals[k] * 180) / Math.PI, 1, { trim: false })}°`,
+        `${VIEW.method[k][lang]} ${fmt((m.totals[k] * 180) / Math.PI, 1, { trim: false })}°`,
       ),
     );
   const element = h('div', { class: 'slerp-chart' }, plot.element, totals);
@@ -95,13 +95,13 @@ export function precisionChart(d: PrecisionDrift, precision: Precision, lang: La
   const frames = Float64Array.from(d.frames);
   const last = frames[frames.length - 1];
   const plot = createPlot({
-    ariaLabel: TEXT.precisionDesc[lang],
-    x: { scale: 'log', min: 1, max: last, label: TEXT.frames[lang] },
-    y: { scale: 'log', min: 1e-17, max: 1, label: TEXT.errorAxis[lang], logStep: 4 },
+    ariaLabel: PANEL.precisionDesc[lang],
+    x: { scale: 'log', min: 1, max: last, label: PANEL.frames[lang] },
+    y: { scale: 'log', min: 1e-17, max: 1, label: PANEL.errorAxis[lang], logStep: 4 },
     series: [
       {
         key: 'acc64',
-        label: TEXT.acc64[lang],
+        label: PANEL.acc64[lang],
         color: 'float64',
         dash: 'dashed',
         muted: on32,
@@ -110,7 +110,7 @@ export function precisionChart(d: PrecisionDrift, precision: Precision, lang: La
       },
       {
         key: 'acc32',
-        label: TEXT.acc32[lang],
+        label: PANEL.acc32[lang],
         color: 'float32',
         dash: 'dashed',
         muted: !on32,
@@ -119,7 +119,7 @@ export function precisionChart(d: PrecisionDrift, precision: Precision, lang: La
       },
       {
         key: 'direct32',
-        label: TEXT.direct32[lang],
+        label: PANEL.direct32[lang],
         color: 'float32',
         muted: !on32,
         x: frames,
@@ -131,8 +131,8 @@ export function precisionChart(d: PrecisionDrift, precision: Precision, lang: La
   const y = plot.py(1e-3);
   plot.overlay.append(
     svg('line', { class: 'slerp-pixel', x1: plot.area.x0, x2: plot.area.x1, y1: y, y2: y }),
-    svg('text', { class: 'slerp-pixel-label', x: plot.area.x0 + 6, y: y - 6 }, TEXT.onePixel[lang]),
+    svg('text', { class: 'slerp-pixel-label', x: plot.area.x0 + 6, y: y - 6 }, PANEL.onePixel[lang]),
   );
-  const note = h('p', {}, fill(TEXT.bodyIn[lang], { arith: `float${precision}` }));
+  const note = h('p', {}, fill(PANEL.bodyIn[lang], { arith: `float${precision}` }));
   return h('div', { class: 'slerp-chart' }, plot.element, note);
 }

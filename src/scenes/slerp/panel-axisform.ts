@@ -11,8 +11,8 @@ import { fmt } from '../../kit/format';
 import type { Lang, SceneContext } from '../../kit/types';
 import { fromAxisAngle, toAxisAngle, type AxisAngle, type Quat } from '../../math';
 import type { Params } from './params';
-import { TEXT } from './strings';
-import { setRich } from './rich';
+import { PANEL } from './strings';
+import { setRich } from './panel-rich';
 
 type End = 'qs' | 'qf';
 
@@ -106,11 +106,11 @@ export function createAxisAngleForm(ctx: SceneContext<Params>): AxisAngleForm {
       const v = [readNumber(axis[0]), readNumber(axis[1]), readNumber(axis[2])];
       const deg = readNumber(f.angle);
       if (v[0] === null || v[1] === null || v[2] === null || deg === null) {
-        message.textContent = TEXT.aaNotNumber[lang];
+        message.textContent = PANEL.aaNotNumber[lang];
         return;
       }
       if (Math.abs(deg) > ANGLE_MAX) {
-        message.textContent = TEXT.aaAngleRange[lang];
+        message.textContent = PANEL.aaAngleRange[lang];
         return;
       }
       let q: Quat;
@@ -118,7 +118,7 @@ export function createAxisAngleForm(ctx: SceneContext<Params>): AxisAngleForm {
         q = fromAxisAngle([v[0], v[1], v[2]], (deg * Math.PI) / 180);
       } catch (err) {
         if (!(err instanceof RangeError)) throw err;
-        message.textContent = TEXT.aaZeroAxis[lang];
+        message.textContent = PANEL.aaZeroAxis[lang];
         return;
       }
       message.textContent = '';
@@ -159,11 +159,11 @@ export function createAxisAngleForm(ctx: SceneContext<Params>): AxisAngleForm {
   }
 
   function setLang(f: EndForm): void {
-    setRich(f.legend, f.end === 'qs' ? TEXT.aaStart[lang] : TEXT.aaFinal[lang]);
-    f.axisLegend.textContent = TEXT.aaAxis[lang];
-    f.angleLabel.textContent = TEXT.aaAngle[lang];
-    f.apply.textContent = TEXT.aaApply[lang];
-    f.apply.setAttribute('aria-label', (f.end === 'qs' ? TEXT.aaApplyStart : TEXT.aaApplyFinal)[lang]);
+    setRich(f.legend, f.end === 'qs' ? PANEL.aaStart[lang] : PANEL.aaFinal[lang]);
+    f.axisLegend.textContent = PANEL.aaAxis[lang];
+    f.angleLabel.textContent = PANEL.aaAngle[lang];
+    f.apply.textContent = PANEL.aaApply[lang];
+    f.apply.setAttribute('aria-label', (f.end === 'qs' ? PANEL.aaApplyStart : PANEL.aaApplyFinal)[lang]);
   }
 
   const forms = [makeForm('qs'), makeForm('qf')] as const;
@@ -175,7 +175,7 @@ export function createAxisAngleForm(ctx: SceneContext<Params>): AxisAngleForm {
       lang = nextLang;
       if (lang !== lastLang) {
         lastLang = lang;
-        setRich(summary, TEXT.aaSummary[lang]);
+        setRich(summary, PANEL.aaSummary[lang]);
         for (const f of forms) setLang(f);
       }
       forms[0].q = qs;

@@ -1,10 +1,17 @@
 /**
  * The point cloud of the `slerp` view: deterministic points on the chiral body's surface (three.js
- * geometry, no DOM), pushed out a little so that they sit on top of it. Built once at mount.
+ * geometry, no DOM), pushed out a little so that they sit on top of it, moved each frame by
+ * x ↦ q_t x q̄_t (src/math `rotatePoints` into the Points geometry's own Float32Array). Built once
+ * at mount.
  */
 import * as THREE from 'three';
+import { rotatePoints, type Quat } from '../../math';
 import { createChiralBody } from '../../render/chiral-body';
+import { THEME_VIEW, type ThemeName } from '../../render/colors';
 import { disposeObject } from '../../render/dispose';
+
+/** Points in the cloud on the SLERP body. */
+export const CLOUD_POINTS = 260;
 
 interface Triangle {
   a: THREE.Vector3;
@@ -71,4 +78,33 @@ export function sampleBodySurface(count: number): Float64Array {
     out[3 * k + 2] = p.z;
   }
   return out;
+}
+
+/**
+ * The cloud as three.js Points (to be added to the SLERP body's anchor; disposed with it). Its
+ * orientation is set per frame without allocation.
+ */
+export function createCloud() {
+  const base = sampleBodySurface(CLOUD_POINTS);
+  const positions = new Float32Array(CLOUD_POINTS * 3);
+  const geometry = new THREE.BufferGeometry();
+  const attr = new THREE.BufferAttribute(positions, 3);
+  attr.setUsage(THREE.DynamicDrawUsage);
+  geometry.setAttribute('position', attr);
+  geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), 1.6);
+  const material = new THREE.PointsMaterial({ size: 4, sizeAttenuation: false });
+  const points = new THREE.Points(geometry, material);
+  points.name = 'slerp-cloud';
+  return {
+    points,
+    /** Every point turned by x ↦ q x q̄ (q unit). Allocation-free. */
+    setOrientation(q: Quat): void {
+      rotatePoints(q, base, positions, CLOUD_POINTS);
+      attr.needsUpdate = true;
+    },
+    setTheme(th: ThemeName): void {
+      material.color.set(THEME_VIEW[th].text);
+      material.size = th === 'projector' ? 5 : 3.5;
+    },
+  };
 }
