@@ -1,5 +1,5 @@
 /**
- * Scene `gimbal`, issue 12 in a real Chromium: each step opened by a URL with only `step=N` shows
+ * Scene `gimbal` in a real Chromium: each step opened by a URL with only `step=N` shows
  * its figure (the state says so: step 3 near the lock, step 4 at it), its labels do not pile up, its
  * objects fill the view and are not cut by the canvas edge; while "Go to the lock" plays, the panel,
  * the derivation and `qlab:state` show the frame's middle angle; no slider is narrower than 96 px

@@ -8,7 +8,7 @@ import * as THREE from 'three';
 import { classifyIsometry, composeReflections, screwMatrix, screwOf, type Plane } from '../../src/math';
 import { boundingSphere, fitDistance } from '../../src/render/framing';
 import { compose } from '../../src/scenes/reflections/model';
-import { FRAME_SHARE } from '../../src/scenes/reflections/layout';
+import { FRAME_SHARE } from '../../src/scenes/reflections/model-layout';
 import { PARAMS, STEPS, type Params } from '../../src/scenes/reflections/params';
 import { PNG } from 'pngjs';
 import {
@@ -224,7 +224,7 @@ test('dragging a plane’s handles tilts its normal and slides its offset, commi
   await openScene(page, 'scene=reflections', 'reflections');
   const box = (await page.locator('canvas.qlab-canvas').boundingBox())!;
   // Where plane 1's handles (n = i, d = 0) are on screen: the viewport's default camera direction,
-  // framed on the figure's box as the scene frames it (layout.ts), computed here from the same model.
+  // framed on the figure's box as the scene frames it (model-layout.ts), computed here from the same model.
   const figure = (params: Record<string, unknown>) =>
     compose({ ...defaults, ...params } as unknown as Params).layout;
   const start = figure((await getState(page)).params);

@@ -25,17 +25,19 @@ import * as scene from '../../src/scenes/gimbal/scene';
 import { derivation, derive, describe as describeState } from '../../src/scenes/gimbal/scene';
 import { otherKind, type GimbalModel } from '../../src/scenes/gimbal/model';
 import type { Params } from '../../src/scenes/gimbal/params';
-import { createRig } from '../../src/scenes/gimbal/rig';
+import { createRig } from '../../src/scenes/gimbal/view-rig';
 import { nudgeText, plotTitle, plotVerdict, statusTexts } from '../../src/scenes/gimbal/describe';
 import {
-  APOLLO,
   DERIVATION,
   DESCRIBE,
-  HOW,
-  LABELS,
-  LIBS,
   PANEL,
-  PLOT,
+  PANEL_APOLLO,
+  PANEL_HOW,
+  PANEL_LIBS,
+  PANEL_PLOT,
+  PANEL_RINGS,
+  VIEW,
+  VIEW_RINGS,
 } from '../../src/scenes/gimbal/strings';
 import { defaultsOf, maxDiff, sceneState, snapshotOf } from './helpers';
 
@@ -235,7 +237,7 @@ describe('gimbal: the rig nests the rings as the product M = R_outer R_middle R_
 });
 
 // ---------------------------------------------------------------------------------------------
-// Issue 13: what a student reads, every step, both languages (panel readouts included).
+// What a student reads, every step, both languages (panel readouts included).
 
 const LANGS = ['en', 'es'] as const;
 const stepState = (step: number, lang: Lang, order: EulerOrder = 'xyz'): Snap =>
@@ -252,9 +254,10 @@ function panelTexts(snap: Snap): string[] {
   );
   for (const axis of [0, 1, 2] as const) texts.push(plotVerdict(m, axis, lang), plotTitle(m, axis, lang));
   // Every template too, its slots blanked (the filled ones are above).
-  const records = [PANEL, PLOT, LABELS, DERIVATION, DESCRIBE];
+  const records = [PANEL, PANEL_PLOT, VIEW, DERIVATION, DESCRIBE];
   for (const r of records) for (const t of Object.values(r)) texts.push(t[lang].replace(/\{\w+\}/g, '…'));
-  for (const t of [...LIBS, ...HOW, ...APOLLO]) texts.push(t[lang]);
+  for (const t of [...PANEL_LIBS, ...PANEL_HOW, ...PANEL_APOLLO, ...PANEL_RINGS, ...VIEW_RINGS])
+    texts.push(t[lang]);
   return texts.filter((t) => t.length > 0);
 }
 
@@ -267,7 +270,7 @@ const CODE = [
   /\bas_euler\b/,
 ];
 
-describe('gimbal: what a student reads (issue 13)', () => {
+describe('gimbal: what a student reads', () => {
   it('every step’s derivation typesets in KaTeX in both languages and several orders; Spanish TeX has no English word and writes sen', () => {
     for (const order of ['xyz', 'ZXZ', 'yzx'] as const)
       for (let step = 1; step <= 5; step++)
@@ -324,7 +327,7 @@ describe('gimbal: what a student reads (issue 13)', () => {
     }
   });
 
-  it('xyz is this lab’s convention, not the lecture’s (item 3)', () => {
+  it('xyz is this lab’s convention, not the lecture’s', () => {
     const order = def.params.order;
     if (order.kind !== 'enum') throw new Error('order is an enum');
     const all = [
@@ -337,12 +340,12 @@ describe('gimbal: what a student reads (issue 13)', () => {
     expect(order.optionLabels!.xyz.en).toContain('this lab’s');
     expect(order.help!.en).toMatch(/leaves the order open.*this lab’s convention/);
     expect(order.help!.es).toMatch(/deja el orden abierto.*este laboratorio/);
-    const libs = LIBS.map((t) => t.en).join(' ');
+    const libs = PANEL_LIBS.map((t) => t.en).join(' ');
     expect(libs).toContain('its ZYX is this lab’s xyz');
     expect(libs).not.toMatch(/lecture’s Rz/);
   });
 
-  it('q moves by an arc of δ/2 on S³; 2 sin(δ/4) is the chord in ℝ⁴ (item 7)', () => {
+  it('q moves by an arc of δ/2 on S³; 2 sin(δ/4) is the chord in ℝ⁴', () => {
     const m = stepState(5, 'en').model;
     const done = nudgeText(
       m,
@@ -362,7 +365,7 @@ describe('gimbal: what a student reads (issue 13)', () => {
   });
 });
 
-describe('gimbal: at the lock only the lost axis is lost (issue 13 item 1)', () => {
+describe('gimbal: at the lock only the lost axis is lost', () => {
   it('at step 4 (the lock) a rotation about the outer axis z needs ψ̇ = 1, θ̇ = φ̇ = 0; about the lost axis it is out of reach', () => {
     const snap = stepState(4, 'en');
     const d = derive(snap);
@@ -407,7 +410,7 @@ describe('gimbal: at the lock only the lost axis is lost (issue 13 item 1)', () 
     expect(describeState(stepState(4, 'en'))).toContain('The lost axis is ℓ = (−0.94, −0.34, 0)');
   });
 
-  it('the steps are presets: step 3 approaches the lock, steps 4 and 5 are at it (issue 12)', () => {
+  it('the steps are presets: step 3 approaches the lock, steps 4 and 5 are at it', () => {
     expect(derive(stepState(1, 'en')).gimbalLock).toBe(false);
     const s3 = derive(stepState(3, 'en'));
     expect(s3.nearLock).toBe(true);

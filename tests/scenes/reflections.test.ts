@@ -34,7 +34,15 @@ import {
 import { derivation as derivationSnap, derivationOf } from '../../src/scenes/reflections/derivation';
 import { PARAMS, PLANE_PARAM_NAMES, STEPS, type Params } from '../../src/scenes/reflections/params';
 import { describe as describeSnap, notesOf } from '../../src/scenes/reflections/describe';
-import { STR, THEOREM_STATEMENT_STEP } from '../../src/scenes/reflections/strings';
+import {
+  DERIVATION,
+  DESCRIBE,
+  DESCRIBE_TYPES,
+  PANEL,
+  PANEL_ERRORS,
+  THEOREM_STATEMENT_STEP,
+  VIEW,
+} from '../../src/scenes/reflections/strings';
 import { STATEMENT_HREF } from '../../src/scenes/reflections/panel';
 import { defaultsOf, sceneState, maxDiff } from './helpers';
 
@@ -366,7 +374,7 @@ group('derivation and describe', () => {
   });
 });
 
-group('what a student reads (issue 13)', () => {
+group('what a student reads', () => {
   const LANGS = ['en', 'es'] as const;
   const katexOk = (tex: string): void => {
     expect(() =>
@@ -393,7 +401,10 @@ group('what a student reads (issue 13)', () => {
     out.push(describe(snap));
     return out;
   };
-  const panelText = (lang: 'en' | 'es'): string[] => Object.values(STR).map((t) => t[lang]);
+  const panelText = (lang: 'en' | 'es'): string[] =>
+    [DERIVATION, DESCRIBE, DESCRIBE_TYPES, PANEL, PANEL_ERRORS, VIEW].flatMap((table) =>
+      Object.values(table).map((t) => t[lang]),
+    );
 
   for (const [name, params, step] of cases) {
     it(`${name}: every formula renders, in both languages`, () => {
@@ -443,7 +454,7 @@ group('what a student reads (issue 13)', () => {
   it('conditioning: the absolute shift |p|·ε/θ and the relative ε/θ are told apart, with numbers', () => {
     const snap = state({ count: 2, n2: [1, 1e-6, 0], d2: 1 }, { step: 3 });
     const c = snap.model;
-    const cond = derivation(snap).find((l) => l.title === STR.condTitle)!;
+    const cond = derivation(snap).find((l) => l.title === DERIVATION.condTitle)!;
     expect(cond.note!.en).toMatch(/moves it by about \|p\|·ε\/θ: a relative shift of ε\/θ/);
     expect(cond.note!.es).toMatch(/desplazamiento relativo de ε\/θ/);
     const theta = c.info.angleRad!;
@@ -459,7 +470,7 @@ group('what a student reads (issue 13)', () => {
   it('φ > 90°: the text says the view plays 360° − 2φ about −u, the angle the readout gives', () => {
     const snap = state({ count: 2, n2: [-0.5, Math.sqrt(3) / 2, 0], d2: 0 }, { step: 2 });
     expect(snap.model.phiRad!).toBeCloseTo((2 * Math.PI) / 3, 12);
-    const line = derivation(snap).find((l) => l.title === STR.intersectTitle)!;
+    const line = derivation(snap).find((l) => l.title === DERIVATION.intersectTitle)!;
     expect(line.note!.en).toMatch(
       /2φ = 240° is more than a half-turn: the same rotation is 360° − 2φ = 120° about −u/,
     );
@@ -472,7 +483,7 @@ group('what a student reads (issue 13)', () => {
   it('Theorem 2.1: the proof names its statement and links to the double-cover step that shows it', () => {
     for (const lang of LANGS) {
       const lines = derivation(state(presetOf(5), { step: 6, lang }));
-      const st = lines.find((l) => l.title === STR.statementTitle)!;
+      const st = lines.find((l) => l.title === DERIVATION.statementTitle)!;
       expect(st.note![lang]).toContain(String(THEOREM_STATEMENT_STEP));
       katexOk(st.tex);
     }

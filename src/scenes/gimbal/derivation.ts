@@ -2,13 +2,23 @@
  * The gimbal scene's derivation lines: TeX from templates and the model's numbers only (the sentences
  * are in strings.ts). Reads the same model as the view; never the three.js scene.
  */
-import { fill, fmt } from '../../kit/format';
-import { colored, degreesTex, matTex, num, quatIjkTex, vecTex } from '../../kit/tex';
-import type { DerivationLine, Snapshot, Text } from '../../kit/types';
+import { fmt } from '../../kit/format';
+import {
+  colored,
+  degreesTex,
+  gathered,
+  matTex,
+  num,
+  quatIjkTex,
+  sinTex,
+  textTex,
+  vecTex,
+} from '../../kit/tex';
+import type { DerivationLine, Snapshot } from '../../kit/types';
 import { fromAxisAngle, rotationMatrix3, type Vec3 } from '../../math';
 import { ANGLE_SYMBOLS, ANGLE_TEX, AXIS_NAMES, DEG, lockExpression, type GimbalModel } from './model';
 import type { Params } from './params';
-import { AXES_KIND, DERIVATION as D } from './strings';
+import { DERIVATION as D, fillText } from './strings';
 
 const AXIS_TOKEN = ['i', 'j', 'k'] as const;
 const UNIT: readonly Vec3[] = [
@@ -37,29 +47,22 @@ function productTex(m: GimbalModel, letter: (axis: number) => string, reversed =
   return f.map((g) => `${letter(g.axis)}(${ANGLE_TEX[g.angleIndex]})`).join('\\,');
 }
 
-/** Fills a Text's slots in both languages. */
-function fillText(t: Text, slots: Readonly<Record<string, string | number>>): Text {
-  return { en: fill(t.en, slots), es: fill(t.es, slots) };
-}
-
 export function derivation(snap: Snapshot<Params, GimbalModel>): readonly DerivationLine[] {
   const m = snap.model;
   const step = snap.step;
   const lines: DerivationLine[] = [];
-  const kind = m.seq.intrinsic ? AXES_KIND.movingLong : AXES_KIND.fixedLong;
+  const kind = m.seq.intrinsic ? D.movingAxes : D.fixedAxes;
 
   // 1. The three elementary rotations, with the live angles.
   lines.push({
     title: D.elementaryTitle,
     get tex() {
-      const elementary = [0, 1, 2]
-        .map((k) => {
-          const axis = m.seq.axes[k];
-          const mat = rotationMatrix3(fromAxisAngle(UNIT[axis], m.anglesRad[k]));
-          return `${rTex(axis)}(${ANGLE_TEX[k]} = ${degreesTex(m.anglesDeg[k])}) = ${matTex(mat, 3, 3, 2)}`;
-        })
-        .join(' \\\\ ');
-      return `\\begin{gathered}${elementary}\\end{gathered}`;
+      const elementary = [0, 1, 2].map((k) => {
+        const axis = m.seq.axes[k];
+        const mat = rotationMatrix3(fromAxisAngle(UNIT[axis], m.anglesRad[k]));
+        return `${rTex(axis)}(${ANGLE_TEX[k]} = ${degreesTex(m.anglesDeg[k])}) = ${matTex(mat, 3, 3, 2)}`;
+      });
+      return gathered(...elementary);
     },
     note: D.elementaryNote,
     erratum: D.elementaryErratum,
@@ -69,8 +72,8 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   // 2. The product in the chosen order.
   lines.push({
     title: {
-      en: fill(D.productTitle.en, { order: m.order, kind: kind.en }),
-      es: fill(D.productTitle.es, { order: m.order, kind: kind.es }),
+      en: fillText(D.productTitle, { order: m.order, kind: kind.en }).en,
+      es: fillText(D.productTitle, { order: m.order, kind: kind.es }).es,
     },
     get tex() {
       return `M = ${productTex(m, rTex)} = ${matTex(m.matrix3, 3, 3)}`;
@@ -92,7 +95,7 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   // 4. The angle rates and the angular velocity: det J.
   const [c0, c1, c2] = [0, 1, 2].map((k) => `\\dot{${ANGLE_TEX[k]}}`);
   const negative = m.seq.proper ? m.seq.intrinsic : (m.seq.intrinsic ? m.seq.parity : -m.seq.parity) < 0;
-  const sin = snap.lang === 'es' ? '\\operatorname{sen}' : '\\sin';
+  const sin = sinTex(snap.lang);
   const detFormula = `${negative ? '-' : ''}${m.seq.proper ? sin : '\\cos'} ${ANGLE_TEX[1]}`;
   lines.push({
     title: D.rateTitle,
@@ -112,11 +115,11 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   lines.push({
     title: D.lockTitle,
     get tex() {
-      return (
-        `\\begin{gathered}${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${rTex(m.seq.middle.axis)}(${lockDeg})\\,${rTex(i.axis)}(${ANGLE_TEX[i.angleIndex]})` +
-        ` = ${rTex(o.axis)}(${comb})\\,${rTex(m.seq.middle.axis)}(${lockDeg})` +
-        (m.gimbalLock ? `,\\quad ${comb} = ${degreesTex(m.lock.combinationRad / DEG)}` : '') +
-        ` \\\\ \\ell = ${eTex(o.axis)} \\times ${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${eTex(m.seq.middle.axis)} = ${vecTex(m.lostAxis, 2)}\\end{gathered}`
+      const lock = `${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${rTex(m.seq.middle.axis)}(${lockDeg})\\,${rTex(i.axis)}(${ANGLE_TEX[i.angleIndex]})`;
+      const value = m.gimbalLock ? `,\\quad ${comb} = ${degreesTex(m.lock.combinationRad / DEG)}` : '';
+      return gathered(
+        `${lock} = ${rTex(o.axis)}(${comb})\\,${rTex(m.seq.middle.axis)}(${lockDeg})${value}`,
+        `\\ell = ${eTex(o.axis)} \\times ${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${eTex(m.seq.middle.axis)} = ${vecTex(m.lostAxis, 2)}`,
       );
     },
     note: fillText(D.lockNote, {
@@ -132,7 +135,10 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   lines.push({
     title: D.quatTitle,
     get tex() {
-      return `\\begin{gathered}q = ${productTex(m, qTex)} = ${quatIjkTex(m.quaternion)} \\\\ R_q = ${matTex(m.rq, 3, 3)} = M\\end{gathered}`;
+      return gathered(
+        `q = ${productTex(m, qTex)} = ${quatIjkTex(m.quaternion)}`,
+        `R_q = ${matTex(m.rq, 3, 3)} = M`,
+      );
     },
     note: D.quatNote,
     highlight: step === 5,
@@ -140,7 +146,7 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
 
   // 7. The angles recovered from q.
   const rec = m.recovered.angles;
-  const lockWord = m.recovered.gimbalLock ? `\\quad\\text{${D.recoveredLock[snap.lang]}}` : '';
+  const lockWord = m.recovered.gimbalLock ? `\\quad${textTex(D.recoveredLock, snap.lang)}` : '';
   lines.push({
     title: D.recoveredTitle,
     get tex() {

@@ -7,7 +7,7 @@ import { fill, fmt, fmtVec } from '../../kit/format';
 import { tr, type Lang, type Snapshot } from '../../kit/types';
 import { ANGLE_SYMBOLS, AXIS_NAMES, DEG, lockExpression, type GimbalModel } from './model';
 import type { Params } from './params';
-import { AXES_KIND, DESCRIBE as S, PANEL as P, PLOT } from './strings';
+import { DESCRIBE as S, PANEL as P, PANEL_PLOT } from './strings';
 
 /** What the last "Turn 10°" did. */
 export interface NudgeReport {
@@ -40,7 +40,7 @@ export function describe(snap: Snapshot<Params, GimbalModel>): string {
       }),
     )
     .join(', ');
-  const kind = tr(m.seq.intrinsic ? AXES_KIND.moving : AXES_KIND.fixed, lang);
+  const kind = tr(m.seq.intrinsic ? S.movingAxes : S.fixedAxes, lang);
   const head = fill(tr(S.head, lang), { order: m.order, kind, angles });
   if (m.gimbalLock)
     return fill(tr(S.lock, lang), {
@@ -57,7 +57,7 @@ export function describe(snap: Snapshot<Params, GimbalModel>): string {
 /** det J's closed form as plain text: ±cos φ (Tait–Bryan) or ±sin φ (proper Euler); "sen" in Spanish. */
 export function detName(m: GimbalModel, lang: Lang): string {
   const negative = m.seq.proper ? m.seq.intrinsic : (m.seq.intrinsic ? m.seq.parity : -m.seq.parity) < 0;
-  const fn = m.seq.proper ? (lang === 'es' ? 'sen' : 'sin') : 'cos';
+  const fn = m.seq.proper ? tr(S.sine, lang) : 'cos';
   return `${negative ? '−' : ''}${fn} ${ANGLE_SYMBOLS[1]}`;
 }
 
@@ -144,11 +144,11 @@ export function plotTitle(m: GimbalModel, axis: 0 | 1 | 2, lang: Lang): string {
     .join(', ');
   const values = rates.every((v) => v !== null)
     ? finite
-    : `${finite}; ${fill(tr(PLOT.outOfReach, lang), {
+    : `${finite}; ${fill(tr(PANEL_PLOT.outOfReach, lang), {
         o: ANGLE_SYMBOLS[m.seq.outer.angleIndex],
         i: ANGLE_SYMBOLS[m.seq.inner.angleIndex],
       })}`;
-  return fill(tr(PLOT.title, lang), {
+  return fill(tr(PANEL_PLOT.title, lang), {
     axis: AXIS_NAMES[axis],
     sym: ANGLE_SYMBOLS[1],
     deg: fmt(m.anglesDeg[1], 1),

@@ -10,8 +10,14 @@ import { fill, fmt } from '../../kit/format';
 import { tr, type Lang } from '../../kit/types';
 import { nudgeText, plotVerdict, statusTexts, type NudgeReport } from './describe';
 import { AEROSPACE_WORD, ANGLE_SYMBOLS, AXIS_NAMES, LECTURE_WORD, type GimbalModel } from './model';
-import { createRatePlot } from './plot';
-import { APOLLO, AXES_KIND, HOW, LIBS, PANEL as P, RING_NAMES } from './strings';
+import { createRatePlot } from './panel-plot';
+import {
+  PANEL as P,
+  PANEL_APOLLO as APOLLO,
+  PANEL_HOW as HOW,
+  PANEL_LIBS as LIBS,
+  PANEL_RINGS,
+} from './strings';
 
 export type { NudgeReport } from './describe';
 
@@ -21,7 +27,7 @@ export interface PanelHandlers {
   nudge(axis: 0 | 1 | 2): void;
 }
 
-export interface PanelView {
+export interface PanelState {
   readonly lang: Lang;
   readonly projector: boolean;
   /** An animation is playing: the buttons wait. */
@@ -33,28 +39,94 @@ export interface PanelView {
   readonly live?: boolean;
 }
 
-export interface GimbalPanel {
-  update(m: GimbalModel, view: PanelView): void;
+export interface Panel {
+  update(m: GimbalModel, view: PanelState): void;
   setNudge(report: NudgeReport | null): void;
   dispose(): void;
 }
 
 const HEADS = [P.headAngle, P.headAxis, P.headRing, P.headLecture, P.headAerospace];
 
-export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): GimbalPanel {
-  // Lock indicator and degrees of freedom.
-  const statusBig = h('div', { class: 'big' });
-  const statusDof = h('div');
-  const statusMid = h('div');
-  const statusLost = h('div', { class: 'gimbal-lost', 'data-testid': 'gimbal-lost' });
-  const status = h(
-    'div',
-    { class: 'gimbal-status', 'data-testid': 'gimbal-status' },
-    statusBig,
-    statusDof,
-    statusMid,
-    statusLost,
+/** "Which angle turns which ring": the angle, its axis, its ring, and the rotation's two names. */
+function createRingTable() {
+  const title = h('h3');
+  const heads = HEADS.map(() => h('th', { scope: 'col' }));
+  const rows = [0, 1, 2].map(() => [0, 1, 2, 3, 4].map(() => h('td')));
+  const note = h('p', { class: 'gimbal-note' });
+  const table = h(
+    'table',
+    { class: 'gimbal-table' },
+    h('thead', {}, h('tr', {}, ...heads)),
+    h('tbody', {}, ...rows.map((cells) => h('tr', {}, ...cells))),
   );
+  return {
+    element: h('div', {}, title, table, note),
+    writeFixed(lang: Lang): void {
+      heads.forEach((th, k) => setText(th, tr(HEADS[k], lang)));
+      setText(note, tr(P.tableNote, lang));
+    },
+    update(m: GimbalModel, lang: Lang): void {
+      setText(title, fill(tr(P.tableTitle, lang), { order: m.order }));
+      const s = m.seq;
+      rows.forEach((cells, k) => {
+        const axis = s.axes[k];
+        const ring = k === s.outer.angleIndex ? 0 : k === 1 ? 1 : 2;
+        setText(cells[0], `${ANGLE_SYMBOLS[k]} = ${fmt(m.anglesDeg[k], 1)}°`);
+        setText(
+          cells[1],
+          `${AXIS_NAMES[axis]} (${'ijk'[axis]})${tr(s.intrinsic ? P.movingShort : P.fixedShort, lang)}`,
+        );
+        setAttr(cells[1], 'class', `gimbal-axis-${AXIS_NAMES[axis]}`);
+        setText(cells[2], tr(PANEL_RINGS[ring], lang));
+        setText(cells[3], LECTURE_WORD[axis]);
+        setText(cells[4], AEROSPACE_WORD[axis]);
+      });
+    },
+  };
+}
+
+/** The three folded notes: what libraries return at the lock, how this is computed, Apollo. */
+function createNotes() {
+  const notes = [
+    { summary: P.libsSummary, paragraphs: LIBS },
+    { summary: P.howSummary, paragraphs: HOW },
+    { summary: P.apolloSummary, paragraphs: APOLLO },
+  ].map((n) => ({ ...n, head: h('summary'), body: n.paragraphs.map(() => h('p')) }));
+  return {
+    elements: notes.map((n) => h('details', { class: 'gimbal-note' }, n.head, ...n.body)),
+    write(lang: Lang): void {
+      for (const n of notes) {
+        setText(n.head, tr(n.summary, lang));
+        n.body.forEach((p, k) => setText(p, tr(n.paragraphs[k], lang)));
+      }
+    },
+  };
+}
+
+/** The lock indicator: the headline, the degrees of freedom, the middle angle, the lost axis. */
+function createStatus() {
+  const big = h('div', { class: 'big' });
+  const dof = h('div');
+  const mid = h('div');
+  const lost = h('div', { class: 'gimbal-lost', 'data-testid': 'gimbal-lost' });
+  const element = h('div', { class: 'gimbal-status', 'data-testid': 'gimbal-status' }, big, dof, mid, lost);
+  return {
+    element,
+    update(m: GimbalModel, lang: Lang): void {
+      setAttr(element, 'data-state', m.gimbalLock ? 'lock' : m.nearLock ? 'near' : 'ok');
+      setAttr(element, 'data-lock', m.gimbalLock ? 'true' : 'false');
+      const st = statusTexts(m, lang);
+      setText(big, st.big);
+      setText(dof, st.dof);
+      setText(mid, st.middle);
+      setText(lost, st.lost);
+      setHidden(lost, st.lost === '');
+    },
+  };
+}
+
+export function createPanel(host: HTMLElement, handlers: PanelHandlers): Panel {
+  const status = createStatus();
 
   // Buttons.
   const button = (): HTMLButtonElement => h('button', { type: 'button' });
@@ -81,47 +153,25 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
     nudgeOut,
   );
 
-  // Which angle turns which ring.
-  const tableTitle = h('h3');
-  const heads = HEADS.map(() => h('th', { scope: 'col' }));
-  const rows = [0, 1, 2].map(() => [0, 1, 2, 3, 4].map(() => h('td')));
-  const tableNote = h('p', { class: 'gimbal-note' });
-  const table = h(
-    'table',
-    { class: 'gimbal-table' },
-    h('thead', {}, h('tr', {}, ...heads)),
-    h('tbody', {}, ...rows.map((cells) => h('tr', {}, ...cells))),
-  );
-  const tableWrap = h('div', {}, tableTitle, table, tableNote);
-
-  // The plot.
+  const table = createRingTable();
   const plot = createRatePlot();
   const plotNote = h('p', { class: 'gimbal-note', 'data-testid': 'gimbal-plot-note' });
-
-  // Notes.
-  const libsSummary = h('summary');
-  const libsBody = LIBS.map(() => h('p'));
-  const howSummary = h('summary');
-  const howBody = HOW.map(() => h('p'));
-  const apolloSummary = h('summary');
-  const apolloBody = APOLLO.map(() => h('p'));
+  const notes = createNotes();
 
   const root = h(
     'section',
     { class: 'gimbal-panel' },
-    status,
+    status.element,
     btnWrap,
-    tableWrap,
+    table.element,
     plot.element,
     plotNote,
-    h('details', { class: 'gimbal-note' }, libsSummary, ...libsBody),
-    h('details', { class: 'gimbal-note' }, howSummary, ...howBody),
-    h('details', { class: 'gimbal-note' }, apolloSummary, ...apolloBody),
+    ...notes.elements,
   );
   host.appendChild(root);
 
   let plotAxis: 0 | 1 | 2 = 0;
-  let last: { m: GimbalModel; view: PanelView } | null = null;
+  let last: { m: GimbalModel; view: PanelState } | null = null;
 
   /** Whether the panel is in view; a live update that waited while it was not. */
   let waited = false;
@@ -135,53 +185,26 @@ export function createGimbalPanel(host: HTMLElement, handlers: PanelHandlers): G
 
   function writeFixed(lang: Lang): void {
     fixedLang = lang;
-    heads.forEach((th, k) => setText(th, tr(HEADS[k], lang)));
-    setText(tableNote, tr(P.tableNote, lang));
+    table.writeFixed(lang);
     setText(btnTitle, tr(P.tryTitle, lang));
     sweepBtn.title = tr(P.sweepHelp, lang);
     nudgeBtns.forEach((b, k) => setText(b, fill(tr(P.nudge, lang), { axis: AXIS_NAMES[k] })));
-    setText(libsSummary, tr(P.libsSummary, lang));
-    libsBody.forEach((p, k) => setText(p, tr(LIBS[k], lang)));
-    setText(howSummary, tr(P.howSummary, lang));
-    howBody.forEach((p, k) => setText(p, tr(HOW[k], lang)));
-    setText(apolloSummary, tr(P.apolloSummary, lang));
-    apolloBody.forEach((p, k) => setText(p, tr(APOLLO[k], lang)));
+    notes.write(lang);
   }
 
   // Called at the live rate while the rig moves: every write below is skipped when it would put
   // back what is there (see setText), so only what changed is laid out and repainted again.
-  function update(m: GimbalModel, view: PanelView): void {
+  function update(m: GimbalModel, view: PanelState): void {
     last = { m, view };
     waited = view.live === true && !seen.inView;
     if (waited) return;
     const { lang, busy } = view;
     if (lang !== fixedLang) writeFixed(lang);
     setAttr(root, 'data-projector', view.projector ? '1' : '0');
-    setAttr(status, 'data-state', m.gimbalLock ? 'lock' : m.nearLock ? 'near' : 'ok');
-    setAttr(status, 'data-lock', m.gimbalLock ? 'true' : 'false');
-    const st = statusTexts(m, lang);
-    setText(statusBig, st.big);
-    setText(statusDof, st.dof);
-    setText(statusMid, st.middle);
-    setText(statusLost, st.lost);
-    setHidden(statusLost, st.lost === '');
+    status.update(m, lang);
+    table.update(m, lang);
 
-    setText(tableTitle, fill(tr(P.tableTitle, lang), { order: m.order }));
     const s = m.seq;
-    rows.forEach((cells, k) => {
-      const axis = s.axes[k];
-      const ring = k === s.outer.angleIndex ? 0 : k === 1 ? 1 : 2;
-      setText(cells[0], `${ANGLE_SYMBOLS[k]} = ${fmt(m.anglesDeg[k], 1)}°`);
-      setText(
-        cells[1],
-        `${AXIS_NAMES[axis]} (${'ijk'[axis]})${tr(s.intrinsic ? AXES_KIND.movingShort : AXES_KIND.fixedShort, lang)}`,
-      );
-      setAttr(cells[1], 'class', `gimbal-axis-${AXIS_NAMES[axis]}`);
-      setText(cells[2], tr(RING_NAMES[ring], lang));
-      setText(cells[3], LECTURE_WORD[axis]);
-      setText(cells[4], AEROSPACE_WORD[axis]);
-    });
-
     setText(toLockBtn, fill(tr(P.toLock, lang), { sym: ANGLE_SYMBOLS[1], lock: fmt(m.lockAngleDeg, 0) }));
     setDisabled(toLockBtn, busy || m.gimbalLock);
     setText(

@@ -1,12 +1,14 @@
 /**
  * Scene `gimbal`: wires the view (view.ts), the panel (panel.ts) and the model, and owns the
  * animations' time: a glide to a step's figure, "go to the lock", the sweep at the lock, and a small
- * rotation about x, y or z. The live angles are degrees, like the state; while an animation plays the
- * frame's values go to `ctx.live` and the panel (throttled), and the end is committed with
- * `ctx.setParams`. The frame callback allocates nothing but the throttled live patch.
+ * rotation about x, y or z, each a motion on the motion clock (`host.motion`). The live angles are
+ * degrees, like the state; while a motion plays the frame's angles are its live values (the
+ * derivation, `qlab:state` and, at the shell's tick, the panel follow them), and its end is
+ * committed. A small rotation follows a path (the nearest Euler triple frame by frame), so under
+ * reduced motion its frames are still computed, undrawn. The frames allocate nothing.
  */
-import type { SceneMount, Snapshot } from '../../kit/types';
-import { LIVE_THROTTLE_MS } from '../../kit/types';
+import type { Motion, MotionSpec } from '../../kit/motion';
+import type { SceneChange, SceneMount, Snapshot } from '../../kit/types';
 import {
   dot,
   fromAxisAngle,
@@ -21,10 +23,10 @@ import {
   type Vec3,
 } from '../../math';
 import './gimbal.css';
-import { DEG, model, type Angles, type GimbalModel } from './model';
-import { createGimbalPanel, type NudgeReport } from './panel';
+import { DEG, type Angles, type GimbalModel } from './model';
+import { createPanel, type NudgeReport, type PanelState } from './panel';
 import { STEPS, type Params } from './params';
-import { createGimbalView } from './view';
+import { createView } from './view';
 
 export { model, derive } from './model';
 export { derivation } from './derivation';
@@ -45,23 +47,6 @@ const UNIT_AXES: readonly Vec3[] = [
 
 type Snap = Snapshot<Params, GimbalModel>;
 
-type Anim =
-  | { kind: 'glide'; elapsed: number; from: Angles; to: Angles }
-  | { kind: 'sweep'; elapsed: number; from: Angles; sign: 1 | -1 }
-  | {
-      kind: 'nudge';
-      elapsed: number;
-      axis: 0 | 1 | 2;
-      from: Angles;
-      q0: MutQuat;
-      lastE: number;
-      maxRatio: number;
-    };
-
-function ease(u: number): number {
-  return u <= 0 ? 0 : u >= 1 ? 1 : u * u * (3 - 2 * u);
-}
-
 /** Degrees rounded to 1e-6 and wrapped into (−180°, 180°]: what a finished animation commits. */
 function commitDeg(deg: number): number {
   return Math.round((wrapAngle(deg * DEG) / DEG) * 1e6) / 1e6;
@@ -77,192 +62,206 @@ function stepTarget(step: number, m: GimbalModel): Angles | null {
   return [p.yaw, m.seq.proper ? 90 - p.pitch : p.pitch, p.roll];
 }
 
-export const mount: SceneMount<Params, GimbalModel> = (host, initial, ctx) => {
-  const { viewport } = host;
+/** What a motion of the scene needs besides its frames. */
+interface GimbalMotion {
+  readonly durationMs: number;
+  /** Writes the frame's angles (degrees) at eased progress s into `live`. */
+  frame(s: number): void;
+  /** The quaternion the twin shows (a small rotation's), or null: the angles' own. */
+  readonly q: MutQuat | null;
+  /** Frames computed under reduced motion (a path-dependent end). */
+  readonly reducedSubsteps?: number;
+  /** Called at the end, before the angles are committed. */
+  ended?(): void;
+}
+
+/** A glide of the three angles from `from` to `to` (a step's figure, the lock), written into `live`. */
+function glide(live: MutVec3, from: Angles, to: Angles, durationMs: number): GimbalMotion {
+  return {
+    durationMs,
+    q: null,
+    frame(s) {
+      for (let k = 0; k < 3; k++) live[k] = s >= 1 ? to[k] : from[k] + (to[k] - from[k]) * s;
+    },
+  };
+}
+
+/** At the lock: the outer ring turns one way and the inner the other; the body stays still. */
+function sweep(live: MutVec3, m: GimbalModel): GimbalMotion {
+  const from: Angles = [...m.anglesDeg];
+  const sign = m.lock.sign;
+  const seq = parseEulerOrder(m.order);
+  return {
+    durationMs: DURATION_MS.sweep,
+    q: null,
+    frame(s) {
+      const t = SWEEP_DEG * s;
+      live[0] = from[0];
+      live[1] = from[1];
+      live[2] = from[2];
+      live[seq.outer.angleIndex] += t;
+      live[seq.inner.angleIndex] -= sign * t;
+    },
+  };
+}
+
+// Scratch of a small rotation's frames.
+const _prevRad: MutVec3 = [0, 0, 0];
+const _liveRad: MutVec3 = [0, 0, 0];
+const _stepQ: MutQuat = [1, 0, 0, 0];
+const _eul: EulerResult = { angles: [0, 0, 0], gimbalLock: false };
+
+/**
+ * A small rotation of the body about a world axis; the rings follow the Euler triple nearest the
+ * last frame's. At its end `report` hears what it did to the angles and to q.
+ */
+function nudge(
+  live: MutVec3,
+  m: GimbalModel,
+  axis: 0 | 1 | 2,
+  report: (r: NudgeReport) => void,
+): GimbalMotion {
+  const from: Angles = [...m.anglesDeg];
+  const q0: MutQuat = [...m.quaternion];
+  const q: MutQuat = [...m.quaternion];
+  const order = m.order;
+  let lastS = 0;
+  let maxRatio = 0;
+  return {
+    durationMs: DURATION_MS.nudge,
+    q,
+    reducedSubsteps: REDUCED_SUBSTEPS,
+    frame(s) {
+      fromAxisAngle(UNIT_AXES[axis], NUDGE_DEG * DEG * s, _stepQ);
+      // Space-frame rotation: applied after the current orientation, q(t) = q_axis(δ t) q0.
+      mul(_stepQ, q0, q);
+      toEuler(q, order, _eul);
+      for (let k = 0; k < 3; k++) _prevRad[k] = live[k] * DEG;
+      nearestEulerAngles(_eul.angles, _prevRad, order, _liveRad);
+      const dBody = NUDGE_DEG * DEG * (s - lastS);
+      if (dBody > 1e-9) {
+        let dRing = 0;
+        for (let k = 0; k < 3; k++) dRing = Math.max(dRing, Math.abs(_liveRad[k] - _prevRad[k]));
+        maxRatio = Math.max(maxRatio, dRing / dBody);
+      }
+      lastS = s;
+      for (let k = 0; k < 3; k++) live[k] = _liveRad[k] / DEG;
+    },
+    ended() {
+      const sgn = dot(q, q0) < 0 ? -1 : 1;
+      let dq2 = 0;
+      for (let k = 0; k < 4; k++) dq2 += (q[k] - sgn * q0[k]) ** 2;
+      report({
+        axis,
+        deltaDeg: NUDGE_DEG,
+        jumpsDeg: [live[0] - from[0], live[1] - from[1], live[2] - from[2]],
+        dq: Math.sqrt(dq2),
+        maxSpeedRatio: maxRatio,
+      });
+    },
+  };
+}
+
+export const mount: SceneMount<Params, GimbalModel> = (host, initial) => {
+  const { viewport, motion } = host;
   let snap = initial;
-  const view = createGimbalView(viewport, snap);
+  const view = createView(viewport, snap);
 
-  // Scratch (the frame callback allocates nothing).
+  // The frame's angles, degrees (the frames allocate nothing).
   const live: MutVec3 = [0, 0, 0];
-  const prevRad: MutVec3 = [0, 0, 0];
-  const liveRad: MutVec3 = [0, 0, 0];
-  const liveQ: MutQuat = [1, 0, 0, 0];
-  const stepQ: MutQuat = [1, 0, 0, 0];
-  const eul: EulerResult = { angles: [0, 0, 0], gimbalLock: false };
+  const livePatch = { yaw: 0, pitch: 0, roll: 0 };
 
-  let anim: Anim | null = null;
-  let stopAnim: (() => void) | null = null;
-  let sinceLiveMs = 0;
+  let running: Motion<Params> | null = null;
 
-  const panel = createGimbalPanel(host.panel, {
+  const panel = createPanel(host.panel, {
     toLock: () => {
       const m = snap.model;
-      const to: Angles = [m.anglesDeg[0], m.lockAngleDeg, m.anglesDeg[2]];
-      start({ kind: 'glide', elapsed: 0, from: [...m.anglesDeg], to }, DURATION_MS.toLock);
+      const from: Angles = [...m.anglesDeg];
+      start(from, glide(live, from, [from[0], m.lockAngleDeg, from[2]], DURATION_MS.toLock));
     },
     sweep: () => {
-      const m = snap.model;
-      if (m.gimbalLock)
-        start({ kind: 'sweep', elapsed: 0, from: [...m.anglesDeg], sign: m.lock.sign }, DURATION_MS.sweep);
+      if (snap.model.gimbalLock) start(snap.model.anglesDeg, sweep(live, snap.model));
     },
-    nudge: (axis) => {
-      const m = snap.model;
-      const a: Anim = {
-        kind: 'nudge',
-        elapsed: 0,
-        axis,
-        from: [...m.anglesDeg],
-        q0: [...m.quaternion],
-        lastE: 0,
-        maxRatio: 0,
-      };
-      start(a, DURATION_MS.nudge);
-    },
+    nudge: (axis) =>
+      start(
+        snap.model.anglesDeg,
+        nudge(live, snap.model, axis, (r) => panel.setNudge(r)),
+      ),
   });
 
-  const panelView = (busy: boolean, live = false) => ({
+  const panelState = (busy: boolean, isLive = false): PanelState => ({
     lang: snap.lang,
     projector: snap.theme === 'projector',
     busy,
-    live,
+    live: isLive,
   });
 
-  /** Advances the running animation to progress u in [0, 1]; writes `live` (degrees), and `liveQ` for a nudge. */
-  function advance(a: Anim, u: number): void {
-    const e = ease(u);
-    if (a.kind === 'glide') {
-      for (let k = 0; k < 3; k++) live[k] = u >= 1 ? a.to[k] : a.from[k] + (a.to[k] - a.from[k]) * e;
-    } else if (a.kind === 'sweep') {
-      const s = parseEulerOrder(snap.model.order);
-      const t = SWEEP_DEG * e;
-      live[0] = a.from[0];
-      live[1] = a.from[1];
-      live[2] = a.from[2];
-      live[s.outer.angleIndex] += t;
-      live[s.inner.angleIndex] -= a.sign * t;
-    } else {
-      fromAxisAngle(UNIT_AXES[a.axis], NUDGE_DEG * DEG * e, stepQ);
-      // Space-frame rotation: applied after the current orientation, q(t) = q_axis(δ t) q0.
-      mul(stepQ, a.q0, liveQ);
-      toEuler(liveQ, snap.model.order, eul);
-      for (let k = 0; k < 3; k++) prevRad[k] = live[k] * DEG;
-      nearestEulerAngles(eul.angles, prevRad, snap.model.order, liveRad);
-      const dBody = NUDGE_DEG * DEG * (e - a.lastE);
-      if (dBody > 1e-9) {
-        let dRing = 0;
-        for (let k = 0; k < 3; k++) dRing = Math.max(dRing, Math.abs(liveRad[k] - prevRad[k]));
-        a.maxRatio = Math.max(a.maxRatio, dRing / dBody);
-      }
-      a.lastE = e;
-      for (let k = 0; k < 3; k++) live[k] = liveRad[k] / DEG;
-    }
+  /** Plays a motion on the clock (unless one is playing); its end commits the angles reached. */
+  function start(from: Readonly<Angles>, g: GimbalMotion): void {
+    if (running?.running) return;
+    live[0] = from[0];
+    live[1] = from[1];
+    live[2] = from[2];
+    panel.update(snap.model, panelState(true));
+    const spec: MotionSpec<Params, Snap> = {
+      durationMs: g.durationMs,
+      reducedSubsteps: g.reducedSubsteps,
+      frame(s) {
+        g.frame(s);
+        view.pose(live, g.q, true);
+      },
+      live() {
+        livePatch.yaw = live[0];
+        livePatch.pitch = live[1];
+        livePatch.roll = live[2];
+        return livePatch;
+      },
+      // The frame's model, built by the shell at its tick: the panel's numbers follow the
+      // animation (a panel out of view waits: see panel.ts).
+      shown: (shown) => panel.update(shown.model, panelState(true, true)),
+      end: () => {
+        running = null;
+        g.ended?.();
+        return finish();
+      },
+    };
+    running = motion.play(spec);
   }
 
-  /** The frame on screen, in the panel and (throttled by the shell) the derivation and `qlab:state`. */
-  function showLive(): void {
-    const patch = { yaw: live[0], pitch: live[1], roll: live[2] };
-    // A model of the frame's state, not the stored one (built once, by the shell, for the derivation
-    // too): the panel's numbers follow the animation (a panel out of view waits: see panel.ts).
-    const shown = ctx.live(patch);
-    panel.update(
-      shown?.model ?? model({ ...snap, params: { ...snap.params, ...patch } }),
-      panelView(true, true),
-    );
-  }
-
-  function start(a: Anim, durationMs: number): void {
-    if (anim) return;
-    anim = a;
-    live[0] = a.from[0];
-    live[1] = a.from[1];
-    live[2] = a.from[2];
-    panel.update(snap.model, panelView(true));
-    if (snap.reducedMotion) {
-      const n = a.kind === 'nudge' ? REDUCED_SUBSTEPS : 1;
-      for (let k = 1; k <= n; k++) advance(a, k / n);
-      finish();
-      return;
-    }
-    sinceLiveMs = 0;
-    stopAnim = viewport.animate((dt) => {
-      if (!anim) return false;
-      anim.elapsed += dt;
-      const u = Math.min(1, anim.elapsed / durationMs);
-      advance(anim, u);
-      view.pose(live, anim.kind === 'nudge' ? liveQ : null, true);
-      if (u >= 1) {
-        finish();
-        return false;
-      }
-      sinceLiveMs += dt;
-      if (sinceLiveMs >= LIVE_THROTTLE_MS) {
-        sinceLiveMs = 0;
-        showLive();
-      }
-      return true;
-    });
-  }
-
-  function finish(): void {
-    const a = anim;
-    if (!a) return;
-    anim = null;
-    stopAnim = null;
-    if (a.kind === 'nudge') {
-      const s = dot(liveQ, a.q0) < 0 ? -1 : 1;
-      let dq2 = 0;
-      for (let k = 0; k < 4; k++) dq2 += (liveQ[k] - s * a.q0[k]) ** 2;
-      const report: NudgeReport = {
-        axis: a.axis,
-        deltaDeg: NUDGE_DEG,
-        jumpsDeg: [live[0] - a.from[0], live[1] - a.from[1], live[2] - a.from[2]],
-        dq: Math.sqrt(dq2),
-        maxSpeedRatio: a.maxRatio,
-      };
-      panel.setNudge(report);
-    }
+  /** The angles a finished motion commits (nothing when they are the stored ones). */
+  function finish(): Partial<Params> | null {
     const patch = { yaw: commitDeg(live[0]), pitch: commitDeg(live[1]), roll: commitDeg(live[2]) };
     const m = snap.model;
     if (patch.yaw === m.anglesDeg[0] && patch.pitch === m.anglesDeg[1] && patch.roll === m.anglesDeg[2]) {
       // Nothing to store (a glide to where we are): show the stored state again.
       view.update(snap);
-      panel.update(m, panelView(false));
-      return;
+      panel.update(m, panelState(false));
+      return null;
     }
-    ctx.setParams(patch);
+    return patch;
   }
 
-  function cancelAnim(): void {
-    stopAnim?.();
-    stopAnim = null;
-    anim = null;
-  }
-
-  function update(next: Snap): void {
-    const prev = snap;
+  function update(next: Snap, change?: SceneChange<Params>): void {
     snap = next;
-    cancelAnim();
-    if (next.model.order !== prev.model.order) panel.setNudge(null);
+    if (running?.running) running.stop();
+    running = null;
+    if (change?.params.has('order')) panel.setNudge(null);
     view.update(next);
-    panel.update(next.model, panelView(false));
+    panel.update(next.model, panelState(false));
     // A step reached by keys or messages (the parameters untouched) plays towards its figure.
-    const same =
-      next.params === prev.params ||
-      (['yaw', 'pitch', 'roll', 'order'] as const).every((k) => next.params[k] === prev.params[k]);
-    if (next.step !== prev.step && same) {
+    if (change?.onlyStep) {
       const to = stepTarget(next.step, next.model);
       const at = next.model.anglesDeg;
       if (to && (to[0] !== at[0] || to[1] !== at[1] || to[2] !== at[2]))
-        start({ kind: 'glide', elapsed: 0, from: [...at], to }, DURATION_MS.step);
+        start(at, glide(live, [...at], to, DURATION_MS.step));
     }
   }
 
-  panel.update(snap.model, panelView(false));
+  panel.update(snap.model, panelState(false));
 
   return {
     update,
     dispose() {
-      cancelAnim();
       panel.dispose();
       view.dispose();
     },

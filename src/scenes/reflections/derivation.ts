@@ -4,29 +4,20 @@
  * rotation, W5 Chasles' screw), with live numbers from the model. Data only: TeX templates filled
  * with formatted numbers (src/kit/tex.ts); prose comes from strings.ts.
  */
-import { colored, degTex, matTex, num, quatIjkTex, quatTex, vecTex } from '../../kit/tex';
+import { colored, degTex, gathered, matTex, num, quatIjkTex, quatTex, sinTex, vecTex } from '../../kit/tex';
 import { fmt } from '../../kit/format';
-import { tr, type DerivationLine, type Lang, type Snapshot } from '../../kit/types';
+import type { DerivationLine, Lang, Snapshot } from '../../kit/types';
 import { reflectPure, type Quat } from '../../math';
+import { typeName } from './describe';
 import type { Composite, Model } from './model';
 import type { Params } from './params';
-import { fillText, STR, THEOREM_STATEMENT_STEP, TYPE_NAMES } from './strings';
+import { DERIVATION as D, fillText, joinText, THEOREM_STATEMENT_STEP } from './strings';
 
 const PLANE_TOKENS = ['plane1', 'plane2', 'plane3', 'plane4'] as const;
 
 /** n_i in its plane's colour. */
 function nTex(i: number): string {
   return colored(PLANE_TOKENS[i - 1], `\\mathbf n_{${i}}`);
-}
-
-/** The sine as the language writes it: sin, or sen in Spanish. */
-function sinTex(lang: Lang): string {
-  return lang === 'es' ? '\\operatorname{sen}' : '\\sin';
-}
-
-/** The isometry type in words ("a screw motion"). */
-export function typeName(type: string, lang: Lang): string {
-  return tr(TYPE_NAMES[type] ?? { en: type, es: type }, lang);
 }
 
 function compositeTex(count: number): string {
@@ -40,11 +31,6 @@ function angleTex(rad: number): string {
   if (Math.abs(rad) >= 1e-3 || rad === 0) return degTex(rad);
   const [m, e] = rad.toExponential(2).split('e');
   return `${m} \\times 10^{${Number(e)}}\\,\\text{rad}`;
-}
-
-/** Formulas on several centred rows, so that a long line never runs out of the panel. */
-function gathered(...rows: string[]): string {
-  return `\\begin{gathered}${rows.join(' \\\\ ')}\\end{gathered}`;
 }
 
 /** A pure quaternion with integer parts, as ±i, ±j, ±k (the worked examples). */
@@ -68,85 +54,85 @@ function oneReflection(c: Composite, step: number): DerivationLine[] {
   const N = nTex(1);
   const lines: DerivationLine[] = [
     {
-      title: STR.oneTitle,
+      title: D.oneTitle,
       tex: gathered(
         `S(\\mathbf x) = \\mathbf x + 2\\,(d - \\mathbf x\\cdot${N})\\,${N}`,
         `${N} = ${vecTex(n)},\\quad d = ${num(d)}`,
       ),
-      note: STR.oneNote,
-      erratum: STR.oneErratum,
+      note: D.oneNote,
+      erratum: D.oneErratum,
       highlight: step === 1,
     },
     {
-      title: STR.matrixDerivTitle,
+      title: D.matrixDerivTitle,
       tex: gathered(
         `S(\\mathbf x) = 2d\\,${N} + \\mathbf x - 2\\,${N}\\,(${N}^{\\mathsf T}\\mathbf x)`,
         `= 2d\\,${N} + (I - 2\\,${N}${N}^{\\mathsf T})\\,\\mathbf x`,
         `\\begin{pmatrix}1\\\\ S(\\mathbf x)\\end{pmatrix} = \\begin{pmatrix}1 & 0\\\\ 2d\\,${N} & I - 2\\,${N}${N}^{\\mathsf T}\\end{pmatrix}\\begin{pmatrix}1\\\\ \\mathbf x\\end{pmatrix}`,
       ),
-      note: STR.matrixDerivNote,
+      note: D.matrixDerivNote,
     },
     {
-      title: STR.matrixTitle,
+      title: D.matrixTitle,
       tex: `\\begin{pmatrix}1 & 0\\\\ 2d\\,${N} & I - 2\\,${N}${N}^{\\mathsf T}\\end{pmatrix} = ${matTex(c.matrix, 4, 4)}`,
     },
     {
-      title: STR.detTitle,
+      title: D.detTitle,
       tex: gathered(
         `\\hat A\\,${N} = ${N} - 2\\,${N}\\,(${N}\\cdot${N}) = -${N}`,
         `\\hat A\\,\\mathbf w = \\mathbf w\\quad (\\mathbf w\\perp${N})`,
         `\\det\\hat A = (-1)\\cdot 1\\cdot 1 = ${num(c.determinant, 0)}`,
       ),
-      note: STR.detNote,
+      note: D.detNote,
     },
     {
-      title: STR.quatTitle,
+      title: D.quatTitle,
       tex: gathered(
         `n\\,x = (-\\mathbf n\\cdot\\mathbf x,\\ \\mathbf n\\times\\mathbf x)`,
         `n\\,x\\,n = \\big(-(\\mathbf n\\times\\mathbf x)\\cdot\\mathbf n,\\ -(\\mathbf n\\cdot\\mathbf x)\\,\\mathbf n + (\\mathbf n\\times\\mathbf x)\\times\\mathbf n\\big)`,
         `= \\big(0,\\ \\mathbf x - 2(\\mathbf x\\cdot\\mathbf n)\\,\\mathbf n\\big)`,
       ),
-      note: STR.quatNote,
+      note: D.quatNote,
     },
   ];
   if (d === 0) {
     const sn = (x: Quat): string => quatIjkTex(reflectPure([0, n[0], n[1], n[2]], x));
     lines.push({
-      title: STR.quatHereTitle,
+      title: D.quatHereTitle,
       tex: gathered(
         `S_{n}(x) = -n\\,x\\,\\bar n = n\\,x\\,n`,
         `S_n(\\mathbf i) = ${sn(I)},\\quad S_n(\\mathbf j) = ${sn(J)}`,
         `S_n(\\mathbf k) = ${sn(K)}`,
       ),
-      note: STR.quatHereNote,
+      note: D.quatHereNote,
     });
   } else {
     lines.push({
-      title: STR.quatOffTitle,
+      title: D.quatOffTitle,
       tex: gathered(
         `S(x) = n\\,x\\,n + 2d\\,${N}`,
         `2d\\,${N} = ${vecTex([2 * d * n[0], 2 * d * n[1], 2 * d * n[2]])}`,
       ),
-      note: STR.quatOffNote,
+      note: D.quatOffNote,
     });
   }
   lines.push({
-    title: STR.examplesTitle,
+    title: D.examplesTitle,
     tex: gathered(
       `S_{\\mathbf i}(\\mathbf j) = \\mathbf{iji} = \\mathbf{ki} = ${pureTex(reflectPure(I, J))}`,
       `S_{\\mathbf i}(\\mathbf k) = \\mathbf{iki} = -\\mathbf{ji} = ${pureTex(reflectPure(I, K))}`,
       `S_{\\mathbf i}(\\mathbf i) = \\mathbf{iii} = ${pureTex(reflectPure(I, I))}`,
     ),
-    note: STR.examplesNote,
+    note: D.examplesNote,
   });
   return lines;
 }
 
 function matrixLine(c: Composite): DerivationLine {
   return {
-    title: STR.compositeTitle,
+    title: D.compositeTitle,
     tex: `T = ${compositeTex(c.count)} = ${matTex(c.matrix, 4, 4)}`,
-    note: STR.compositeNote,
+    note: D.compositeNote,
   };
 }
 
@@ -156,12 +142,12 @@ function conditioningLine(c: Composite): DerivationLine | null {
   const theta = c.info.angleRad ?? 0;
   const dist = c.axisDistance ?? 0;
   return {
-    title: STR.condTitle,
+    title: D.condTitle,
     tex: gathered(
       `\\theta = ${num(theta, 8)}\\ \\text{rad},\\quad |\\mathbf p| = ${num(dist, 1)}`,
       `\\tfrac{\\varepsilon}{\\theta} = ${num(1e-7 / theta, 3)},\\quad |\\mathbf p|\\,\\tfrac{\\varepsilon}{\\theta} = ${num((dist * 1e-7) / theta, 3)}\\quad(\\varepsilon = 10^{-7})`,
     ),
-    note: fillText(STR.condNote, { shift: fmt(1e-7 / theta, 3) }),
+    note: fillText(D.condNote, { shift: fmt(1e-7 / theta, 3) }),
   };
 }
 
@@ -170,9 +156,9 @@ function twoPlanes(c: Composite, step: number, lang: Lang): DerivationLine[] {
   const lines: DerivationLine[] = [matrixLine(c)];
   if (c.pair === 'coincident') {
     lines.push({
-      title: STR.coincidentTitle,
+      title: D.coincidentTitle,
       tex: `S_{${nTex(2)}}\\circ S_{${nTex(1)}} = S\\circ S = I`,
-      note: STR.coincidentNote,
+      note: D.coincidentNote,
     });
     return lines;
   }
@@ -181,17 +167,17 @@ function twoPlanes(c: Composite, step: number, lang: Lang): DerivationLine[] {
     // With n2 = −n1 the second plane is (n1, −d2): the same plane written the other way.
     const same = p1.normal[0] * p2.normal[0] + p1.normal[1] * p2.normal[1] + p1.normal[2] * p2.normal[2] > 0;
     const d2 = same ? p2.offset : -p2.offset;
-    const note = fillText(STR.parallelNote, {
+    const note = fillText(D.parallelNote, {
       len: fmt(c.info.slide ?? 0),
       dist: fmt(Math.abs(d2 - p1.offset)),
     });
     lines.push({
-      title: STR.parallelTitle,
+      title: D.parallelTitle,
       tex: gathered(
         `T(\\mathbf x) = \\mathbf x + 2\\,(d_2 - d_1)\\,${nTex(1)}`,
         `= \\mathbf x + 2\\,(${num(d2)} - ${num(p1.offset)})\\,${vecTex(p1.normal)} = \\mathbf x + ${vecTex(v)}`,
       ),
-      note: same ? note : { en: note.en + STR.parallelFlipped.en, es: note.es + STR.parallelFlipped.es },
+      note: same ? note : joinText(note, D.parallelFlipped),
       highlight: step === 4,
     });
     return lines;
@@ -201,36 +187,34 @@ function twoPlanes(c: Composite, step: number, lang: Lang): DerivationLine[] {
   const u = c.pairAxis ?? [0, 0, 1];
   const pnt = c.info.axisPoint ?? [0, 0, 0];
   const obtuse = phi > Math.PI / 2;
-  const obtuseNote = fillText(STR.obtuseNote, {
+  const obtuseNote = fillText(D.obtuseNote, {
     twoPhi: `${fmt((360 * phi) / Math.PI, 1)}°`,
     rest: `${fmt(360 - (360 * phi) / Math.PI, 1)}°`,
   });
   lines.push({
-    title: STR.intersectTitle,
+    title: D.intersectTitle,
     tex: gathered(
       `\\varphi = \\angle(${nTex(1)}, ${nTex(2)}) = ${angleTex(phi)},\\quad 2\\varphi = ${angleTex(2 * phi)}`,
       `\\mathbf u = \\frac{${nTex(1)}\\times ${nTex(2)}}{|${nTex(1)}\\times ${nTex(2)}|} = ${vecTex(u)},\\quad \\mathbf p = ${vecTex(pnt)}`,
     ),
-    note: obtuse
-      ? { en: STR.intersectNote.en + obtuseNote.en, es: STR.intersectNote.es + obtuseNote.es }
-      : STR.intersectNote,
+    note: obtuse ? joinText(D.intersectNote, obtuseNote) : D.intersectNote,
     highlight: step === 2 || step === 3,
   });
   if (c.n2n1) {
     const q: Quat = [-c.n2n1[0], -c.n2n1[1], -c.n2n1[2], -c.n2n1[3]];
     lines.push({
-      title: STR.quatRotTitle,
+      title: D.quatRotTitle,
       tex: gathered(
         `q = -n_2 n_1 = (${nTex(1)}\\cdot ${nTex(2)},\\; ${nTex(1)}\\times ${nTex(2)})`,
         `= ${quatTex(q)} = (\\cos\\varphi,\\ ${sinTex(lang)}\\varphi\\,\\mathbf u)`,
       ),
-      note: STR.quatRotNote,
+      note: D.quatRotNote,
     });
   } else {
     lines.push({
-      title: STR.linearTitle,
+      title: D.linearTitle,
       tex: `T(\\mathbf x) = R_q(\\mathbf x - \\mathbf p) + \\mathbf p,\\quad q = ${quatTex(c.quaternion ?? [1, 0, 0, 0])}`,
-      note: STR.linearNote,
+      note: D.linearNote,
     });
   }
   const cond = conditioningLine(c);
@@ -243,12 +227,12 @@ function twoPlanes(c: Composite, step: number, lang: Lang): DerivationLine[] {
 function statementLine(lang: Lang): DerivationLine {
   const s = sinTex(lang);
   return {
-    title: STR.statementTitle,
+    title: D.statementTitle,
     tex: gathered(
       `q = \\left(\\cos\\tfrac\\theta2,\\ ${s}\\tfrac\\theta2\\,\\mathbf u\\right),\\quad |\\mathbf u| = 1`,
       `R_q(x) = q\\,x\\,q^{-1} = \\operatorname{Rot}_{\\mathbf u,\\,\\theta}(x)`,
     ),
-    note: fillText(STR.statementNote, { step: THEOREM_STATEMENT_STEP }),
+    note: fillText(D.statementNote, { step: THEOREM_STATEMENT_STEP }),
   };
 }
 
@@ -259,9 +243,9 @@ function proof(c: Composite, lang: Lang): DerivationLine[] {
     return [
       statementLine(lang),
       {
-        title: STR.proofTitle,
+        title: D.proofTitle,
         tex: `\\mathbf n_1\\cdot\\mathbf n_2 = \\cos\\tfrac\\theta2,\\quad \\mathbf n_1\\times\\mathbf n_2 = ${s}\\tfrac\\theta2\\,\\mathbf u`,
-        note: STR.proofNeeds,
+        note: D.proofNeeds,
         highlight: true,
       },
     ];
@@ -276,41 +260,41 @@ function proof(c: Composite, lang: Lang): DerivationLine[] {
   return [
     statementLine(lang),
     {
-      title: STR.hypTitle,
+      title: D.hypTitle,
       tex: gathered(
         `\\mathbf n_1\\cdot\\mathbf n_2 = \\cos\\tfrac\\theta2 = ${num(cosH)},\\quad \\theta = ${degTex(theta)}`,
         `\\mathbf n_1\\times\\mathbf n_2 = ${s}\\tfrac\\theta2\\,\\mathbf u = ${num(sinH)}\\,${vecTex(u)}`,
       ),
-      note: STR.hypNote,
-      erratum: STR.hypErratum,
+      note: D.hypNote,
+      erratum: D.hypErratum,
       highlight: true,
     },
     {
-      title: STR.productTitle,
+      title: D.productTitle,
       tex: gathered(
         `n_2 n_1 = (-\\mathbf n_2\\cdot\\mathbf n_1,\\ \\mathbf n_2\\times\\mathbf n_1)`,
         `= (-\\cos\\tfrac\\theta2,\\ -${s}\\tfrac\\theta2\\,\\mathbf u) = -q = ${quatTex(nq)}`,
       ),
-      note: STR.productNote,
+      note: D.productNote,
       highlight: true,
     },
     {
-      title: STR.twoReflTitle,
+      title: D.twoReflTitle,
       tex: gathered(
         `S_{n_2}S_{n_1}(x) = n_2\\,(n_1\\,x\\,n_1)\\,n_2 = (n_2n_1)\\,x\\,(n_2n_1)^{-1}`,
         `= (-q)\\,x\\,(-q)^{-1} = q\\,x\\,q^{-1} = R_q(x)`,
       ),
-      note: STR.twoReflNote,
+      note: D.twoReflNote,
       highlight: true,
     },
     {
-      title: STR.senseTitle,
+      title: D.senseTitle,
       tex: gathered(
         `q = ${quatTex(q)}`,
         `= (\\cos ${degTex(theta / 2)},\\ ${s} ${degTex(theta / 2)}\\,${vecTex(u)})`,
       ),
-      note: STR.senseNote,
-      erratum: STR.senseErratum,
+      note: D.senseNote,
+      erratum: D.senseErratum,
       highlight: true,
     },
   ];
@@ -319,7 +303,7 @@ function proof(c: Composite, lang: Lang): DerivationLine[] {
 function threePlanes(c: Composite): DerivationLine[] {
   return [
     matrixLine(c),
-    { title: STR.threeTitle, tex: `\\det\\hat A = ${num(c.determinant, 0)}`, note: STR.threeNote },
+    { title: D.threeTitle, tex: `\\det\\hat A = ${num(c.determinant, 0)}`, note: D.threeNote },
   ];
 }
 
@@ -330,14 +314,14 @@ function fourPlanes(c: Composite, step: number): DerivationLine[] {
     const u = s.axisDirection ?? [0, 0, 1];
     const p = s.axisPoint ?? [0, 0, 0];
     lines.push({
-      title: STR.screwTitle,
+      title: D.screwTitle,
       tex: gathered(
         `T(\\mathbf x) = R(\\mathbf x - \\mathbf p) + \\mathbf p + h\\,\\mathbf u`,
         `\\theta = ${degTex(s.angleRad)},\\quad \\mathbf u = ${vecTex(u)}`,
         `\\mathbf p = ${vecTex(p)},\\quad h = ${num(s.slide)}`,
       ),
-      note: STR.screwNote,
-      erratum: STR.screwErratum,
+      note: D.screwNote,
+      erratum: D.screwErratum,
       highlight: step === 5,
     });
   }
@@ -359,11 +343,11 @@ export function derivationOf(c: Composite, step: number, lang: Lang = 'en'): Der
   return [
     ...lines,
     {
-      title: STR.classTitle,
+      title: D.classTitle,
       tex: `\\det\\hat A = ${num(c.determinant, 0)}`,
       note: {
-        en: fillText(STR.classNote, { type: typeName(c.info.type, 'en') }).en,
-        es: fillText(STR.classNote, { type: typeName(c.info.type, 'es') }).es,
+        en: fillText(D.classNote, { type: typeName(c.info.type, 'en') }).en,
+        es: fillText(D.classNote, { type: typeName(c.info.type, 'es') }).es,
       },
     },
   ];

@@ -5,15 +5,19 @@
  */
 import { fill, fmt, fmtVec } from '../../kit/format';
 import { tr, type Lang, type Snapshot } from '../../kit/types';
-import { typeName } from './derivation';
 import { VIEW_RADIUS, type Composite, type Model } from './model';
 import type { Params } from './params';
-import { STR } from './strings';
+import { DESCRIBE as S, DESCRIBE_TYPES } from './strings';
 
 const FIXED = { trim: false } as const;
 
 function vec(v: readonly number[] | null | undefined): string {
   return v ? fmtVec(v, 2, FIXED) : '—';
+}
+
+/** The isometry type in words ("a screw motion"). */
+export function typeName(type: string, lang: Lang): string {
+  return tr(DESCRIBE_TYPES[type] ?? { en: type, es: type }, lang);
 }
 
 /** An angle in degrees with one decimal; a tiny one with two significant digits (never "0.0°"). */
@@ -47,30 +51,30 @@ export function detailOf(c: Composite, lang: Lang): string {
       rotoreflection: 'rotoreflection',
     } as const
   )[i.type];
-  return fill(tr(STR[key], lang), slots);
+  return fill(tr(S[key], lang), slots);
 }
 
 /** The readout's notes: orientation, an ill-conditioned axis, an axis outside the view. */
 export function notesOf(c: Composite, lang: Lang): string[] {
   const out: string[] = [];
-  if (c.determinant === -1) out.push(tr(STR.noteReversing, lang));
+  if (c.determinant === -1) out.push(tr(S.noteReversing, lang));
   if (c.illConditioned) {
     out.push(
-      fill(tr(STR.noteIll, lang), {
+      fill(tr(S.noteIll, lang), {
         angle: deg(c.info.angleRad ?? 0),
         dist: fmt(c.axisDistance ?? 0, 0),
       }),
     );
   }
   if (c.axisDistance !== null && c.axisDistance > VIEW_RADIUS) {
-    out.push(fill(tr(STR.noteFar, lang), { dist: fmt(c.axisDistance, 0) }));
+    out.push(fill(tr(S.noteFar, lang), { dist: fmt(c.axisDistance, 0) }));
   }
   return out;
 }
 
 /** "The composite is a rotation." */
 export function kindOf(c: Composite, lang: Lang): string {
-  return fill(tr(STR.compositeIs, lang), { type: typeName(c.info.type, lang) });
+  return fill(tr(S.compositeIs, lang), { type: typeName(c.info.type, lang) });
 }
 
 export function describe(snap: Snapshot<Params, Model>): string {
@@ -82,7 +86,7 @@ export function describeModel(c: Composite, lang: Lang): string {
   const type = typeName(c.info.type, lang);
   const head =
     c.count === 1
-      ? fill(tr(STR.headOne, lang), { type })
-      : fill(tr(STR.headMany, lang), { count: c.count, type });
+      ? fill(tr(S.headOne, lang), { type })
+      : fill(tr(S.headMany, lang), { count: c.count, type });
   return `${head} ${detailOf(c, lang)}`;
 }

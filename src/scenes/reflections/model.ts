@@ -31,8 +31,8 @@ import {
 } from '../../math';
 import type { SceneState, Snapshot, Text } from '../../kit/types';
 import { PLANE_COUNT, type Params } from './params';
-import { STR, fillText } from './strings';
-import { layoutOf, type Layout } from './layout';
+import { fillText, PANEL_ERRORS } from './strings';
+import { layoutOf, type Layout } from './model-layout';
 
 /** Below this rotation angle (radians) the axis is ill-conditioned: an error ε in a normal turns it by about ε/θ and moves it by about |p|·ε/θ (docs/lecture-notes.md §4.8). */
 export const AXIS_ILL_ANGLE_RAD = 1e-3;
@@ -71,7 +71,7 @@ export interface Composite {
   readonly illConditioned: boolean;
   /** Distance of the axis (or fixed point) from the origin, or null when there is none. */
   readonly axisDistance: number | null;
-  /** Where the body, its images and the discs stand in the figure (layout.ts). */
+  /** Where the body, its images and the discs stand in the figure (model-layout.ts). */
   readonly layout: Layout;
 }
 
@@ -93,7 +93,7 @@ function linearPart(m: readonly number[]): number[] {
 
 /**
  * Composes the state's acting planes and reads off everything the view and the derivation show;
- * `keep` holds a drag's figure in place (layout.ts).
+ * `keep` holds a drag's figure in place (model-layout.ts).
  */
 export function compose(params: Params, keep?: Layout): Composite {
   const count = params.count;
@@ -267,13 +267,16 @@ const round = (x: number, digits: number): number => {
 export function decomposeMotion(axis: Vec3, point: Vec3, angleDeg: number, slide: number): DecomposeResult {
   const all = [...axis, ...point, angleDeg, slide];
   if (!all.every((x) => Number.isFinite(x))) {
-    return { ok: false, error: STR.errNumber };
+    return { ok: false, error: PANEL_ERRORS.number };
   }
   if (!(vec3Length(axis) > 1e-9)) {
-    return { ok: false, error: STR.errZeroAxis };
+    return { ok: false, error: PANEL_ERRORS.zeroAxis };
   }
   if (vec3Length(point) > DECOMPOSE_MAX_POINT || Math.abs(slide) > DECOMPOSE_MAX_SLIDE) {
-    return { ok: false, error: fillText(STR.errRange, { p: DECOMPOSE_MAX_POINT, h: DECOMPOSE_MAX_SLIDE }) };
+    return {
+      ok: false,
+      error: fillText(PANEL_ERRORS.range, { p: DECOMPOSE_MAX_POINT, h: DECOMPOSE_MAX_SLIDE }),
+    };
   }
   const m = screwMatrix({
     angleRad: (angleDeg * Math.PI) / 180,

@@ -9,16 +9,16 @@ import { fill } from '../../kit/format';
 import { h } from '../../kit/dom';
 import { tr, type Lang, type Text } from '../../kit/types';
 import type { Vec3 } from '../../math';
-import { STR, THEOREM_STATEMENT_STEP, type StringKey } from './strings';
+import { PANEL as P, THEOREM_STATEMENT_STEP, type PanelKey } from './strings';
 
-export interface PanelCallbacks {
+export interface PanelHandlers {
   play(): void;
   toggleRepeat(): void;
   /** The user asked for this motion as four planes; returns an error text or null. */
   decompose(axis: Vec3, point: Vec3, angleDeg: number, slide: number): Text | null;
 }
 
-export interface PanelView {
+export interface Panel {
   setLang(lang: Lang): void;
   setReadout(kind: string, detail: string, notes: readonly string[]): void;
   setMotion(canPlay: boolean, playing: boolean, repeating: boolean): void;
@@ -30,9 +30,9 @@ export interface PanelView {
 /** Where the statement of Theorem 2.1 is shown: the double-cover scene's step. */
 export const STATEMENT_HREF = `?scene=double-cover&step=${THEOREM_STATEMENT_STEP}`;
 
-export function createPanel(container: HTMLElement, lang: Lang, cb: PanelCallbacks): PanelView {
-  const texts: [HTMLElement, StringKey][] = [];
-  const t = <E extends HTMLElement>(e: E, key: StringKey): E => {
+export function createPanel(container: HTMLElement, lang: Lang, cb: PanelHandlers): Panel {
+  const texts: [HTMLElement, PanelKey][] = [];
+  const t = <E extends HTMLElement>(e: E, key: PanelKey): E => {
     texts.push([e, key]);
     return e;
   };
@@ -63,7 +63,7 @@ export function createPanel(container: HTMLElement, lang: Lang, cb: PanelCallbac
   // The decomposition form, folded by default so that the derivation keeps its room.
   let uid = 0;
   const form = h('form', { class: 'refl-form' });
-  const field = (key: StringKey, values: readonly number[], step: string): HTMLInputElement[] => {
+  const field = (key: PanelKey, values: readonly number[], step: string): HTMLInputElement[] => {
     const legend = t(h('legend', { class: 'refl-legend', id: `refl-legend-${++uid}` }), key);
     const fs = h('fieldset', { class: 'refl-fieldset' }, legend);
     const names = values.length === 3 ? ['x', 'y', 'z'] : [''];
@@ -134,9 +134,9 @@ export function createPanel(container: HTMLElement, lang: Lang, cb: PanelCallbac
 
   function setLang(l: Lang): void {
     currentLang = l;
-    for (const [e, key] of texts) e.textContent = tr(STR[key], l);
-    playBtn.textContent = tr(playingNow ? STR.playing : STR.play, l);
-    proofLink.textContent = fill(tr(STR.statementLink, l), { step: THEOREM_STATEMENT_STEP });
+    for (const [e, key] of texts) e.textContent = tr(P[key], l);
+    playBtn.textContent = tr(playingNow ? P.playing : P.play, l);
+    proofLink.textContent = fill(tr(P.statementLink, l), { step: THEOREM_STATEMENT_STEP });
     // The same language on the other side of the link (English is the page's default).
     proofLink.setAttribute('href', l === 'en' ? STATEMENT_HREF : `${STATEMENT_HREF}&lang=${l}`);
     showError();
@@ -161,7 +161,7 @@ export function createPanel(container: HTMLElement, lang: Lang, cb: PanelCallbac
       noMotion.hidden = canPlay;
       // An odd count has no motion: keep the note, drop the buttons (room for the derivation).
       motionRow.hidden = !canPlay;
-      playBtn.textContent = tr(playing ? STR.playing : STR.play, currentLang);
+      playBtn.textContent = tr(playing ? P.playing : P.play, currentLang);
     },
     setProofLink(shown) {
       proofRow.hidden = !shown;

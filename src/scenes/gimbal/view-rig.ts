@@ -19,10 +19,12 @@
  * (outer axis = inner axis) the outer and middle planes coincide at a middle angle of 0: locked.
  */
 import * as THREE from 'three';
-import type { EulerSequence } from '../../math';
+import { shortestTurn, type EulerSequence } from '../../math';
+import { toThreeQuaternion } from '../../render/adapters';
 import { COLORS, MATERIAL_COLORS } from '../../render/colors';
+import { disposeObject } from '../../render/dispose';
 import { createGimbalRing, createGimbalStand, type GimbalRing } from '../../render/ring-gizmo';
-import { createAircraft } from './aircraft';
+import { createAircraft } from './view-aircraft';
 
 export const R_OUTER = 2.0;
 export const R_MIDDLE = 1.62;
@@ -105,12 +107,17 @@ export function createRig(seq: EulerSequence, options: { axisWidthPx?: number } 
     roughness: 0.3,
     metalness: 0.7,
   });
+  const struts: THREE.Mesh[] = [];
   for (const s of [1, -1]) {
     const len = R_INNER - 0.1;
     const strut = new THREE.Mesh(new THREE.CylinderGeometry(0.022, 0.022, len, 10), strutMat);
-    strut.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), strutDir.clone().multiplyScalar(s));
+    toThreeQuaternion(
+      shortestTurn([0, 1, 0], [s * strutDir.x, s * strutDir.y, s * strutDir.z]),
+      strut.quaternion,
+    );
     strut.position.copy(strutDir).multiplyScalar((s * (len + 0.1)) / 2 + s * 0.05);
     inner.object.add(strut);
+    struts.push(strut);
   }
 
   const anchor = (normal: THREE.Vector3, pivot: THREE.Vector3, r: number): THREE.Vector3 =>
@@ -134,16 +141,8 @@ export function createRig(seq: EulerSequence, options: { axisWidthPx?: number } 
       inner.setAngle(a[seq.inner.angleIndex]);
     },
     dispose() {
-      body.traverse((o) => {
-        const mesh = o as Partial<THREE.Mesh>;
-        mesh.geometry?.dispose();
-        const m = mesh.material;
-        (Array.isArray(m) ? m : m ? [m] : []).forEach((x) => x.dispose());
-      });
-      inner.object.traverse((o) => {
-        if (o !== body && (o as THREE.Mesh).material === strutMat) (o as THREE.Mesh).geometry.dispose();
-      });
-      strutMat.dispose();
+      disposeObject(body);
+      for (const strut of struts) disposeObject(strut);
       inner.dispose();
       middle.dispose();
       outer.dispose();

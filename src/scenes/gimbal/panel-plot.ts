@@ -17,7 +17,7 @@ import { eulerRatesAlongMiddle } from '../../math';
 import type { ColorToken } from '../../render/colors';
 import { ANGLE_SYMBOLS, AXIS_NAMES, DEG, type GimbalModel } from './model';
 import { plotTitle } from './describe';
-import { PLOT, RING_NAMES } from './strings';
+import { PANEL_PLOT as PLOT, PANEL_RINGS } from './strings';
 
 const Y_MAX = 6;
 /** The fastest the curves are drawn again while only the outer angles move (ms). */
@@ -87,7 +87,7 @@ export function createRatePlot(): RatePlot {
       key: `rate-${k}`,
       label: fill(tr(PLOT.series, lang), {
         rate: `${ANGLE_SYMBOLS[k]}̇`,
-        ring: tr(RING_NAMES[rings.findIndex((g) => g.angleIndex === k)], lang),
+        ring: tr(PANEL_RINGS[rings.findIndex((g) => g.angleIndex === k)], lang),
       }),
       color: AXIS_TOKEN[m.seq.axes[k]],
       dash: DASHES[k],
