@@ -372,3 +372,37 @@ test('every step opened by URL with only step=N shows its own figure: planes, ty
   }
   console.expectNone();
 });
+
+/** Display formulas of the side panel wider than their box (they would need sideways scrolling). */
+async function overflowingFormulas(page: Page): Promise<string[]> {
+  return page.$$eval('.deriv-math .katex-display, .scene-panel .katex-display', (els) =>
+    els
+      .filter((e) => e.scrollWidth > e.clientWidth + 1)
+      .map((e) => `${e.scrollWidth - e.clientWidth}px: ${e.querySelector('annotation')?.textContent ?? ''}`),
+  );
+}
+
+test('at 1280x720 in the desktop layout no display formula of the side panel needs sideways scrolling', async ({
+  page,
+}) => {
+  test.setTimeout(400_000);
+  await page.setViewportSize({ width: 1280, height: 720 });
+  const nearlyParallel = 'count=2&n2=1,0.0000001,0&d2=1';
+  const offOrigin = 'count=2&n1=1,0,0&d1=0.5&n2=0.6,0.8,0&d2=-0.25';
+  const screwIll = 'count=4&n1=1,0,0&d1=0&n2=0.8,0.6,0&d2=0&n3=0.80006,0.59992,0&d3=0.80006&n4=1,0,0&d4=1';
+  const queries = [
+    ...[1, 2, 3, 4, 5, 6].map((step) => `step=${step}`),
+    `step=3&${nearlyParallel}`,
+    `step=3&${offOrigin}`,
+    `step=5&${screwIll}`,
+    'step=1&count=3',
+    'step=1&d1=0.75',
+  ];
+  const failures: string[] = [];
+  for (const lang of ['en', 'es'])
+    for (const q of queries) {
+      await openScene(page, `scene=reflections&lang=${lang}&${q}`, 'reflections', { timeout: 120_000 });
+      for (const f of await overflowingFormulas(page)) failures.push(`${lang} ${q}: ${f}`);
+    }
+  expect(failures).toEqual([]);
+});

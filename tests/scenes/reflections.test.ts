@@ -67,6 +67,14 @@ const unitish = fc
   )
   .filter(([x, y, z]) => Math.hypot(x, y, z) > 0.1);
 const offset = fc.double({ min: -5, max: 5, noNaN: true });
+
+/** A number as the page writes it in prose (0.25, −1.5, 2.5·10⁻⁴) back to a number. */
+function readNumber(text: string): number {
+  const [m, e] = text.replace('−', '-').split('·10');
+  const sup = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+  const exp = e === undefined ? 0 : Number([...e].map((ch) => (ch === '⁻' ? '-' : sup.indexOf(ch))).join(''));
+  return Number(m) * 10 ** exp;
+}
 const planesArb = fc.array(fc.tuple(unitish, offset), { minLength: 4, maxLength: 4 });
 
 function paramsOf(planes: [number[], number][], count: number): Record<string, ParamValue> {
@@ -437,6 +445,45 @@ group('what a student reads', () => {
     for (const lang of LANGS) for (const t of panelText(lang)) expect(t).not.toMatch(banned);
   });
 
+  it('no programmer notation: numbers as 1.2·10⁻⁴, subscripts as typeset, 4×4, in prose and in the TeX’s words', () => {
+    const programmer = [/\d(?:\.\d+)?e[+-]?\d/i, /\b[A-Za-z]_[A-Za-z0-9({]/, /\ba[0-3]\b/, /\b\d+x\d+\b/];
+    const far = { count: 2, n2: [1, 1e-8, 0], d2: 4 };
+    const failures: string[] = [];
+    for (const [, params, step] of [...cases, ['axis far away', far, 3] as const])
+      for (const lang of LANGS) {
+        const snap = state(params, { step, lang });
+        const texts = [...studentText(snap), ...notesOf(snap.model, lang), ...panelText(lang)];
+        for (const l of derivation(snap)) texts.push(...(l.tex.match(/\\text\{[^}]*\}/g) ?? []));
+        for (const t of texts)
+          for (const re of programmer) if (re.test(t)) failures.push(`${re.source}: ${t}`);
+      }
+    expect([...new Set(failures)]).toEqual([]);
+    // A far axis reads as a power of ten, in the readout too.
+    expect(notesOf(state(far).model, 'en').join(' ')).toMatch(/\d·10[⁰¹²³⁴⁵⁶⁷⁸⁹]+/);
+  });
+
+  it('the lecture’s last remark, where the 4×4 matrices are: affine space as the affine part of ℝP³', () => {
+    for (const [params, step] of [
+      [{}, 1],
+      [presetOf(1), 2],
+      [presetOf(4), 5],
+      [{ count: 3 }, 1],
+    ] as const)
+      for (const lang of LANGS) {
+        const lines = derivation(state(params, { step, lang }));
+        const at = lines.findIndex((l) => l.title === DERIVATION.projTitle);
+        expect(at).toBeGreaterThan(0);
+        // Right after a 4×4 matrix: the reflection's, or the composite's.
+        expect([DERIVATION.matrixTitle, DERIVATION.compositeTitle]).toContain(lines[at - 1].title);
+        expect(lines[at].tex).toContain('\\mathbb{RP}^3');
+        katexOk(lines[at].tex);
+      }
+    expect(DERIVATION.projNote.en).toMatch(/affine part of the real projective 3-space ℝP³/);
+    expect(DERIVATION.projNote.en).toMatch(/a point x is \(1, x\), the homogeneous coordinate first/);
+    expect(DERIVATION.projNote.es).toMatch(/parte afín del espacio proyectivo real ℝP³/);
+    expect(DERIVATION.projNote.es).toMatch(/un punto x es \(1, x\), con la coordenada homogénea primero/);
+  });
+
   it('W3: counter-clockwise seen from the tip of u looking back at the origin, and what the print says', () => {
     const lines = derivation(state(presetOf(5), { step: 6 }));
     const en = lines.map((l) => `${l.note?.en ?? ''} ${l.erratum?.en ?? ''}`).join(' ');
@@ -451,19 +498,122 @@ group('what a student reads', () => {
     expect(es).toMatch(/impreso dice «en sentido horario»/);
   });
 
-  it('conditioning: the absolute shift |p|·ε/θ and the relative ε/θ are told apart, with numbers', () => {
+  it('conditioning: the axis turns by up to 2ε/θ = ε/φ and moves by up to |p|·2ε/θ, with numbers', () => {
     const snap = state({ count: 2, n2: [1, 1e-6, 0], d2: 1 }, { step: 3 });
     const c = snap.model;
     const cond = derivation(snap).find((l) => l.title === DERIVATION.condTitle)!;
-    expect(cond.note!.en).toMatch(/moves it by about \|p\|·ε\/θ: a relative shift of ε\/θ/);
-    expect(cond.note!.es).toMatch(/desplazamiento relativo de ε\/θ/);
-    const theta = c.info.angleRad!;
-    expect(cond.tex).toContain(`|\\mathbf p|\\,\\tfrac{\\varepsilon}{\\theta} = `);
-    // |p| ε/θ for ε = 1e-7: the axis point's distance times the relative shift.
-    expect((c.axisDistance! * 1e-7) / theta).toBeGreaterThan(1e-2);
+    expect(cond.note!.en).toMatch(
+      /turns the axis by up to about ε\/φ = 2ε\/θ and moves it by up to about \|p\|·ε\/φ/,
+    );
+    expect(cond.note!.en).toMatch(/a relative shift of 2ε\/θ, here 0\.1 for ε = 10⁻⁷/);
+    expect(cond.note!.es).toMatch(/desplazamiento relativo de 2ε\/θ/);
+    expect(cond.tex).toContain('\\tfrac{2\\varepsilon}{\\theta} = \\tfrac{\\varepsilon}{\\varphi} = ');
+    expect(cond.tex).toContain(`|\\mathbf p|\\,\\tfrac{2\\varepsilon}{\\theta} = `);
+    // |p| 2ε/θ for ε = 1e-7: the axis point's distance times the relative shift.
+    expect((c.axisDistance! * 2e-7) / c.info.angleRad!).toBeGreaterThan(1e-2);
     const notes = notesOf(c, 'en').join(' ');
     expect(notes).toMatch(
-      /moves the axis by about \|p\|·ε\/θ \(\|p\| = \d+\), a relative shift of about ε\/θ/,
+      /turns the axis by up to about 2ε\/θ and moves it by up to about \|p\|·2ε\/θ \(\|p\| = 1·10⁶\), a relative shift of 2ε\/θ/,
+    );
+    expect(notes).not.toMatch(/e\+|e-\d/);
+  });
+
+  it('conditioning, measured: an error ε = 10⁻⁷ in a normal turns the axis by the 2ε/θ the page states', () => {
+    // Two nearly parallel planes meeting at φ, and four planes whose screw angle θ is small; each
+    // normal is moved by ε in every direction, the axis recomputed, and its largest turn measured.
+    const eps = 1e-7;
+    const turnOf = (a: readonly number[], b: readonly number[]): number =>
+      Math.acos(Math.min(1, Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2])));
+    const rot = (t: number): number[] => [Math.cos(t), Math.sin(t), 0];
+    fc.assert(
+      fc.property(
+        fc.double({ min: -5, max: -3.4, noNaN: true }),
+        fc.boolean(),
+        fc.double({ min: 0.2, max: 1.2, noNaN: true }),
+        (logAngle, four, spin) => {
+          const small = 10 ** logAngle;
+          const params = four
+            ? {
+                count: 4,
+                n1: [1, 0, 0],
+                d1: 0,
+                n2: rot(spin),
+                d2: 0,
+                n3: rot(spin - small),
+                d3: Math.cos(spin - small),
+                n4: [1, 0, 0],
+                d4: 1,
+              }
+            : { count: 2, n1: [1, 0, 0], d1: 0, n2: rot(small), d2: 1 };
+          const snap = state(params, { step: 3 });
+          const c = snap.model;
+          expect(c.illConditioned).toBe(true);
+          const theta = c.info.angleRad!;
+          let worst = 0;
+          for (let i = 1; i <= c.count; i++)
+            for (const dir of [
+              [1, 0, 0],
+              [0, 1, 0],
+              [0, 0, 1],
+            ]) {
+              const n = c.planes[i - 1].normal;
+              const moved = compose(P({ ...params, [`n${i}`]: n.map((x, k) => x + eps * dir[k]) }));
+              worst = Math.max(worst, turnOf(c.info.axisDirection!, moved.info.axisDirection!));
+            }
+          // The page's number is what was measured, within 3 %.
+          const line = derivation(snap).find((l) => l.title === DERIVATION.condTitle)!;
+          const stated = readNumber(line.note!.en.match(/here (\S+) for ε/)![1]);
+          expect(Math.abs(worst / ((2 * eps) / theta) - 1)).toBeLessThan(0.03);
+          expect(Math.abs(stated / worst - 1)).toBeLessThan(0.03);
+          if (!four) expect(Math.abs(worst / (eps / c.phiRad!) - 1)).toBeLessThan(0.03);
+        },
+      ),
+      { numRuns: 40 },
+    );
+  });
+
+  it('the note on an axis off the origin names the plane that misses it, and the axis does miss it', () => {
+    const meets = fc.tuple(unitish, unitish).filter(([a, b]) => {
+      const la = Math.hypot(...a);
+      const lb = Math.hypot(...b);
+      const cx = a[1] * b[2] - a[2] * b[1];
+      const cy = a[2] * b[0] - a[0] * b[2];
+      const cz = a[0] * b[1] - a[1] * b[0];
+      return Math.hypot(cx, cy, cz) / (la * lb) > 0.05;
+    });
+    const maybeZero = fc.oneof(
+      fc.constant(0),
+      offset.filter((d) => Math.abs(d) > 1e-3),
+    );
+    fc.assert(
+      fc.property(meets, maybeZero, maybeZero, ([n1, n2], d1, d2) => {
+        for (const lang of ['en', 'es'] as const) {
+          const snap = state({ count: 2, n1, d1, n2, d2 }, { step: 2, lang });
+          const c = snap.model;
+          expect(c.pair).toBe('intersecting');
+          const line = derivation(snap).find((l) => l.title === DERIVATION.linearTitle);
+          if (d1 === 0 && d2 === 0) {
+            expect(line).toBeUndefined();
+            expect(c.axisDistance!).toBeLessThan(1e-9);
+            continue;
+          }
+          const want =
+            d1 !== 0 && d2 !== 0
+              ? DERIVATION.linearNoteBoth
+              : d1 !== 0
+                ? DERIVATION.linearNote1
+                : DERIVATION.linearNote2;
+          expect(line!.note).toBe(want);
+          // What it claims: the axis misses the origin, by at least the named plane's distance from it.
+          const named = Math.max(
+            d1 !== 0 ? Math.abs(c.planes[0].offset) : 0,
+            d2 !== 0 ? Math.abs(c.planes[1].offset) : 0,
+          );
+          expect(c.axisDistance!).toBeGreaterThanOrEqual(named * (1 - 1e-9));
+          expect(c.axisDistance!).toBeGreaterThan(0);
+        }
+      }),
+      { numRuns: 200 },
     );
   });
 

@@ -6,10 +6,10 @@
  */
 import { colored, degTex, gathered, matTex, num, quatIjkTex, quatTex, sinTex, vecTex } from '../../kit/tex';
 import { fmt } from '../../kit/format';
+import { plainNum, typeName } from './describe';
 import type { DerivationLine, Lang, Snapshot } from '../../kit/types';
 import { reflectPure, type Quat } from '../../math';
-import { typeName } from './describe';
-import type { Composite, Model } from './model';
+import { EPS_NORMAL, type Composite, type Model } from './model';
 import type { Params } from './params';
 import { DERIVATION as D, fillText, joinText, THEOREM_STATEMENT_STEP } from './strings';
 
@@ -26,11 +26,17 @@ function compositeTex(count: number): string {
   return parts.join(' \\circ ');
 }
 
+/** A number as TeX, in scientific notation (2.5 × 10⁻⁴) when it is very small or large. */
+function sciTex(x: number, digits = 3): string {
+  if (x === 0 || (Math.abs(x) >= 1e-3 && Math.abs(x) < 1e4)) return num(x, digits);
+  const [m, e] = x.toExponential(Math.max(0, digits - 1)).split('e');
+  return `${m} \\times 10^{${Number(e)}}`;
+}
+
 /** An angle in degrees, or in radians in scientific notation when it is too small to show in degrees. */
 function angleTex(rad: number): string {
   if (Math.abs(rad) >= 1e-3 || rad === 0) return degTex(rad);
-  const [m, e] = rad.toExponential(2).split('e');
-  return `${m} \\times 10^{${Number(e)}}\\,\\text{rad}`;
+  return `${sciTex(rad)}\\,\\text{rad}`;
 }
 
 /** A pure quaternion with integer parts, as ±i, ±j, ±k (the worked examples). */
@@ -76,6 +82,7 @@ function oneReflection(c: Composite, step: number): DerivationLine[] {
       title: D.matrixTitle,
       tex: `\\begin{pmatrix}1 & 0\\\\ 2d\\,${N} & I - 2\\,${N}${N}^{\\mathsf T}\\end{pmatrix} = ${matTex(c.matrix, 4, 4)}`,
     },
+    projectiveLine(),
     {
       title: D.detTitle,
       tex: gathered(
@@ -101,7 +108,8 @@ function oneReflection(c: Composite, step: number): DerivationLine[] {
       title: D.quatHereTitle,
       tex: gathered(
         `S_{n}(x) = -n\\,x\\,\\bar n = n\\,x\\,n`,
-        `S_n(\\mathbf i) = ${sn(I)},\\quad S_n(\\mathbf j) = ${sn(J)}`,
+        `S_n(\\mathbf i) = ${sn(I)}`,
+        `S_n(\\mathbf j) = ${sn(J)}`,
         `S_n(\\mathbf k) = ${sn(K)}`,
       ),
       note: D.quatHereNote,
@@ -136,24 +144,46 @@ function matrixLine(c: Composite): DerivationLine {
   };
 }
 
-/** The relative shift ε/θ of an ill-conditioned axis for ε = 1e-7 (a float32-sized error). */
+/**
+ * The lecture's closing remark, beside the 4×4 matrices: affine 3-space as the affine part of ℝP³,
+ * a point x as (1, x), homogeneous coordinate first.
+ */
+function projectiveLine(): DerivationLine {
+  return {
+    title: D.projTitle,
+    tex: gathered(
+      `\\mathbf x \\mapsto [1 : \\mathbf x] \\in \\mathbb{RP}^3,\\quad [x_0 : \\mathbf x] = [\\lambda x_0 : \\lambda\\mathbf x]\\ (\\lambda \\neq 0)`,
+      `\\begin{pmatrix}1 & 0\\\\ \\mathbf v & \\hat A\\end{pmatrix}\\begin{pmatrix}1\\\\ \\mathbf x\\end{pmatrix} = \\begin{pmatrix}1\\\\ \\hat A\\mathbf x + \\mathbf v\\end{pmatrix}`,
+    ),
+    note: D.projNote,
+  };
+}
+
+/**
+ * An ill-conditioned axis: an error ε in a normal (ε = 10⁻⁷, a float32-sized error) turns the axis by
+ * up to about 2ε/θ (for two planes ε/φ, φ = θ/2 the angle between them) and moves its point p by up
+ * to about |p|·2ε/θ (docs/lecture-notes.md §4.8).
+ */
 function conditioningLine(c: Composite): DerivationLine | null {
   if (!c.illConditioned) return null;
   const theta = c.info.angleRad ?? 0;
   const dist = c.axisDistance ?? 0;
+  const rel = (2 * EPS_NORMAL) / theta;
+  const two = c.count === 2;
   return {
     title: D.condTitle,
     tex: gathered(
-      `\\theta = ${num(theta, 8)}\\ \\text{rad},\\quad |\\mathbf p| = ${num(dist, 1)}`,
-      `\\tfrac{\\varepsilon}{\\theta} = ${num(1e-7 / theta, 3)},\\quad |\\mathbf p|\\,\\tfrac{\\varepsilon}{\\theta} = ${num((dist * 1e-7) / theta, 3)}\\quad(\\varepsilon = 10^{-7})`,
+      `\\theta = ${two ? '2\\varphi = ' : ''}${sciTex(theta)}\\ \\text{rad},\\quad |\\mathbf p| = ${sciTex(dist)}`,
+      `\\tfrac{2\\varepsilon}{\\theta} = ${two ? '\\tfrac{\\varepsilon}{\\varphi} = ' : ''}${sciTex(rel)}\\quad(\\varepsilon = 10^{-7})`,
+      `|\\mathbf p|\\,\\tfrac{2\\varepsilon}{\\theta} = ${sciTex(dist * rel)}`,
     ),
-    note: fillText(D.condNote, { shift: fmt(1e-7 / theta, 3) }),
+    note: fillText(two ? D.condNote : D.condScrewNote, { shift: plainNum(rel, 3, { below: 0.1 }) }),
   };
 }
 
 function twoPlanes(c: Composite, step: number, lang: Lang): DerivationLine[] {
   const [p1, p2] = c.planes;
-  const lines: DerivationLine[] = [matrixLine(c)];
+  const lines: DerivationLine[] = [matrixLine(c), projectiveLine()];
   if (c.pair === 'coincident') {
     lines.push({
       title: D.coincidentTitle,
@@ -191,12 +221,17 @@ function twoPlanes(c: Composite, step: number, lang: Lang): DerivationLine[] {
     twoPhi: `${fmt((360 * phi) / Math.PI, 1)}°`,
     rest: `${fmt(360 - (360 * phi) / Math.PI, 1)}°`,
   });
+  const phiRow = `\\varphi = \\angle(${nTex(1)}, ${nTex(2)}) = ${angleTex(phi)}`;
+  const uRow = `\\mathbf u = \\frac{${nTex(1)}\\times ${nTex(2)}}{|${nTex(1)}\\times ${nTex(2)}|} = ${vecTex(u)}`;
+  const pRow = `\\mathbf p = ${vecTex(pnt)}`;
+  // An angle too small for degrees is written in radians, and its axis point lies far away: one
+  // statement a row, so that the side panel holds them.
+  const tiny = Math.abs(phi) < 1e-3;
   lines.push({
     title: D.intersectTitle,
-    tex: gathered(
-      `\\varphi = \\angle(${nTex(1)}, ${nTex(2)}) = ${angleTex(phi)},\\quad 2\\varphi = ${angleTex(2 * phi)}`,
-      `\\mathbf u = \\frac{${nTex(1)}\\times ${nTex(2)}}{|${nTex(1)}\\times ${nTex(2)}|} = ${vecTex(u)},\\quad \\mathbf p = ${vecTex(pnt)}`,
-    ),
+    tex: tiny
+      ? gathered(phiRow, `2\\varphi = ${angleTex(2 * phi)}`, uRow, pRow)
+      : gathered(`${phiRow},\\quad 2\\varphi = ${angleTex(2 * phi)}`, `${uRow},\\quad ${pRow}`),
     note: obtuse ? joinText(D.intersectNote, obtuseNote) : D.intersectNote,
     highlight: step === 2 || step === 3,
   });
@@ -214,7 +249,12 @@ function twoPlanes(c: Composite, step: number, lang: Lang): DerivationLine[] {
     lines.push({
       title: D.linearTitle,
       tex: `T(\\mathbf x) = R_q(\\mathbf x - \\mathbf p) + \\mathbf p,\\quad q = ${quatTex(c.quaternion ?? [1, 0, 0, 0])}`,
-      note: D.linearNote,
+      note:
+        p1.offset !== 0 && p2.offset !== 0
+          ? D.linearNoteBoth
+          : p1.offset !== 0
+            ? D.linearNote1
+            : D.linearNote2,
     });
   }
   const cond = conditioningLine(c);
@@ -273,7 +313,8 @@ function proof(c: Composite, lang: Lang): DerivationLine[] {
       title: D.productTitle,
       tex: gathered(
         `n_2 n_1 = (-\\mathbf n_2\\cdot\\mathbf n_1,\\ \\mathbf n_2\\times\\mathbf n_1)`,
-        `= (-\\cos\\tfrac\\theta2,\\ -${s}\\tfrac\\theta2\\,\\mathbf u) = -q = ${quatTex(nq)}`,
+        `= (-\\cos\\tfrac\\theta2,\\ -${s}\\tfrac\\theta2\\,\\mathbf u) = -q`,
+        `= ${quatTex(nq)}`,
       ),
       note: D.productNote,
       highlight: true,
@@ -303,13 +344,14 @@ function proof(c: Composite, lang: Lang): DerivationLine[] {
 function threePlanes(c: Composite): DerivationLine[] {
   return [
     matrixLine(c),
+    projectiveLine(),
     { title: D.threeTitle, tex: `\\det\\hat A = ${num(c.determinant, 0)}`, note: D.threeNote },
   ];
 }
 
 function fourPlanes(c: Composite, step: number): DerivationLine[] {
   const s = c.screw;
-  const lines: DerivationLine[] = [matrixLine(c)];
+  const lines: DerivationLine[] = [matrixLine(c), projectiveLine()];
   if (s) {
     const u = s.axisDirection ?? [0, 0, 1];
     const p = s.axisPoint ?? [0, 0, 0];

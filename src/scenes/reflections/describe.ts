@@ -3,7 +3,8 @@
  * (orientation, conditioning, an axis outside the view), and `describe` for the aria-live region.
  * Pure; numbers come from the model, written by src/kit/format.ts.
  */
-import { fill, fmt, fmtVec } from '../../kit/format';
+import { fill, fmt, trimZeros } from '../../kit/format';
+import { pow10Label } from '../../kit/plot';
 import { tr, type Lang, type Snapshot } from '../../kit/types';
 import { VIEW_RADIUS, type Composite, type Model } from './model';
 import type { Params } from './params';
@@ -11,8 +12,23 @@ import { DESCRIBE as S, DESCRIBE_TYPES } from './strings';
 
 const FIXED = { trim: false } as const;
 
+/**
+ * A number as plain text, as a student writes it: `digits` decimals, or scientific notation with a
+ * raised exponent (1.2·10⁷) where that would need more than six figures, and for numbers below
+ * `opts.below` (2.50·10⁻⁴; by default none: rounding noise such as 10⁻¹⁷ reads 0).
+ */
+export function plainNum(x: number, digits: number, opts: { trim?: boolean; below?: number } = {}): string {
+  const a = Math.abs(x);
+  const small = a < (opts.below ?? 0);
+  if (x === 0 || !Number.isFinite(x) || (!small && a < 1e6 - 0.5)) return fmt(x, digits, opts);
+  const [m, e] = x.toExponential(Math.max(1, digits - 1)).split('e');
+  const mantissa = opts.trim === false ? m : trimZeros(m);
+  return `${mantissa.replace('-', '−')}·${pow10Label(Number(e))}`;
+}
+
 function vec(v: readonly number[] | null | undefined): string {
-  return v ? fmtVec(v, 2, FIXED) : '—';
+  if (!v) return '—';
+  return `(${v.map((x) => plainNum(x, 2, FIXED)).join(', ')})`;
 }
 
 /** The isometry type in words ("a screw motion"). */
@@ -37,8 +53,8 @@ export function detailOf(c: Composite, lang: Lang): string {
     n: vec(i.plane?.normal),
     d: fmt(i.plane?.offset ?? 0, 2, FIXED),
     v: vec(i.translation),
-    len: fmt(i.slide ?? 0, 2, FIXED),
-    h: fmt(i.slide ?? 0, 2, FIXED),
+    len: plainNum(i.slide ?? 0, 2, FIXED),
+    h: plainNum(i.slide ?? 0, 2, FIXED),
   };
   const key = (
     {
@@ -62,12 +78,12 @@ export function notesOf(c: Composite, lang: Lang): string[] {
     out.push(
       fill(tr(S.noteIll, lang), {
         angle: deg(c.info.angleRad ?? 0),
-        dist: fmt(c.axisDistance ?? 0, 0),
+        dist: plainNum(c.axisDistance ?? 0, 0),
       }),
     );
   }
   if (c.axisDistance !== null && c.axisDistance > VIEW_RADIUS) {
-    out.push(fill(tr(S.noteFar, lang), { dist: fmt(c.axisDistance, 0) }));
+    out.push(fill(tr(S.noteFar, lang), { dist: plainNum(c.axisDistance, 0) }));
   }
   return out;
 }

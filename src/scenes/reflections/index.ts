@@ -10,8 +10,8 @@ export default defineScene({
   order: 2,
   title: { en: 'Reflections', es: 'Reflexiones' },
   summary: {
-    en: 'Two mirrors make a rotation or a translation, four make a screw (2.1, Theorem 2.1)',
-    es: 'Dos espejos dan un giro o una traslación, cuatro un movimiento helicoidal (2.1, teorema 2.1)',
+    en: 'Two mirrors make a rotation or a translation; four make any screw motion (2.1, Theorem 2.1)',
+    es: 'Dos espejos dan un giro o una traslación; cuatro, cualquier movimiento helicoidal (2.1, teorema 2.1)',
   },
   params: PARAMS,
   steps: STEPS,

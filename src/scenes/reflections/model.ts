@@ -34,8 +34,14 @@ import { PLANE_COUNT, type Params } from './params';
 import { fillText, PANEL_ERRORS } from './strings';
 import { layoutOf, type Layout } from './model-layout';
 
-/** Below this rotation angle (radians) the axis is ill-conditioned: an error ε in a normal turns it by about ε/θ and moves it by about |p|·ε/θ (docs/lecture-notes.md §4.8). */
+/**
+ * Below this rotation angle θ (radians) the axis is ill-conditioned: an error ε in a normal turns it
+ * by up to about 2ε/θ (for two planes ε/φ, with φ = θ/2 the angle between them) and moves its point
+ * p by up to about |p|·2ε/θ (docs/lecture-notes.md §4.8).
+ */
 export const AXIS_ILL_ANGLE_RAD = 1e-3;
+/** The error ε in a normal that the conditioning note quotes: about float32's rounding. */
+export const EPS_NORMAL = 1e-7;
 /** Axes farther than this from the origin are not drawn (the view shows a note instead). */
 export const VIEW_RADIUS = 12;
 
