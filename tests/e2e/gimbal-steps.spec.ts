@@ -133,3 +133,68 @@ test('no slider narrower than 96 px; the order menu stays inside the side panel'
       expect(o, `a menu past its panel at ${size.width}x${size.height}`).toBeLessThanOrEqual(1);
   }
 });
+
+test('at 1280x720 in the desktop layout no display formula of the side panel needs sideways scrolling', async ({
+  page,
+}) => {
+  test.setTimeout(400_000);
+  const failures: string[] = [];
+  const queries = [
+    ...[1, 2, 3, 4, 5].map((step) => `step=${step}`),
+    'step=2&order=ZXZ',
+    'step=4&order=ZXZ&pitch=0',
+    'step=5&order=yzx&pitch=-90',
+  ];
+  for (const lang of ['en', 'es'])
+    for (const q of queries) {
+      await openScene(page, `scene=gimbal&lang=${lang}&${q}`, 'gimbal', PATIENT);
+      const wide = await page.$$eval('.deriv-math .katex-display, .scene-panel .katex-display', (els) =>
+        els
+          .filter((e) => e.scrollWidth > e.clientWidth + 1)
+          .map(
+            (e) => `${e.scrollWidth - e.clientWidth}px: ${e.querySelector('annotation')?.textContent ?? ''}`,
+          ),
+      );
+      for (const f of wide) failures.push(`${lang} ${q}: ${f}`);
+    }
+  expect(failures).toEqual([]);
+});
+
+test('at the lock in stage mode (1920x1080, projector) the labels stand apart, inside the view', async ({
+  page,
+}) => {
+  test.setTimeout(200_000);
+  await page.setViewportSize({ width: 1920, height: 1080 });
+  for (const lang of ['en', 'es']) {
+    await openScene(page, `scene=gimbal&step=4&lang=${lang}&theme=projector&layout=stage`, 'gimbal', PATIENT);
+    await page.waitForTimeout(500);
+    const boxes = await visibleLabelBoxes(page);
+    const canvas = (await page.locator('canvas.qlab-canvas').boundingBox())!;
+    const names = boxes.map((b) => b.text);
+    // The ones that crowded at the lock are all there.
+    for (const want of lang === 'en'
+      ? ['aligned axes', 'φ (y) middle', 'ψ (z) outer', 'θ (x) inner']
+      : ['ejes alineados', 'φ (y) medio', 'ψ (z) exterior', 'θ (x) interior'])
+      expect(names, lang).toContain(want);
+    // No two labels touch (not even a little), and none runs off the view.
+    for (let i = 0; i < boxes.length; i++) {
+      const a = boxes[i];
+      expect(a.x, `${a.text} inside the view`).toBeGreaterThanOrEqual(canvas.x);
+      expect(a.y, `${a.text} inside the view`).toBeGreaterThanOrEqual(canvas.y);
+      expect(a.x + a.w, `${a.text} inside the view`).toBeLessThanOrEqual(canvas.x + canvas.width);
+      expect(a.y + a.h, `${a.text} inside the view`).toBeLessThanOrEqual(canvas.y + canvas.height);
+      for (let j = i + 1; j < boxes.length; j++) {
+        const b = boxes[j];
+        const ox = Math.min(a.x + a.w, b.x + b.w) - Math.max(a.x, b.x);
+        const oy = Math.min(a.y + a.h, b.y + b.h) - Math.max(a.y, b.y);
+        expect(ox > 1 && oy > 1, `“${a.text}” over “${b.text}” (${lang})`).toBe(false);
+      }
+    }
+    // The rings' names stand as a column left of the rig, the aligned axes' name above it.
+    const ring = boxes.filter((b) => /^[ψφθ] \(/.test(b.text));
+    const aligned = boxes.find((b) => /aligned axes|ejes alineados/.test(b.text))!;
+    expect(ring.length).toBe(3);
+    for (const b of ring) expect(b.x + b.w, b.text).toBeLessThan(aligned.x);
+    expect(ring.map((b) => b.y)).toEqual([...ring.map((b) => b.y)].sort((p, q) => p - q));
+  }
+});

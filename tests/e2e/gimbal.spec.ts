@@ -236,7 +236,9 @@ test('while the sweep plays, the panel out of view waits; scrolled into view it 
 });
 
 test.describe('leader lines', () => {
-  test.use({ viewport: { width: 1280, height: 720 } });
+  // A view too narrow for the rings' names to stand in a column left of the rig: each stands on its
+  // ring, and the layer moves the inner one off its spot, with a leader.
+  test.use({ viewport: { width: 900, height: 700 } });
 
   test('a shown leader line has its label’s colour, also after the theme changes the label’s colour', async ({
     page,

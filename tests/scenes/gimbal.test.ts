@@ -26,13 +26,17 @@ import { derivation, derive, describe as describeState } from '../../src/scenes/
 import { otherKind, type GimbalModel } from '../../src/scenes/gimbal/model';
 import type { Params } from '../../src/scenes/gimbal/params';
 import { createRig } from '../../src/scenes/gimbal/view-rig';
+import { createAircraft, linearLuminance, setAircraftTheme } from '../../src/scenes/gimbal/view-aircraft';
+import { COLORS, THEME_VIEW } from '../../src/render/colors';
 import { nudgeText, plotTitle, plotVerdict, statusTexts } from '../../src/scenes/gimbal/describe';
 import {
   DERIVATION,
   DESCRIBE,
   PANEL,
+  PANEL_AEROSPACE_WORDS,
   PANEL_APOLLO,
   PANEL_HOW,
+  PANEL_LECTURE_WORDS,
   PANEL_LIBS,
   PANEL_PLOT,
   PANEL_RINGS,
@@ -362,6 +366,141 @@ describe('gimbal: what a student reads', () => {
     const never = derivation(stepState(5, 'en')).find((l) => l.title?.en === DERIVATION.neverTitle.en)!;
     expect(never.note!.en).toContain('along S³ by an arc of δ/2 (the straight chord in ℝ⁴ is 2 sin(δ/4))');
     expect(never.note!.en).not.toMatch(/moves q by 2 sin/);
+  });
+});
+
+/** Programmer notation a student should not read: 9e-5, a0, R_q written raw, 4x4. */
+const PROGRAMMER = [/\d(?:\.\d+)?e[+-]?\d/i, /\b[A-Za-z]_[A-Za-z0-9({]/, /\ba[0-3]\b/, /\b\d+x\d+\b/];
+
+describe('gimbal: the third reading', () => {
+  it('no programmer notation in what a student reads (prose, panel, plot and the words inside the TeX)', () => {
+    const failures: string[] = [];
+    for (const order of ['xyz', 'ZXZ'] as const)
+      for (let step = 1; step <= 5; step++)
+        for (const lang of LANGS) {
+          const snap = stepState(step, lang, order);
+          const prose = [describeState(snap), ...panelTexts(snap)];
+          for (const l of derivation(snap)) {
+            for (const t of [l.title, l.note, l.erratum]) if (t) prose.push(t[lang]);
+            for (const g of l.tex.match(/\\text\{[^}]*\}/g) ?? []) prose.push(g);
+          }
+          for (const t of prose)
+            for (const re of PROGRAMMER) if (re.test(t)) failures.push(`${re.source}: ${t}`);
+        }
+    // The twin's bars are named a₀ … a₃ as typeset (the label layer writes a_0 with a real subscript).
+    expect([...new Set(failures)]).toEqual([]);
+  });
+
+  it('the lock is a drop of rank at one middle angle: no “2 degrees of freedom”, no angles that jump', () => {
+    for (const lang of LANGS) {
+      const m = stepState(4, lang).model;
+      const st = statusTexts(m, lang);
+      const all = [
+        st.big,
+        st.dof,
+        ...panelTexts(stepState(4, lang)),
+        ...derivation(stepState(5, lang)).map((l) => l.note?.[lang] ?? ''),
+      ].join(' ');
+      expect(all).not.toMatch(/2 degrees of freedom|2 grados de libertad/);
+      expect(all).not.toMatch(/\bjump|\bsaltar/);
+    }
+    const en = statusTexts(stepState(4, 'en').model, 'en');
+    expect(en.big).toBe('GIMBAL LOCK: one direction of turning is lost here');
+    expect(en.dof).toMatch(
+      /rank J = 2, det J = 0 at this middle angle only.*every orientation stays reachable/,
+    );
+    expect(statusTexts(stepState(4, 'es').model, 'es').big).toBe(
+      'BLOQUEO DEL CARDÁN: aquí se pierde una dirección de giro',
+    );
+    // What this lab stores at the lock: the new angles are primed, θ′ = 0, ψ′ = ψ ∓ θ.
+    for (const lang of LANGS) expect(PANEL_LIBS[1][lang]).toContain('θ′ = 0, ψ′ = ψ ∓ θ');
+    // And it is so: at φ = 90° the angles recovered from q are (0, 90°, ψ − θ).
+    const m = stepState(4, 'en').model;
+    const [yaw, , roll] = m.anglesDeg;
+    expect(m.recovered.angles[0]).toBe(0);
+    expect(m.recovered.angles[2] / DEG).toBeCloseTo(roll - yaw, 9);
+  });
+
+  it('the table names each axis’s rotation: the lecture’s words quoted, the aerospace ones by the aircraft’s axes', () => {
+    // The aircraft's nose is its point farthest along +x and its fin its highest along +z (both in
+    // the accent colour): so for it the turn about x is the roll, about y (the wings) the pitch and
+    // about z the yaw, the aerospace names, in Spanish alabeo, cabeceo, guiñada.
+    const plane = createAircraft();
+    plane.updateMatrixWorld(true);
+    const extreme = (axis: 0 | 1 | 2): string => {
+      let best = -Infinity;
+      let color = '';
+      plane.traverse((o) => {
+        const mesh = o as THREE.Mesh;
+        if (!mesh.isMesh) return;
+        const pos = mesh.geometry.getAttribute('position');
+        for (let k = 0; k < pos.count; k++) {
+          const v = axis === 0 ? pos.getX(k) : axis === 1 ? pos.getY(k) : pos.getZ(k);
+          if (v > best) {
+            best = v;
+            color = (mesh.material as THREE.MeshStandardMaterial).color.getHexString();
+          }
+        }
+      });
+      return color;
+    };
+    const accent = new THREE.Color(COLORS.bodyAccent).getHexString();
+    expect(extreme(0)).toBe(accent);
+    expect(extreme(2)).toBe(accent);
+    expect(PANEL_AEROSPACE_WORDS.map((t) => t.en)).toEqual(['roll', 'pitch', 'yaw']);
+    expect(PANEL_AEROSPACE_WORDS.map((t) => t.es)).toEqual(['alabeo', 'cabeceo', 'guiñada']);
+    expect(PANEL_LECTURE_WORDS.map((t) => t.es)).toEqual(['«yaw»', '«pitch»', '«roll»']);
+    // Spanish prose quotes the lecture's English words and agrees in number.
+    const es = [
+      ...panelTexts(stepState(1, 'es')),
+      ...derivation(stepState(1, 'es')).flatMap((l) => [
+        l.note?.es ?? '',
+        l.erratum?.es ?? '',
+        l.title?.es ?? '',
+      ]),
+    ];
+    for (const t of es) {
+      expect(t).not.toMatch(/(?<!«)\b(yaw|pitch|roll)\b(?!»)/);
+      expect(t).not.toMatch(/extrínseco\b|intrínseco\b/);
+      expect(t).not.toMatch(/velocidad angular/);
+    }
+    expect(PANEL_PLOT.yLabel).toEqual({ en: 'rates of θ, φ, ψ', es: 'derivadas de θ, φ, ψ' });
+  });
+});
+
+describe('gimbal: the aircraft on the projector', () => {
+  it('gives off enough light of its own that every pixel of it stands 3:1 against the black view', () => {
+    // The renderer adds a material's own light to what the scene's lights give (no tone mapping),
+    // and a translucent body is blended over the black: so a pixel's luminance is at least
+    // opacity × the emitted luminance, and (L + 0.05) / 0.05 is its contrast with the background.
+    const bg = THEME_VIEW.projector.background;
+    expect(bg).toBe('#000000');
+    const bodies = [
+      createAircraft({ length: 1.7 }),
+      createAircraft({ length: 1.7, opacity: 0.5, color: COLORS.euler, accent: COLORS.euler }),
+    ];
+    for (const body of bodies) {
+      setAircraftTheme(body, 'projector');
+      let glowing = 0;
+      body.traverse((o) => {
+        const m = (o as THREE.Mesh).material as THREE.MeshStandardMaterial | undefined;
+        if (!m) return;
+        glowing++;
+        const lum = linearLuminance(m.emissive) * m.emissiveIntensity * m.opacity;
+        expect((lum + 0.05) / 0.05).toBeGreaterThanOrEqual(3);
+        // Of its own colour: the emitted light is the material's shade, not white.
+        expect(m.emissive.getHex()).not.toBe(0xffffff);
+      });
+      expect(glowing).toBe(3);
+      // In the other themes it gives off nothing: those views are unchanged.
+      for (const theme of ['light', 'dark'] as const) {
+        setAircraftTheme(body, theme);
+        body.traverse((o) => {
+          const m = (o as THREE.Mesh).material as THREE.MeshStandardMaterial | undefined;
+          if (m) expect(m.emissiveIntensity).toBe(0);
+        });
+      }
+    }
   });
 });
 

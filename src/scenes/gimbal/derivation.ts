@@ -76,7 +76,7 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
       es: fillText(D.productTitle, { order: m.order, kind: kind.es }).es,
     },
     get tex() {
-      return `M = ${productTex(m, rTex)} = ${matTex(m.matrix3, 3, 3)}`;
+      return gathered(`M = ${productTex(m, rTex)}`, `= ${matTex(m.matrix3, 3, 3)}`);
     },
     note: D.productNote,
     highlight: step === 1 || step === 2,
@@ -86,7 +86,10 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   lines.push({
     title: D.orderTitle,
     get tex() {
-      return `M' = ${productTex(m, rTex, true)} \\;(\\text{${m.ghostOrder}}),\\qquad \\angle(M, M') = ${degreesTex(m.ghostAngleRad / DEG)}`;
+      return gathered(
+        `M' = ${productTex(m, rTex, true)} \\;(\\text{${m.ghostOrder}})`,
+        `\\angle(M, M') = ${degreesTex(m.ghostAngleRad / DEG)}`,
+      );
     },
     note: fillText(D.orderNote, { ghost: m.ghostOrder }),
     highlight: step === 2,
@@ -100,7 +103,10 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
   lines.push({
     title: D.rateTitle,
     get tex() {
-      return `\\omega = J\\,(${c0}, ${c1}, ${c2})^{\\mathsf T},\\quad \\det J = ${detFormula} = ${num(m.determinant)},\\quad \\operatorname{rank} J = ${m.rank}`;
+      return gathered(
+        `\\omega = J\\,(${c0}, ${c1}, ${c2})^{\\mathsf T}`,
+        `\\det J = ${detFormula} = ${num(m.determinant)},\\quad \\operatorname{rank} J = ${m.rank}`,
+      );
     },
     note: D.rateNote,
     erratum: D.rateErratum,
@@ -118,7 +124,8 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
       const lock = `${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${rTex(m.seq.middle.axis)}(${lockDeg})\\,${rTex(i.axis)}(${ANGLE_TEX[i.angleIndex]})`;
       const value = m.gimbalLock ? `,\\quad ${comb} = ${degreesTex(m.lock.combinationRad / DEG)}` : '';
       return gathered(
-        `${lock} = ${rTex(o.axis)}(${comb})\\,${rTex(m.seq.middle.axis)}(${lockDeg})${value}`,
+        lock,
+        `= ${rTex(o.axis)}(${comb})\\,${rTex(m.seq.middle.axis)}(${lockDeg})${value}`,
         `\\ell = ${eTex(o.axis)} \\times ${rTex(o.axis)}(${ANGLE_TEX[o.angleIndex]})\\,${eTex(m.seq.middle.axis)} = ${vecTex(m.lostAxis, 2)}`,
       );
     },
@@ -136,7 +143,8 @@ export function derivation(snap: Snapshot<Params, GimbalModel>): readonly Deriva
     title: D.quatTitle,
     get tex() {
       return gathered(
-        `q = ${productTex(m, qTex)} = ${quatIjkTex(m.quaternion)}`,
+        `q = ${productTex(m, qTex)}`,
+        `= ${quatIjkTex(m.quaternion)}`,
         `R_q = ${matTex(m.rq, 3, 3)} = M`,
       );
     },

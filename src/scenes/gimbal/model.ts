@@ -43,10 +43,6 @@ export const ANGLE_TEX = ['\\theta', '\\varphi', '\\psi'] as const;
 export const AXIS_NAMES = ['x', 'y', 'z'] as const;
 /** The URL parameter of each angle of the list. */
 export const ANGLE_PARAMS = ['yaw', 'pitch', 'roll'] as const;
-/** The lecture's names for the rotations about x, y, z (2.1 h). */
-export const LECTURE_WORD = ['yaw', 'pitch', 'roll'] as const;
-/** Aerospace names (x forward, z down) for the rotations about x, y, z: yaw and roll swapped (W6). */
-export const AEROSPACE_WORD = ['roll', 'pitch', 'yaw'] as const;
 
 export type Angles = [number, number, number];
 export type AxisRates = Record<'x' | 'y' | 'z', number[] | null>;

@@ -9,13 +9,15 @@ import { h, setAttr, setDisabled, setHidden, setText, watchInView } from '../../
 import { fill, fmt } from '../../kit/format';
 import { tr, type Lang } from '../../kit/types';
 import { nudgeText, plotVerdict, statusTexts, type NudgeReport } from './describe';
-import { AEROSPACE_WORD, ANGLE_SYMBOLS, AXIS_NAMES, LECTURE_WORD, type GimbalModel } from './model';
+import { ANGLE_SYMBOLS, AXIS_NAMES, type GimbalModel } from './model';
 import { createRatePlot } from './panel-plot';
 import {
   PANEL as P,
   PANEL_APOLLO as APOLLO,
   PANEL_HOW as HOW,
   PANEL_LIBS as LIBS,
+  PANEL_AEROSPACE_WORDS,
+  PANEL_LECTURE_WORDS,
   PANEL_RINGS,
 } from './strings';
 
@@ -78,8 +80,8 @@ function createRingTable() {
         );
         setAttr(cells[1], 'class', `gimbal-axis-${AXIS_NAMES[axis]}`);
         setText(cells[2], tr(PANEL_RINGS[ring], lang));
-        setText(cells[3], LECTURE_WORD[axis]);
-        setText(cells[4], AEROSPACE_WORD[axis]);
+        setText(cells[3], tr(PANEL_LECTURE_WORDS[axis], lang));
+        setText(cells[4], tr(PANEL_AEROSPACE_WORDS[axis], lang));
       });
     },
   };

@@ -81,7 +81,7 @@ export const PARAMS = {
     optionLabels: orderLabels(),
     help: {
       en: 'The axes in the order the rotations are applied: lowercase = fixed axes (extrinsic), uppercase = moving axes (intrinsic), as scipy names them. The lecture leaves the order open; xyz, M = Rz(ψ)·Ry(φ)·Rx(θ), is this lab’s convention, chosen to match the lecture’s matrices.',
-      es: 'Los ejes en el orden en que se aplican los giros: minúsculas = ejes fijos (extrínseco), mayúsculas = ejes móviles (intrínseco), como en scipy. El texto deja el orden abierto; xyz, M = Rz(ψ)·Ry(φ)·Rx(θ), es la convención de este laboratorio, elegida para casar con las matrices del texto.',
+      es: 'Los ejes en el orden en que se aplican los giros: minúsculas = ejes fijos (extrínsecos), mayúsculas = ejes móviles (intrínsecos), como en scipy. El texto deja el orden abierto; xyz, M = Rz(ψ)·Ry(φ)·Rx(θ), es la convención de este laboratorio, elegida para casar con las matrices del texto.',
     },
   },
 } as const satisfies ParamSpecs;

@@ -31,6 +31,15 @@ export const PANEL_RINGS: readonly Text[] = strings.PANEL_RINGS;
 /** The rate plot (its accessible description too). */
 export const PANEL_PLOT: Texts<keyof typeof strings.PANEL_PLOT> = strings.PANEL_PLOT;
 
+/** The lecture's names for the rotations about x, y, z (2.1 h), quoted: the print's English words. */
+export const PANEL_LECTURE_WORDS: readonly Text[] = strings.PANEL_LECTURE_WORDS;
+
+/**
+ * The aerospace names (x forward, z down) of the rotations about x, y, z: roll, pitch, yaw (alabeo,
+ * cabeceo, guiñada); the lecture swaps the first and the last (docs/lecture-notes.md W6).
+ */
+export const PANEL_AEROSPACE_WORDS: readonly Text[] = strings.PANEL_AEROSPACE_WORDS;
+
 /** The paragraphs of the "What libraries return at the lock" note. */
 export const PANEL_LIBS: readonly Text[] = strings.PANEL_LIBS;
 

@@ -3,10 +3,27 @@
  * Its nose points along +x, its wings along ±y (the +y wing tip in the accent colour), its tail fin
  * and canopy up along +z, so the rotation about x is the aircraft's roll (aerospace usage; the lecture calls it
  * yaw, docs/lecture-notes.md W6), about y its pitch and about z its yaw.
+ *
+ * On the projector's black the scene's light leaves the aircraft's shaded side dark grey, below 3:1
+ * against the view: there each material also gives off a light of its own, of its theme shade, just
+ * enough that even an unlit pixel reaches 3:1 (`setAircraftTheme`). In the other themes it gives off
+ * none.
  */
 import * as THREE from 'three';
-import { COLORS, MATERIAL_COLORS } from '../../render/colors';
+import { COLORS, colorFor, MATERIAL_COLORS, type ThemeName } from '../../render/colors';
 import { mergeChildrenByMaterial } from '../../render/merge';
+import { tokenOfColor } from '../../render/theme-shades';
+
+/**
+ * The luminance (linear, relative) each aircraft material gives off on the projector: above 0.1, so
+ * that a pixel lit by nothing else stands (0.11 + 0.05) / 0.05 = 3.2 : 1 against the black view.
+ */
+export const PROJECTOR_GLOW_LUMINANCE = 0.11;
+
+/** Relative luminance of a (linear) three.js colour. */
+export function linearLuminance(c: THREE.Color): number {
+  return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
+}
 
 export interface AircraftOptions {
   color?: THREE.ColorRepresentation;
@@ -21,22 +38,27 @@ export function createAircraft(options: AircraftOptions = {}): THREE.Group {
   const opacity = options.opacity ?? 1;
   const transparent = opacity < 1;
   const common = { transparent, opacity, depthWrite: !transparent };
+  // Marks the materials that give off a light of their own on the projector (setAircraftTheme).
+  const glowing = (): { userData: { glows: true } } => ({ userData: { glows: true } });
   const hull = new THREE.MeshStandardMaterial({
     color: options.color ?? COLORS.body,
     roughness: 0.5,
     metalness: 0.15,
     ...common,
+    ...glowing(),
   });
   const accent = new THREE.MeshStandardMaterial({
     color: options.accent ?? COLORS.bodyAccent,
     roughness: 0.4,
     ...common,
+    ...glowing(),
   });
   const glass = new THREE.MeshStandardMaterial({
     color: MATERIAL_COLORS.glass,
     roughness: 0.15,
     metalness: 0.4,
     ...common,
+    ...glowing(),
   });
   const group = new THREE.Group();
   group.name = 'aircraft';
@@ -79,4 +101,24 @@ export function createAircraft(options: AircraftOptions = {}): THREE.Group {
   group.add(fin);
   // Eight pieces in three materials: drawn as three meshes (src/render/merge.ts).
   return mergeChildrenByMaterial(group);
+}
+
+/**
+ * Gives the aircraft's materials their own light for `theme`: on the projector, of the colour the
+ * material shows there and of luminance PROJECTOR_GLOW_LUMINANCE (divided by the opacity, so that a
+ * ghost reaches it after blending on black too); elsewhere none.
+ */
+export function setAircraftTheme(aircraft: THREE.Object3D, theme: ThemeName): void {
+  aircraft.traverse((o) => {
+    const m = (o as THREE.Mesh).material as THREE.MeshStandardMaterial | undefined;
+    if (!m || !m.userData.glows) return;
+    if (theme !== 'projector') {
+      m.emissiveIntensity = 0;
+      return;
+    }
+    const token = tokenOfColor(m.color);
+    if (token) m.emissive.set(colorFor(token, theme));
+    else m.emissive.copy(m.color);
+    m.emissiveIntensity = PROJECTOR_GLOW_LUMINANCE / m.opacity / linearLuminance(m.emissive);
+  });
 }

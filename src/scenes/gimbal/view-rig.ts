@@ -30,6 +30,8 @@ export const R_OUTER = 2.0;
 export const R_MIDDLE = 1.62;
 export const R_INNER = 1.26;
 export const R_STAND = 2.34;
+/** How far the outer ring's axis line reaches from the centre (past the stand's bearings). */
+export const OUTER_AXIS_LENGTH = R_STAND + 0.55;
 const TUBE = 0.055;
 export const AXIS_COLORS = [COLORS.i, COLORS.j, COLORS.k] as const;
 
@@ -39,8 +41,10 @@ export interface Rig {
   readonly middle: GimbalRing;
   readonly inner: GimbalRing;
   readonly body: THREE.Group;
-  /** Points (in each ring's own frame) where the ring's label sits, away from the pivots. */
-  readonly labelAnchors: readonly [THREE.Vector3, THREE.Vector3, THREE.Vector3];
+  /** Each ring's plane normal in its own frame (outer, middle, inner), unit. */
+  readonly ringNormals: readonly [THREE.Vector3, THREE.Vector3, THREE.Vector3];
+  /** Each ring's radius (outer, middle, inner). */
+  readonly ringRadii: readonly [number, number, number];
   /** Sets the three ring angles from the angle list (radians, in the order's list order). */
   setAngles(anglesRad: ArrayLike<number>): void;
   dispose(): void;
@@ -91,7 +95,7 @@ export function createRig(seq: EulerSequence, options: { axisWidthPx?: number } 
       axisLength: parentRadius + axisOut,
       axisWidthPx: width,
     });
-  const outer = ring(seq.outer, eo, outerNormal, R_OUTER, R_STAND, 0.55, em);
+  const outer = ring(seq.outer, eo, outerNormal, R_OUTER, R_STAND, OUTER_AXIS_LENGTH - R_STAND, em);
   const middle = ring(seq.middle, em, middleNormal, R_MIDDLE, R_OUTER, 0.35, ei);
   const inner = ring(seq.inner, ei, innerNormal, R_INNER, R_MIDDLE, 0.3);
   root.add(outer.object);
@@ -120,21 +124,14 @@ export function createRig(seq: EulerSequence, options: { axisWidthPx?: number } 
     struts.push(strut);
   }
 
-  const anchor = (normal: THREE.Vector3, pivot: THREE.Vector3, r: number): THREE.Vector3 =>
-    new THREE.Vector3().crossVectors(normal, pivot).normalize().multiplyScalar(r);
-  const labelAnchors: [THREE.Vector3, THREE.Vector3, THREE.Vector3] = [
-    anchor(outerNormal, eo, R_OUTER + 0.12),
-    anchor(middleNormal, em, R_MIDDLE + 0.12).negate(),
-    anchor(innerNormal, ei, R_INNER + 0.12),
-  ];
-
   return {
     root,
     outer,
     middle,
     inner,
     body,
-    labelAnchors,
+    ringNormals: [outerNormal, middleNormal, innerNormal],
+    ringRadii: [R_OUTER, R_MIDDLE, R_INNER],
     setAngles(a) {
       outer.setAngle(a[seq.outer.angleIndex]);
       middle.setAngle(a[1]);

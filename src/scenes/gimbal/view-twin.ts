@@ -21,6 +21,10 @@ const BAR_LABEL_ABOVE = BAR_BASE_Z + 0.22;
 export interface Twin {
   /** The label over the twin ("q: no rings, no lock"). */
   readonly label: CSS2DObject;
+  /** The twin aircraft. */
+  readonly body: THREE.Group;
+  /** The base the bars stand on. */
+  readonly base: THREE.Mesh;
   /** Turns the twin to `q` and sets the bars to its components. */
   pose(q: Quat): void;
 }
@@ -54,6 +58,8 @@ export function createTwin(world: THREE.Group, labels: LabelLayer): Twin {
 
   return {
     label,
+    body: twin,
+    base: barBase,
     pose(q) {
       toThreeQuaternion(q, twin.quaternion);
       for (let k = 0; k < 4; k++) {

@@ -22,17 +22,17 @@ import {
 } from '../../math';
 import { toThreeQuaternion } from '../../render/adapters';
 import { createAxes } from '../../render/axes';
-import { COLORS, cssColor, THEME_VIEW } from '../../render/colors';
+import { COLORS, THEME_VIEW } from '../../render/colors';
 import { disposeObject } from '../../render/dispose';
-import { createLabelLayer, LABEL_PRIORITY, setLabelColor, type LabelLayer } from '../../render/labels';
+import { createLabelLayer, LABEL_PRIORITY, type LabelLayer } from '../../render/labels';
 import type { Viewport } from '../../render/viewport';
-import type { CSS2DObject } from 'three/examples/jsm/renderers/CSS2DRenderer.js';
-import { createAircraft } from './view-aircraft';
-import { ANGLE_SYMBOLS, AXIS_NAMES, DEG, type GimbalModel } from './model';
+import { createAircraft, setAircraftTheme } from './view-aircraft';
+import { DEG, type GimbalModel } from './model';
 import type { Params } from './params';
-import { createRig, AXIS_COLORS, R_OUTER, type Rig } from './view-rig';
+import { createRig, AXIS_COLORS, OUTER_AXIS_LENGTH, type Rig } from './view-rig';
+import { createRingLabels } from './view-ring-labels';
 import { createTwin } from './view-twin';
-import { VIEW, VIEW_RINGS } from './strings';
+import { VIEW } from './strings';
 
 /**
  * What the camera frames: the rig (radius about 2.45 at the origin) and the twin beside it, about
@@ -48,8 +48,8 @@ const FRAME_FILL = 0.95;
 /** The viewport's own starting camera: a view still there was not moved by the reader. */
 const DEFAULT_CAMERA = [4.5, 3.2, 5.5] as const;
 const Y_AXIS: Vec3 = [0, 1, 0];
-/** Ring labels sit this far outside their ring, so that they never lie on the tube. */
-const RING_LABEL_OUT = 0.42;
+/** The lost axis's label stands this far out along it, past the arrow's head. */
+const LOST_LABEL_AT = 3.5;
 
 type Snap = Snapshot<Params, GimbalModel>;
 
@@ -106,57 +106,18 @@ function createLockMarks(world: THREE.Group, labels: LabelLayer) {
       axis[1] *= facing;
       axis[2] *= facing;
       toThreeQuaternion(shortestTurn(Y_AXIS, axis, null, turn), arrow.quaternion);
-      lost.position.set(axis[0] * 3.25, axis[1] * 3.25, axis[2] * 3.25);
+      lost.position.set(axis[0] * LOST_LABEL_AT, axis[1] * LOST_LABEL_AT, axis[2] * LOST_LABEL_AT);
+      // At the tip of the aligned axes' line (the end facing the default camera), clear of the
+      // rings' labels, which stand to the left of the rig.
       const ax = parseEulerOrder(order).outer.axis;
-      const r = R_OUTER + 0.3;
-      aligned.position.set(ax === 0 ? r : 0.25, ax === 1 ? r : 0.25, ax === 2 ? r : 0.25);
+      const r = (FRAME_DIR[ax] < 0 ? -1 : 1) * (OUTER_AXIS_LENGTH + 0.05);
+      aligned.position.set(ax === 0 ? r : 0, ax === 1 ? r : 0, ax === 2 ? r : 0);
     },
   };
 }
 
-/** The three rings' labels (outer, middle, inner), made again with the rig; coloured by their axes. */
-function createRingLabels(labels: LabelLayer) {
-  let list: CSS2DObject[] = [];
-  /** The order the labels were coloured for (their colours follow the axes, so the order). */
-  let coloredFor: string | null = null;
-  return {
-    build(rig: Rig): void {
-      for (const l of list) {
-        l.removeFromParent();
-        l.element.remove();
-      }
-      list = [rig.outer, rig.middle, rig.inner].map((ring, k) => {
-        const at = rig.labelAnchors[k].clone();
-        at.setLength(at.length() + RING_LABEL_OUT);
-        return labels.add(ring.object, '', undefined, at, { priority: 1 });
-      });
-      labels.avoid([rig.body]);
-      coloredFor = null;
-    },
-    setTexts({ lang, model: m }: Snap): void {
-      const recolor = coloredFor !== m.order;
-      coloredFor = m.order;
-      [m.seq.outer, m.seq.middle, m.seq.inner].forEach((g, k) => {
-        const l = list[k];
-        labels.setText(
-          l,
-          fill(tr(VIEW.ring, lang), {
-            sym: ANGLE_SYMBOLS[g.angleIndex],
-            axis: AXIS_NAMES[g.axis],
-            ring: tr(VIEW_RINGS[k], lang),
-          }),
-        );
-        if (recolor) {
-          setLabelColor(l, cssColor(AXIS_COLORS[g.axis]));
-          l.element.style.fontWeight = '700';
-        }
-      });
-    },
-    dispose(): void {
-      for (const l of list) l.removeFromParent();
-    },
-  };
-}
+/** The default camera's left on the screen, in the world (the view looks along −FRAME_DIR, z up). */
+const SCREEN_LEFT = new THREE.Vector3(FRAME_DIR[1], -FRAME_DIR[0], 0).normalize();
 
 export function createView(viewport: Viewport, initial: Snap): View {
   const world = new THREE.Group();
@@ -185,7 +146,7 @@ export function createView(viewport: Viewport, initial: Snap): View {
   let order: EulerOrder = initial.model.order;
   let rig: Rig = createRig(initial.model.seq);
   world.add(rig.root);
-  const ringLabels = createRingLabels(labels);
+  const ringLabels = createRingLabels(viewport, labels, world);
   ringLabels.build(rig);
 
   // Ghost of the other order (step 2): same angles, product reversed.
@@ -206,6 +167,7 @@ export function createView(viewport: Viewport, initial: Snap): View {
     rad[1] = anglesDeg[1] * DEG;
     rad[2] = anglesDeg[2] * DEG;
     rig.setAngles(rad);
+    ringLabels.follow(SCREEN_LEFT);
     // The twin shows the same orientation from the quaternion alone.
     twin.pose(q ?? fromEuler(rad, order, quat));
     const locked = isGimbalLock(rad, order);
@@ -243,7 +205,9 @@ export function createView(viewport: Viewport, initial: Snap): View {
     labels.setText(twin.label, tr(VIEW.twin, snap.lang));
     labels.setText(lock.lost, tr(VIEW.lost, snap.lang));
     labels.setText(lock.aligned, tr(VIEW.aligned, snap.lang));
+    for (const body of [rig.body, twin.body, ghost]) setAircraftTheme(body, snap.theme);
     pose(m.anglesDeg, m.quaternion, false);
+    ringLabels.arrange(SCREEN_LEFT);
     ghost.visible = snap.step === 2;
     ghostLabel.visible = ghost.visible;
     toThreeQuaternion(m.ghostQuaternion, ghost.quaternion);
