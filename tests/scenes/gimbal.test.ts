@@ -25,17 +25,23 @@ import * as scene from '../../src/scenes/gimbal/scene';
 import { derivation, derive, describe as describeState } from '../../src/scenes/gimbal/scene';
 import { otherKind, type GimbalModel } from '../../src/scenes/gimbal/model';
 import type { Params } from '../../src/scenes/gimbal/params';
-import { createRig } from '../../src/scenes/gimbal/rig';
+import { createRig } from '../../src/scenes/gimbal/view-rig';
+import { createAircraft, linearLuminance, setAircraftTheme } from '../../src/scenes/gimbal/view-aircraft';
+import { COLORS, THEME_VIEW } from '../../src/render/colors';
 import { nudgeText, plotTitle, plotVerdict, statusTexts } from '../../src/scenes/gimbal/describe';
 import {
-  APOLLO,
   DERIVATION,
   DESCRIBE,
-  HOW,
-  LABELS,
-  LIBS,
   PANEL,
-  PLOT,
+  PANEL_AEROSPACE_WORDS,
+  PANEL_APOLLO,
+  PANEL_HOW,
+  PANEL_LECTURE_WORDS,
+  PANEL_LIBS,
+  PANEL_PLOT,
+  PANEL_RINGS,
+  VIEW,
+  VIEW_RINGS,
 } from '../../src/scenes/gimbal/strings';
 import { defaultsOf, maxDiff, sceneState, snapshotOf } from './helpers';
 
@@ -235,7 +241,7 @@ describe('gimbal: the rig nests the rings as the product M = R_outer R_middle R_
 });
 
 // ---------------------------------------------------------------------------------------------
-// Issue 13: what a student reads, every step, both languages (panel readouts included).
+// What a student reads, every step, both languages (panel readouts included).
 
 const LANGS = ['en', 'es'] as const;
 const stepState = (step: number, lang: Lang, order: EulerOrder = 'xyz'): Snap =>
@@ -252,9 +258,10 @@ function panelTexts(snap: Snap): string[] {
   );
   for (const axis of [0, 1, 2] as const) texts.push(plotVerdict(m, axis, lang), plotTitle(m, axis, lang));
   // Every template too, its slots blanked (the filled ones are above).
-  const records = [PANEL, PLOT, LABELS, DERIVATION, DESCRIBE];
+  const records = [PANEL, PANEL_PLOT, VIEW, DERIVATION, DESCRIBE];
   for (const r of records) for (const t of Object.values(r)) texts.push(t[lang].replace(/\{\w+\}/g, '…'));
-  for (const t of [...LIBS, ...HOW, ...APOLLO]) texts.push(t[lang]);
+  for (const t of [...PANEL_LIBS, ...PANEL_HOW, ...PANEL_APOLLO, ...PANEL_RINGS, ...VIEW_RINGS])
+    texts.push(t[lang]);
   return texts.filter((t) => t.length > 0);
 }
 
@@ -267,7 +274,7 @@ const CODE = [
   /\bas_euler\b/,
 ];
 
-describe('gimbal: what a student reads (issue 13)', () => {
+describe('gimbal: what a student reads', () => {
   it('every step’s derivation typesets in KaTeX in both languages and several orders; Spanish TeX has no English word and writes sen', () => {
     for (const order of ['xyz', 'ZXZ', 'yzx'] as const)
       for (let step = 1; step <= 5; step++)
@@ -324,7 +331,7 @@ describe('gimbal: what a student reads (issue 13)', () => {
     }
   });
 
-  it('xyz is this lab’s convention, not the lecture’s (item 3)', () => {
+  it('xyz is this lab’s convention, not the lecture’s', () => {
     const order = def.params.order;
     if (order.kind !== 'enum') throw new Error('order is an enum');
     const all = [
@@ -337,12 +344,12 @@ describe('gimbal: what a student reads (issue 13)', () => {
     expect(order.optionLabels!.xyz.en).toContain('this lab’s');
     expect(order.help!.en).toMatch(/leaves the order open.*this lab’s convention/);
     expect(order.help!.es).toMatch(/deja el orden abierto.*este laboratorio/);
-    const libs = LIBS.map((t) => t.en).join(' ');
+    const libs = PANEL_LIBS.map((t) => t.en).join(' ');
     expect(libs).toContain('its ZYX is this lab’s xyz');
     expect(libs).not.toMatch(/lecture’s Rz/);
   });
 
-  it('q moves by an arc of δ/2 on S³; 2 sin(δ/4) is the chord in ℝ⁴ (item 7)', () => {
+  it('q moves by an arc of δ/2 on S³; 2 sin(δ/4) is the chord in ℝ⁴', () => {
     const m = stepState(5, 'en').model;
     const done = nudgeText(
       m,
@@ -362,7 +369,142 @@ describe('gimbal: what a student reads (issue 13)', () => {
   });
 });
 
-describe('gimbal: at the lock only the lost axis is lost (issue 13 item 1)', () => {
+/** Programmer notation a student should not read: 9e-5, a0, R_q written raw, 4x4. */
+const PROGRAMMER = [/\d(?:\.\d+)?e[+-]?\d/i, /\b[A-Za-z]_[A-Za-z0-9({]/, /\ba[0-3]\b/, /\b\d+x\d+\b/];
+
+describe('gimbal: the third reading', () => {
+  it('no programmer notation in what a student reads (prose, panel, plot and the words inside the TeX)', () => {
+    const failures: string[] = [];
+    for (const order of ['xyz', 'ZXZ'] as const)
+      for (let step = 1; step <= 5; step++)
+        for (const lang of LANGS) {
+          const snap = stepState(step, lang, order);
+          const prose = [describeState(snap), ...panelTexts(snap)];
+          for (const l of derivation(snap)) {
+            for (const t of [l.title, l.note, l.erratum]) if (t) prose.push(t[lang]);
+            for (const g of l.tex.match(/\\text\{[^}]*\}/g) ?? []) prose.push(g);
+          }
+          for (const t of prose)
+            for (const re of PROGRAMMER) if (re.test(t)) failures.push(`${re.source}: ${t}`);
+        }
+    // The twin's bars are named a₀ … a₃ as typeset (the label layer writes a_0 with a real subscript).
+    expect([...new Set(failures)]).toEqual([]);
+  });
+
+  it('the lock is a drop of rank at one middle angle: no “2 degrees of freedom”, no angles that jump', () => {
+    for (const lang of LANGS) {
+      const m = stepState(4, lang).model;
+      const st = statusTexts(m, lang);
+      const all = [
+        st.big,
+        st.dof,
+        ...panelTexts(stepState(4, lang)),
+        ...derivation(stepState(5, lang)).map((l) => l.note?.[lang] ?? ''),
+      ].join(' ');
+      expect(all).not.toMatch(/2 degrees of freedom|2 grados de libertad/);
+      expect(all).not.toMatch(/\bjump|\bsaltar/);
+    }
+    const en = statusTexts(stepState(4, 'en').model, 'en');
+    expect(en.big).toBe('GIMBAL LOCK: one direction of turning is lost here');
+    expect(en.dof).toMatch(
+      /rank J = 2, det J = 0 at this middle angle only.*every orientation stays reachable/,
+    );
+    expect(statusTexts(stepState(4, 'es').model, 'es').big).toBe(
+      'BLOQUEO DEL CARDÁN: aquí se pierde una dirección de giro',
+    );
+    // What this lab stores at the lock: the new angles are primed, θ′ = 0, ψ′ = ψ ∓ θ.
+    for (const lang of LANGS) expect(PANEL_LIBS[1][lang]).toContain('θ′ = 0, ψ′ = ψ ∓ θ');
+    // And it is so: at φ = 90° the angles recovered from q are (0, 90°, ψ − θ).
+    const m = stepState(4, 'en').model;
+    const [yaw, , roll] = m.anglesDeg;
+    expect(m.recovered.angles[0]).toBe(0);
+    expect(m.recovered.angles[2] / DEG).toBeCloseTo(roll - yaw, 9);
+  });
+
+  it('the table names each axis’s rotation: the lecture’s words quoted, the aerospace ones by the aircraft’s axes', () => {
+    // The aircraft's nose is its point farthest along +x and its fin its highest along +z (both in
+    // the accent colour): so for it the turn about x is the roll, about y (the wings) the pitch and
+    // about z the yaw, the aerospace names, in Spanish alabeo, cabeceo, guiñada.
+    const plane = createAircraft();
+    plane.updateMatrixWorld(true);
+    const extreme = (axis: 0 | 1 | 2): string => {
+      let best = -Infinity;
+      let color = '';
+      plane.traverse((o) => {
+        const mesh = o as THREE.Mesh;
+        if (!mesh.isMesh) return;
+        const pos = mesh.geometry.getAttribute('position');
+        for (let k = 0; k < pos.count; k++) {
+          const v = axis === 0 ? pos.getX(k) : axis === 1 ? pos.getY(k) : pos.getZ(k);
+          if (v > best) {
+            best = v;
+            color = (mesh.material as THREE.MeshStandardMaterial).color.getHexString();
+          }
+        }
+      });
+      return color;
+    };
+    const accent = new THREE.Color(COLORS.bodyAccent).getHexString();
+    expect(extreme(0)).toBe(accent);
+    expect(extreme(2)).toBe(accent);
+    expect(PANEL_AEROSPACE_WORDS.map((t) => t.en)).toEqual(['roll', 'pitch', 'yaw']);
+    expect(PANEL_AEROSPACE_WORDS.map((t) => t.es)).toEqual(['alabeo', 'cabeceo', 'guiñada']);
+    expect(PANEL_LECTURE_WORDS.map((t) => t.es)).toEqual(['«yaw»', '«pitch»', '«roll»']);
+    // Spanish prose quotes the lecture's English words and agrees in number.
+    const es = [
+      ...panelTexts(stepState(1, 'es')),
+      ...derivation(stepState(1, 'es')).flatMap((l) => [
+        l.note?.es ?? '',
+        l.erratum?.es ?? '',
+        l.title?.es ?? '',
+      ]),
+    ];
+    for (const t of es) {
+      expect(t).not.toMatch(/(?<!«)\b(yaw|pitch|roll)\b(?!»)/);
+      expect(t).not.toMatch(/extrínseco\b|intrínseco\b/);
+      expect(t).not.toMatch(/velocidad angular/);
+    }
+    expect(PANEL_PLOT.yLabel).toEqual({ en: 'rates of θ, φ, ψ', es: 'derivadas de θ, φ, ψ' });
+  });
+});
+
+describe('gimbal: the aircraft on the projector', () => {
+  it('gives off enough light of its own that every pixel of it stands 3:1 against the black view', () => {
+    // The renderer adds a material's own light to what the scene's lights give (no tone mapping),
+    // and a translucent body is blended over the black: so a pixel's luminance is at least
+    // opacity × the emitted luminance, and (L + 0.05) / 0.05 is its contrast with the background.
+    const bg = THEME_VIEW.projector.background;
+    expect(bg).toBe('#000000');
+    const bodies = [
+      createAircraft({ length: 1.7 }),
+      createAircraft({ length: 1.7, opacity: 0.5, color: COLORS.euler, accent: COLORS.euler }),
+    ];
+    for (const body of bodies) {
+      setAircraftTheme(body, 'projector');
+      let glowing = 0;
+      body.traverse((o) => {
+        const m = (o as THREE.Mesh).material as THREE.MeshStandardMaterial | undefined;
+        if (!m) return;
+        glowing++;
+        const lum = linearLuminance(m.emissive) * m.emissiveIntensity * m.opacity;
+        expect((lum + 0.05) / 0.05).toBeGreaterThanOrEqual(3);
+        // Of its own colour: the emitted light is the material's shade, not white.
+        expect(m.emissive.getHex()).not.toBe(0xffffff);
+      });
+      expect(glowing).toBe(3);
+      // In the other themes it gives off nothing: those views are unchanged.
+      for (const theme of ['light', 'dark'] as const) {
+        setAircraftTheme(body, theme);
+        body.traverse((o) => {
+          const m = (o as THREE.Mesh).material as THREE.MeshStandardMaterial | undefined;
+          if (m) expect(m.emissiveIntensity).toBe(0);
+        });
+      }
+    }
+  });
+});
+
+describe('gimbal: at the lock only the lost axis is lost', () => {
   it('at step 4 (the lock) a rotation about the outer axis z needs ψ̇ = 1, θ̇ = φ̇ = 0; about the lost axis it is out of reach', () => {
     const snap = stepState(4, 'en');
     const d = derive(snap);
@@ -407,7 +549,7 @@ describe('gimbal: at the lock only the lost axis is lost (issue 13 item 1)', () 
     expect(describeState(stepState(4, 'en'))).toContain('The lost axis is ℓ = (−0.94, −0.34, 0)');
   });
 
-  it('the steps are presets: step 3 approaches the lock, steps 4 and 5 are at it (issue 12)', () => {
+  it('the steps are presets: step 3 approaches the lock, steps 4 and 5 are at it', () => {
     expect(derive(stepState(1, 'en')).gimbalLock).toBe(false);
     const s3 = derive(stepState(3, 'en'));
     expect(s3.nearLock).toBe(true);

@@ -19,15 +19,19 @@
  * (outer axis = inner axis) the outer and middle planes coincide at a middle angle of 0: locked.
  */
 import * as THREE from 'three';
-import type { EulerSequence } from '../../math';
+import { shortestTurn, type EulerSequence } from '../../math';
+import { toThreeQuaternion } from '../../render/adapters';
 import { COLORS, MATERIAL_COLORS } from '../../render/colors';
+import { disposeObject } from '../../render/dispose';
 import { createGimbalRing, createGimbalStand, type GimbalRing } from '../../render/ring-gizmo';
-import { createAircraft } from './aircraft';
+import { createAircraft } from './view-aircraft';
 
 export const R_OUTER = 2.0;
 export const R_MIDDLE = 1.62;
 export const R_INNER = 1.26;
 export const R_STAND = 2.34;
+/** How far the outer ring's axis line reaches from the centre (past the stand's bearings). */
+export const OUTER_AXIS_LENGTH = R_STAND + 0.55;
 const TUBE = 0.055;
 export const AXIS_COLORS = [COLORS.i, COLORS.j, COLORS.k] as const;
 
@@ -37,8 +41,10 @@ export interface Rig {
   readonly middle: GimbalRing;
   readonly inner: GimbalRing;
   readonly body: THREE.Group;
-  /** Points (in each ring's own frame) where the ring's label sits, away from the pivots. */
-  readonly labelAnchors: readonly [THREE.Vector3, THREE.Vector3, THREE.Vector3];
+  /** Each ring's plane normal in its own frame (outer, middle, inner), unit. */
+  readonly ringNormals: readonly [THREE.Vector3, THREE.Vector3, THREE.Vector3];
+  /** Each ring's radius (outer, middle, inner). */
+  readonly ringRadii: readonly [number, number, number];
   /** Sets the three ring angles from the angle list (radians, in the order's list order). */
   setAngles(anglesRad: ArrayLike<number>): void;
   dispose(): void;
@@ -89,7 +95,7 @@ export function createRig(seq: EulerSequence, options: { axisWidthPx?: number } 
       axisLength: parentRadius + axisOut,
       axisWidthPx: width,
     });
-  const outer = ring(seq.outer, eo, outerNormal, R_OUTER, R_STAND, 0.55, em);
+  const outer = ring(seq.outer, eo, outerNormal, R_OUTER, R_STAND, OUTER_AXIS_LENGTH - R_STAND, em);
   const middle = ring(seq.middle, em, middleNormal, R_MIDDLE, R_OUTER, 0.35, ei);
   const inner = ring(seq.inner, ei, innerNormal, R_INNER, R_MIDDLE, 0.3);
   root.add(outer.object);
@@ -105,21 +111,18 @@ export function createRig(seq: EulerSequence, options: { axisWidthPx?: number } 
     roughness: 0.3,
     metalness: 0.7,
   });
+  const struts: THREE.Mesh[] = [];
   for (const s of [1, -1]) {
     const len = R_INNER - 0.1;
     const strut = new THREE.Mesh(new THREE.CylinderGeometry(0.022, 0.022, len, 10), strutMat);
-    strut.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), strutDir.clone().multiplyScalar(s));
+    toThreeQuaternion(
+      shortestTurn([0, 1, 0], [s * strutDir.x, s * strutDir.y, s * strutDir.z]),
+      strut.quaternion,
+    );
     strut.position.copy(strutDir).multiplyScalar((s * (len + 0.1)) / 2 + s * 0.05);
     inner.object.add(strut);
+    struts.push(strut);
   }
-
-  const anchor = (normal: THREE.Vector3, pivot: THREE.Vector3, r: number): THREE.Vector3 =>
-    new THREE.Vector3().crossVectors(normal, pivot).normalize().multiplyScalar(r);
-  const labelAnchors: [THREE.Vector3, THREE.Vector3, THREE.Vector3] = [
-    anchor(outerNormal, eo, R_OUTER + 0.12),
-    anchor(middleNormal, em, R_MIDDLE + 0.12).negate(),
-    anchor(innerNormal, ei, R_INNER + 0.12),
-  ];
 
   return {
     root,
@@ -127,23 +130,16 @@ export function createRig(seq: EulerSequence, options: { axisWidthPx?: number } 
     middle,
     inner,
     body,
-    labelAnchors,
+    ringNormals: [outerNormal, middleNormal, innerNormal],
+    ringRadii: [R_OUTER, R_MIDDLE, R_INNER],
     setAngles(a) {
       outer.setAngle(a[seq.outer.angleIndex]);
       middle.setAngle(a[1]);
       inner.setAngle(a[seq.inner.angleIndex]);
     },
     dispose() {
-      body.traverse((o) => {
-        const mesh = o as Partial<THREE.Mesh>;
-        mesh.geometry?.dispose();
-        const m = mesh.material;
-        (Array.isArray(m) ? m : m ? [m] : []).forEach((x) => x.dispose());
-      });
-      inner.object.traverse((o) => {
-        if (o !== body && (o as THREE.Mesh).material === strutMat) (o as THREE.Mesh).geometry.dispose();
-      });
-      strutMat.dispose();
+      disposeObject(body);
+      for (const strut of struts) disposeObject(strut);
       inner.dispose();
       middle.dispose();
       outer.dispose();
