@@ -27,3 +27,27 @@ export function browserLang(languages: readonly string[] | undefined): Lang {
   }
   return 'en';
 }
+
+/** Elements whose text (or one attribute) is a UI string, written again when the language changes. */
+export interface TextBinder {
+  /** Binds `el`'s text, or its `attr`, to `key`; returns `el`. */
+  <E extends HTMLElement>(el: E, key: UiKey, attr?: string): E;
+  /** Writes every bound string in `lang` (a text only where it differs). */
+  render(lang: Lang): void;
+}
+
+export function createTextBinder(): TextBinder {
+  const nodes: { el: HTMLElement; key: UiKey; attr?: string }[] = [];
+  const bind = (<E extends HTMLElement>(el: E, key: UiKey, attr?: string): E => {
+    nodes.push({ el, key, attr });
+    return el;
+  }) as TextBinder;
+  bind.render = (lang) => {
+    for (const { el, key, attr } of nodes) {
+      const s = t(key, lang);
+      if (attr) el.setAttribute(attr, s);
+      else if (el.textContent !== s) el.textContent = s;
+    }
+  };
+  return bind;
+}

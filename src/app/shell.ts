@@ -65,17 +65,11 @@ export function startShell(root: HTMLElement): void {
   installDebug(store, lc);
   installPrint(root, store, lc);
 
+  // Back / forward: the entry's URL, validated once, becomes the state.
   window.addEventListener('popstate', () => {
     const { common } = store.state;
-    const p = parseQuery(location.search, SCENES, { defaultLang: common.lang, defaultTheme: common.theme });
-    store.applyRaw(
-      new Map<string, unknown>([
-        ['scene', p.sceneId],
-        ['step', p.step],
-        ['lang', p.lang],
-        ['theme', p.theme],
-        ...Object.entries(p.params),
-      ]),
+    store.restore(
+      parseQuery(location.search, SCENES, { defaultLang: common.lang, defaultTheme: common.theme }),
     );
   });
 

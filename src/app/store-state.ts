@@ -3,20 +3,29 @@
  * `Mutation` maps a state to the next state and what changed, or to null when nothing changes.
  * Inputs are validated here, as the URL is (params.ts); the notices they raise go to `notify`.
  */
-import { applyRaw, defaultParams, validateParam, type Common, type Notice, type ParsedQuery } from './params';
+import {
+  PAGE_PARAMS,
+  applyRaw,
+  applyValues,
+  defaultParams,
+  type Common,
+  type Notice,
+  type PageOptions,
+  type ParsedQuery,
+} from './params';
 import { setsNoSceneParam, withStepPreset } from './presets';
-import type { ParamValue, SceneDefinition } from '../kit/types';
-
-export type Params = Readonly<Record<string, ParamValue>>;
+import type { AnyParams, SceneDefinition } from '../kit/types';
 
 /** The state. Replaced, never mutated: `params` and `common` keep their identity while unchanged. */
 export interface StoreState {
   readonly def: SceneDefinition;
-  readonly params: Params;
+  readonly params: AnyParams;
   readonly common: Readonly<Common>;
   /** Whether lang / theme were chosen (URL, menu, message): only then are they written to the URL. */
   readonly langGiven: boolean;
   readonly themeGiven: boolean;
+  /** How the page is laid out (`layout=stage`…): kept in the URL, no part of what the scene shows. */
+  readonly page: PageOptions;
 }
 
 /** What a commit changed, beyond the parameters. */
@@ -66,7 +75,14 @@ export function initialState(scenes: readonly SceneDefinition[], parsed: ParsedQ
   const params = setsNoSceneParam(def, parsed.given)
     ? withStepPreset(def, parsed.params, parsed.step, parsed.notices)
     : parsed.params;
-  return { def, params, common, langGiven: parsed.langGiven, themeGiven: parsed.themeGiven };
+  return {
+    def,
+    params,
+    common,
+    langGiven: parsed.langGiven,
+    themeGiven: parsed.themeGiven,
+    page: parsed.page,
+  };
 }
 
 /** The next state and what changed, or null when nothing changes. */
@@ -77,36 +93,20 @@ export type Notify = (list: readonly Notice[]) => void;
 
 const paramsChange = (live: boolean): Change => ({ ...NO_CHANGE, live });
 
-function validated(
-  s: StoreState,
-  patch: Readonly<Record<string, unknown>>,
-  found: Notice[],
-): Record<string, ParamValue> | null {
-  let next: Record<string, ParamValue> | null = null;
-  for (const [name, value] of Object.entries(patch)) {
-    const spec = Object.prototype.hasOwnProperty.call(s.def.params, name) ? s.def.params[name] : undefined;
-    if (!spec) continue;
-    const r = validateParam(name, spec, value);
-    if (r.notice) found.push(r.notice);
-    if (r.ok) (next ??= { ...s.params })[name] = r.value;
-  }
-  return next;
-}
-
 /** A scene's own change (`ctx.setParams`): validated, unknown names skipped, bad values said. */
 export function setParams(patch: Readonly<Record<string, unknown>>, live: boolean, notify: Notify): Mutation {
   return (s) => {
     const found: Notice[] = [];
-    const next = validated(s, patch, found);
+    const next = applyValues(s.def, s.params, Object.entries(patch), found);
     if (found.length) notify(found);
     return { next: next ? { ...s, params: next } : s, change: paramsChange(live) };
   };
 }
 
 /** A control's value: applied only when valid (the control shows the reader's input as typed). */
-export function setControl(name: string, value: ParamValue, live: boolean): Mutation {
+export function setControl(name: string, value: unknown, live: boolean): Mutation {
   return (s) => {
-    const next = validated(s, { [name]: value }, []);
+    const next = applyValues(s.def, s.params, [[name, value]], []);
     return next ? { next: { ...s, params: next }, change: paramsChange(live) } : null;
   };
 }
@@ -158,12 +158,7 @@ export function setRaw(
 ): Mutation {
   return (s) => {
     const found: Notice[] = [];
-    const out = applyRaw(
-      scenes,
-      { common: s.common, params: s.params as Record<string, ParamValue> },
-      raw,
-      found,
-    );
+    const out = applyRaw(scenes, { common: s.common, params: s.params }, raw, found);
     const sceneChanged = out.def.id !== s.def.id;
     // A new scene whose parameters the message does not set gets its step's preset.
     const params =
@@ -190,8 +185,49 @@ export function setRaw(
         common,
         langGiven: s.langGiven || (raw.has('lang') && change.lang),
         themeGiven: s.themeGiven || (raw.has('theme') && change.theme),
+        page: s.page,
       },
       change,
     };
   };
+}
+
+/**
+ * A history entry (back / forward): the state its URL says, validated once by `parseQuery` (scene,
+ * parameters with their defaults, step, language, theme; no step preset, and the embed flag and the
+ * page options stay as they are). Its notices are said like a URL's.
+ */
+export function restore(scenes: readonly SceneDefinition[], parsed: ParsedQuery, notify: Notify): Mutation {
+  return (s) => {
+    if (parsed.notices.length) notify(parsed.notices);
+    const def = scenes.find((d) => d.id === parsed.sceneId) ?? s.def;
+    const { step, lang, theme } = parsed;
+    const c = s.common;
+    const same = def.id === c.sceneId && step === c.step && lang === c.lang && theme === c.theme;
+    const change: Change = {
+      ...NO_CHANGE,
+      scene: def.id !== s.def.id,
+      lang: lang !== c.lang,
+      theme: theme !== c.theme,
+    };
+    return {
+      next: {
+        def,
+        params: parsed.params,
+        common: same ? c : { ...c, sceneId: def.id, step, lang, theme },
+        langGiven: s.langGiven || change.lang,
+        themeGiven: s.themeGiven || change.theme,
+        page: s.page,
+      },
+      change,
+    };
+  };
+}
+
+/** The page options with one set to its value (`on`) or cleared. Nothing the scene shows changes. */
+export function withPage(s: StoreState, name: keyof PageOptions, on: boolean): StoreState {
+  const page: Record<string, string> = { ...s.page };
+  if (on) page[name] = PAGE_PARAMS[name];
+  else delete page[name];
+  return { ...s, page: page as PageOptions };
 }

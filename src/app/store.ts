@@ -11,12 +11,13 @@
  * scene needs a guard of its own, and nothing is ever rendered from a stale state. The state and the
  * pure steps that make the next one (validation included) are in store-state.ts.
  */
-import { serializeQuery, type Notice } from './params';
+import { serializeQuery, type Notice, type PageOptions, type ParsedQuery } from './params';
 import { throttle } from '../kit/throttle';
 import {
   chosen,
   merge,
   NO_CHANGE,
+  restore,
   setControl,
   setParams,
   setRaw,
@@ -25,11 +26,12 @@ import {
   type Change,
   type Mutation,
   type StoreState,
+  withPage,
 } from './store-state';
 import type { Lang, ParamValue, SceneDefinition } from '../kit/types';
 import type { ThemeName } from '../render/colors';
 
-export { initialState, NO_CHANGE, type Change, type Params, type StoreState } from './store-state';
+export { initialState, NO_CHANGE, type Change, type StoreState } from './store-state';
 
 /** URL writes while dragging (browsers rate-limit history calls). */
 export const URL_THROTTLE_MS = 200;
@@ -60,8 +62,12 @@ export interface Store {
   setTheme(theme: ThemeName): void;
   /** The reader picks another scene (keys, menu): its defaults, step 1 and step 1's preset. */
   setScene(def: SceneDefinition): void;
-  /** Raw values by URL name (a `qlab:set-state` message, a history entry), validated as the URL is. */
+  /** Raw values by URL name (a `qlab:set-state` message), validated as the URL is. */
   applyRaw(raw: ReadonlyMap<string, unknown>): void;
+  /** A history entry's state (back / forward), as `parseQuery` validated it. */
+  restore(parsed: ParsedQuery): void;
+  /** Sets or clears a page option (`layout=stage`): the URL follows; nothing is shown again. */
+  setPage(name: keyof PageOptions, on: boolean): void;
   /** Delivers the current state again (a module arrived, reduced motion changed). */
   touch(change?: Partial<Change>): void;
   /** The state's query string; `forShare`: without embed and without the projector theme. */
@@ -78,7 +84,7 @@ export function createStore(
   const queue: Mutation[] = [];
 
   function query(forShare = false): string {
-    const { def, params, common, langGiven, themeGiven } = state;
+    const { def, params, common, langGiven, themeGiven, page } = state;
     return serializeQuery(
       def,
       params,
@@ -86,6 +92,7 @@ export function createStore(
       {
         includeLang: forShare || langGiven,
         includeTheme: themeGiven && !(forShare && common.theme === 'projector'),
+        page,
       },
     );
   }
@@ -164,6 +171,11 @@ export function createStore(
     setTheme: (theme) => commit(chosen('theme', 'themeGiven', theme)),
     setScene: (def) => commit(setScene(def, notify)),
     applyRaw: (raw) => commit(setRaw(scenes, raw, notify)),
+    restore: (parsed) => commit(restore(scenes, parsed, notify)),
+    setPage(name, on) {
+      state = withPage(state, name, on);
+      if (!busy) sinks.writeUrl(query(), false);
+    },
     touch(change = {}) {
       commit((s) => ({ next: s, change: { ...NO_CHANGE, ...change } }));
     },

@@ -21,109 +21,20 @@
 import type { ThemeName } from '../render/colors';
 import type { Viewport } from '../render/viewport';
 import type { MotionClock } from './motion';
+import type { Lang, Text } from './lang';
+import type { ParamSpec, ParamValue, ParamValueOf } from './param-kind';
 
-export type Lang = 'en' | 'es';
+export { tr, type Lang, type Text, type Texts } from './lang';
 
-/** A string in both interface languages. */
-export interface Text {
-  readonly en: string;
-  readonly es: string;
-}
-
-/**
- * A catalogue table: a `Text` for each key. The en/es catalogues are JSON data files beside the
- * module that uses them (`strings.json`, `i18n.json`...); that module types each table with this,
- * e.g. `export const SAY: Texts<keyof typeof strings.SAY> = strings.SAY`.
- */
-export type Texts<K extends string = string> = { readonly [P in K]: Text };
-
-/** A parsed parameter value, as `qlab:state` reports it and `SceneState.params` holds it. */
-export type ParamValue = number | boolean | string | readonly number[];
-
-interface ParamBase {
-  /** The label next to the control. */
-  readonly label: Text;
-  /** Shown after the label, e.g. '°' or 'rad'. */
-  readonly unit?: string;
-  /** Longer help (the control's accessible description). */
-  readonly help?: Text;
-  /** When false, the shell draws no control for it (the scene has its own UI, or it is internal). */
-  readonly control?: boolean;
-}
-
-/** A number in [min, max]; `step` is the slider's and the arrow keys' step. */
-export interface NumberParam extends ParamBase {
-  readonly kind: 'number';
-  readonly default: number;
-  readonly min: number;
-  readonly max: number;
-  readonly step: number;
-  /** Only whole numbers (a plane count, a step). */
-  readonly integer?: boolean;
-}
-
-/** A quaternion, written `a0,a1,a2,a3` (scalar first). `nonzero`: the zero quaternion is refused. */
-export interface QuatParam extends ParamBase {
-  readonly kind: 'quat';
-  readonly default: readonly [number, number, number, number];
-  readonly nonzero?: boolean;
-  /** Each component is clamped to this magnitude (default 1e6). */
-  readonly maxAbs?: number;
-  /** Normalise after parsing (a unit quaternion is needed). */
-  readonly normalize?: boolean;
-}
-
-/** A vector, written `x,y,z`. `nonzero`: the zero vector is refused (an axis, a normal). */
-export interface Vec3Param extends ParamBase {
-  readonly kind: 'vec3';
-  readonly default: readonly [number, number, number];
-  readonly nonzero?: boolean;
-  readonly maxAbs?: number;
-}
-
-export interface BoolParam extends ParamBase {
-  readonly kind: 'bool';
-  readonly default: boolean;
-}
-
-/** One of a fixed list of strings (an Euler order, a precision, a comparison set). */
-export interface EnumParam extends ParamBase {
-  readonly kind: 'enum';
-  readonly default: string;
-  readonly options: readonly string[];
-  /** Labels for the options, by option. */
-  readonly optionLabels?: Readonly<Record<string, Text>>;
-}
-
-/**
- * A list of at most `maxCount` vectors, written `x,y,z;x,y,z;…` (an empty value is the empty list),
- * held flat as [x₀, y₀, z₀, x₁, …]. `normalize`: each vector is made unit (a zero one is refused).
- */
-export interface Vec3ListParam extends ParamBase {
-  readonly kind: 'vec3list';
-  readonly default: readonly number[];
-  readonly maxCount: number;
-  readonly normalize?: boolean;
-  /** Each component is clamped to this magnitude (default 1e6). */
-  readonly maxAbs?: number;
-}
-
-export type ParamSpec = NumberParam | QuatParam | Vec3Param | BoolParam | EnumParam | Vec3ListParam;
-
-/** The value type a spec validates to: what `state.params[name]` holds in the scene's code. */
-export type ParamValueOf<S extends ParamSpec> = S extends NumberParam
-  ? number
-  : S extends QuatParam
-    ? readonly [number, number, number, number]
-    : S extends Vec3Param
-      ? readonly [number, number, number]
-      : S extends BoolParam
-        ? boolean
-        : S extends Vec3ListParam
-          ? readonly number[]
-          : S extends { readonly kind: 'enum'; readonly options: readonly (infer O extends string)[] }
-            ? O
-            : never;
+// Parameters: each kind is defined in one file (src/kit/kind-*.ts; param-kind.ts says how), and the
+// types below come from those files.
+export type { ParamBase, ParamSpec, ParamValue, ParamValueOf } from './param-kind';
+export type { NumberParam } from './kind-number';
+export type { QuatParam } from './kind-quat';
+export type { Vec3Param } from './kind-vec3';
+export type { BoolParam } from './kind-bool';
+export type { EnumParam } from './kind-enum';
+export type { Vec3ListParam } from './kind-vec3list';
 
 /** A scene's parameter specs, by URL name. */
 export type ParamSpecs = Readonly<Record<string, ParamSpec>>;
@@ -300,9 +211,4 @@ export function defineScene<const P extends ParamSpecs, M = unknown>(
   // The registry holds every scene under the untyped view; the shell validates values against the
   // specs, so each scene's code can rely on the types `ParamsOf<P>` promises.
   return def as unknown as SceneDefinition;
-}
-
-/** Picks the string for a language. */
-export function tr(text: Text, lang: Lang): string {
-  return text[lang];
 }

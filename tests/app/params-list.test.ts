@@ -1,7 +1,8 @@
 /** The `vec3list` parameter kind (a list of vectors, `x,y,z;x,y,z;…`): validation, parsing, serialisation. */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { MAX_LIST_CHARS, formatParam, parseQuery, serializeQuery, validateParam } from '../../src/app/params';
+import { formatParam, parseQuery, serializeQuery, validateParam } from '../../src/app/params';
+import { MAX_LIST_CHARS } from '../../src/kit/kind-vec3list';
 import { defineScene, type ParamSpec, type SceneDefinition } from '../../src/kit/types';
 
 const label = { en: 'b', es: 'b' };

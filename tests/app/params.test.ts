@@ -3,11 +3,9 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { norm } from '../../src/math';
 import {
-  DEFAULT_MAX_ABS,
   MAX_QUERY_CHARS,
   defaultParams,
   formatParam,
-  parseNumber,
   parseQuery,
   safeName,
   serializeQuery,
@@ -15,6 +13,7 @@ import {
 } from '../../src/app/params';
 import { defineScene, type ParamSpec, type SceneDefinition } from '../../src/kit/types';
 import { noticeText } from '../../src/app/notices';
+import { DEFAULT_MAX_ABS, parseNumber } from '../../src/kit/param-kind';
 
 const label = { en: 'x', es: 'x' };
 const demo: SceneDefinition = defineScene({
