@@ -3,8 +3,8 @@
  * `{ type: 'qlab:set-state', params }`, `{ type: 'qlab:get-image' }`; frame → host: `qlab:state`
  * `{ scene, params, steps, derived }`, `qlab:image` `{ dataUrl }` (a PNG of the view, for stills in
  * slides and handouts), `qlab:ready`, `qlab:resize` `{ height }`. The same messages work when a page posts to itself.
- * Anything of another shape is ignored without an error. This module only reads shapes (pure); the
- * shell applies them.
+ * Anything of another shape is ignored without an error. This module reads shapes (pure) and posts
+ * messages; the shell applies them.
  */
 import type { ParamValue } from '../kit/types';
 
@@ -70,5 +70,19 @@ export function readIncoming(data: unknown): Incoming | null {
     return id === undefined ? { type, params: map } : { type, params: map, id };
   } catch {
     return null;
+  }
+}
+
+/** Posts a message; one that cannot be cloned (a scene bug) goes as its JSON copy. */
+export function post(target: MessageEventSource | Window | null, msg: unknown, origin: string): void {
+  if (!target) return;
+  try {
+    (target as Window).postMessage(msg, origin);
+  } catch {
+    try {
+      (target as Window).postMessage(JSON.parse(JSON.stringify(msg)), origin);
+    } catch {
+      /* the host went away */
+    }
   }
 }
