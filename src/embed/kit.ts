@@ -123,13 +123,22 @@ export function optionsFromElement(el: HTMLElement): EmbedOptions {
 
 let nextId = 1;
 
-function create(el: HTMLElement, opts: EmbedOptions): Lab {
-  const base = appBase(opts.base);
-  const origin = base.origin;
-  const timeoutMs = opts.timeoutMs ?? DEFAULT_TIMEOUT_MS;
-  const stateFns = new Set<(s: LabState) => void>();
-  const readyFns = new Set<() => void>();
-  const pending = new Map<string, { resolve(s: LabState): void; reject(e: Error): void; timer: number }>();
+/** A lab's iframe over its life: made (at once, or when it nears the viewport), unloaded, made again. */
+interface Frame {
+  readonly iframe: HTMLIFrameElement | null;
+  /** Resolves once the frame's lab says `qlab:ready` (a new promise each time the frame is made). */
+  readonly ready: Promise<void>;
+  /** Makes the iframe now if there is none. */
+  build(): void;
+  /** The frame said `qlab:ready`. */
+  markReady(): void;
+  /** The frame told its parameters (`qlab:state`): a frame made again starts from them. */
+  remember(params: Record<string, unknown>): void;
+  destroy(): void;
+}
+
+function createFrame(el: HTMLElement, first: EmbedOptions, base: URL, mayUnload: () => boolean): Frame {
+  let opts = first;
   let iframe: HTMLIFrameElement | null = null;
   let destroyed = false;
   let isReady = false;
@@ -137,7 +146,6 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
   let ready = new Promise<void>((r) => (markReady = r));
   let observer: IntersectionObserver | null = null;
   let keeper: IntersectionObserver | null = null;
-  /** The frame's parameters as it last told them: a frame made again starts from them. */
   let lastParams: Record<string, unknown> | null = null;
 
   function build(): void {
@@ -160,7 +168,7 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
 
   /** Unloads a frame far out of view (its box kept); `watch` makes it again when it comes near. */
   function unload(): void {
-    if (!iframe || pending.size > 0 || held.has(el)) return;
+    if (!iframe || !mayUnload()) return;
     el.style.minHeight = `${iframe.offsetHeight}px`;
     if (lastParams) {
       const params: Record<string, ParamInput> = {};
@@ -191,15 +199,78 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
     observer.observe(el);
   }
 
+  // Reserve the frame's box at once, so the page does not jump when a lazy frame appears.
+  if (typeof opts.height === 'number') el.style.minHeight = `${opts.height}px`;
+  else if (opts.height === 'auto') el.style.minHeight = '320px';
+  else if (!opts.height) el.style.aspectRatio = String(opts.aspectRatio ?? 1.6);
+
+  if (opts.lazy && 'IntersectionObserver' in window) {
+    watch();
+    keeper = new IntersectionObserver(
+      (entries) => {
+        if (!entries[entries.length - 1].isIntersecting) unload();
+      },
+      { rootMargin: UNLOAD_MARGIN },
+    );
+    keeper.observe(el);
+  } else build();
+
+  return {
+    get iframe() {
+      return iframe;
+    },
+    get ready() {
+      return ready;
+    },
+    build,
+    markReady() {
+      if (isReady) return;
+      isReady = true;
+      markReady();
+    },
+    remember(params) {
+      lastParams = params;
+    },
+    destroy() {
+      destroyed = true;
+      observer?.disconnect();
+      keeper?.disconnect();
+      iframe?.remove();
+      iframe = null;
+      el.style.minHeight = '';
+      el.style.aspectRatio = '';
+      delete el.dataset.qlabEmbedded;
+    },
+  };
+}
+
+/** A `qlab:state` message as the kit hands it on (defaults for what a frame left out). */
+function labState(d: Partial<LabState>): LabState {
+  return {
+    scene: d.scene as string,
+    params: d.params ?? {},
+    steps: typeof d.steps === 'number' ? d.steps : 1,
+    derived: d.derived ?? {},
+  };
+}
+
+function create(el: HTMLElement, opts: EmbedOptions): Lab {
+  const base = appBase(opts.base);
+  const origin = base.origin;
+  const timeoutMs = opts.timeoutMs ?? DEFAULT_TIMEOUT_MS;
+  const stateFns = new Set<(s: LabState) => void>();
+  const readyFns = new Set<() => void>();
+  const pending = new Map<string, { resolve(s: LabState): void; reject(e: Error): void; timer: number }>();
+  let destroyed = false;
+  const frame = createFrame(el, opts, base, () => pending.size === 0 && !held.has(el));
+
   function onMessage(e: MessageEvent): void {
+    const iframe = frame.iframe;
     if (!iframe || e.source !== iframe.contentWindow || e.origin !== origin) return;
     const d = e.data as { type?: unknown; id?: unknown; height?: unknown } | null;
     if (!d || typeof d !== 'object' || typeof d.type !== 'string') return;
     if (d.type === 'qlab:ready') {
-      if (!isReady) {
-        isReady = true;
-        markReady();
-      }
+      frame.markReady();
       for (const fn of readyFns) fn();
     } else if (d.type === 'qlab:resize' && opts.height === 'auto' && typeof d.height === 'number') {
       if (d.height > 0 && d.height < 10_000) {
@@ -207,17 +278,11 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
         el.style.minHeight = '';
       }
     } else if (d.type === 'qlab:state') {
-      const s = d as unknown as LabState & { id?: unknown };
-      const state: LabState = {
-        scene: s.scene,
-        params: s.params ?? {},
-        steps: typeof s.steps === 'number' ? s.steps : 1,
-        derived: s.derived ?? {},
-      };
-      lastParams = state.params;
-      if (typeof d.id === 'string' && pending.has(d.id)) {
-        const p = pending.get(d.id)!;
-        pending.delete(d.id);
+      const state = labState(d as Partial<LabState>);
+      frame.remember(state.params);
+      const p = typeof d.id === 'string' ? pending.get(d.id) : undefined;
+      if (p) {
+        pending.delete(d.id as string);
         clearTimeout(p.timer);
         p.resolve(state);
       } else if (d.id === undefined) for (const fn of stateFns) fn(state);
@@ -239,35 +304,19 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
         );
       }, timeoutMs);
       pending.set(id, { resolve, reject, timer });
-      build();
-      void ready.then(() => {
-        if (pending.has(id)) iframe?.contentWindow?.postMessage({ ...message, id }, origin);
+      frame.build();
+      void frame.ready.then(() => {
+        if (pending.has(id)) frame.iframe?.contentWindow?.postMessage({ ...message, id }, origin);
       });
     });
   }
 
-  // Reserve the frame's box at once, so the page does not jump when a lazy frame appears.
-  if (typeof opts.height === 'number') el.style.minHeight = `${opts.height}px`;
-  else if (opts.height === 'auto') el.style.minHeight = '320px';
-  else if (!opts.height) el.style.aspectRatio = String(opts.aspectRatio ?? 1.6);
-
-  if (opts.lazy && 'IntersectionObserver' in window) {
-    watch();
-    keeper = new IntersectionObserver(
-      (entries) => {
-        if (!entries[entries.length - 1].isIntersecting) unload();
-      },
-      { rootMargin: UNLOAD_MARGIN },
-    );
-    keeper.observe(el);
-  } else build();
-
-  const lab = {
+  return {
     get iframe() {
-      return iframe;
+      return frame.iframe;
     },
     get ready() {
-      return ready;
+      return frame.ready;
     },
     get: () => request({ type: 'qlab:get-state' }),
     set: (params) => request({ type: 'qlab:set-state', params: { ...params } }),
@@ -282,23 +331,16 @@ function create(el: HTMLElement, opts: EmbedOptions): Lab {
     destroy() {
       if (destroyed) return;
       destroyed = true;
-      observer?.disconnect();
-      keeper?.disconnect();
       window.removeEventListener('message', onMessage);
       for (const p of pending.values()) {
         clearTimeout(p.timer);
         p.reject(new Error('Quaternion Lab: this embed was destroyed'));
       }
       pending.clear();
-      iframe?.remove();
-      iframe = null;
-      el.style.minHeight = '';
-      el.style.aspectRatio = '';
-      delete el.dataset.qlabEmbedded;
+      frame.destroy();
       labs.delete(el);
     },
   } as Lab;
-  return lab;
 }
 
 const labs = new WeakMap<HTMLElement, Lab>();
