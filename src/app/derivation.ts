@@ -15,7 +15,7 @@
 import 'katex/dist/katex.min.css';
 import { h, setAttr, setHidden, setText } from '../kit/dom';
 import { t } from './i18n';
-import { numberSlots, patchNumbers, type NumberSlots } from './tex-live';
+import type { NumberSlots } from './tex-live';
 import { tr, type DerivationLine, type Lang } from '../kit/types';
 
 const KATEX_OPTIONS = {
@@ -53,6 +53,21 @@ export function renderTex(el: HTMLElement, tex: string, displayMode = true): boo
 
 const typesetInto = (el: HTMLElement, tex: string): void => void renderTex(el, tex);
 
+type TexLive = typeof import('./tex-live');
+/** How long after the first frame `warmUp` fetches tex-live.ts. */
+const WARM_UP_DELAY_MS = 1000;
+let texLive: TexLive | null = null;
+let texLiveLoading: Promise<TexLive> | null = null;
+/**
+ * Writing an animation's numbers in place (tex-live.ts) is a chunk of its own: the first frame does
+ * not need it. Fetched once the first scene is on screen (`warmUp`) or at an animation's first frame;
+ * until it is in, a live line is typeset again, as any other.
+ */
+function loadTexLive(): Promise<TexLive> {
+  texLiveLoading ??= import('./tex-live').then((m) => (texLive = m));
+  return texLiveLoading;
+}
+
 interface LineView {
   root: HTMLElement;
   title: HTMLElement;
@@ -76,6 +91,8 @@ export interface DerivationPanel {
    */
   render(lines: readonly DerivationLine[], lang: Lang, live?: boolean): void;
   clear(): void;
+  /** The first scene is on screen: fetch what animations need (tex-live.ts), off the first load. */
+  warmUp(): void;
 }
 
 export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
@@ -146,9 +163,10 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
   function setFormula(v: LineView, tex: string, live: boolean): boolean {
     if (v.tex === tex) return true;
     // An animation's frame: write the new digits into the typeset line if only numbers moved.
-    if (live && v.tex !== null) {
-      if (v.slots === undefined) v.slots = numberSlots(v.math, v.tex, typesetInto);
-      if (v.slots && patchNumbers(v.slots, tex)) {
+    if (live && v.tex !== null && !texLive) void loadTexLive();
+    if (live && v.tex !== null && texLive) {
+      if (v.slots === undefined) v.slots = texLive.numberSlots(v.math, v.tex, typesetInto);
+      if (v.slots && texLive.patchNumbers(v.slots, tex)) {
         v.tex = tex;
         return true;
       }
@@ -215,6 +233,10 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
       seen?.disconnect();
       for (const v of views) v.root.remove();
       views.length = 0;
+    },
+    warmUp() {
+      // Once the page is idle after its first frame: the first load stays what the first frame needs.
+      setTimeout(() => void loadTexLive(), WARM_UP_DELAY_MS);
     },
   };
   return panel;

@@ -118,6 +118,7 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
     if (html.dataset.qlabReady === id) return;
     html.dataset.qlabReady = id;
     performance.mark(`qlab-ready:${id}`);
+    chrome.derivation.warmUp();
   }
 
   function mountView(): void {
