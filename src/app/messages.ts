@@ -1,5 +1,5 @@
 /**
- * Incoming protocol requests, coalesced (issue 16): requests are collected and handled at most once
+ * Incoming protocol requests, coalesced: requests are collected and handled at most once
  * per animation frame. The parameters of consecutive
  * `qlab:set-state`s are merged, the latest value of each winning, and applied once; a message that
  * names a `scene` starts a new batch (so that the earlier ones are applied to the scene they were

@@ -1,5 +1,5 @@
 /**
- * The installable, offline lab (issue 14, item 2): registers the service worker that the build
+ * The installable, offline lab: registers the service worker that the build
  * generates (`sw.js`, vite.config.ts), once the first scene is on screen. main.ts imports this module
  * lazily, 2 s after the first frame (the `qlab-ready` mark), so neither this module nor the precache's
  * download competes with the first load.

@@ -1,9 +1,13 @@
 /**
- * The house's floor plan, held by a test (issue 10): no import cycle anywhere in src/ (static,
- * type-only and dynamic imports all count), every scene folder has the same shape and its
- * scene.ts exports exactly the contract, no file in src/ is over 450 lines, and the repository
- * stands alone (nothing cites the lecture's private notes file or a folder outside the repository).
- * Imports and exports are read with the TypeScript parser, so comments and strings do not count.
+ * The house's floor plan, held by a test: no import cycle anywhere in src/ (static, type-only and
+ * dynamic imports all count); every scene folder has the same shape, the same names inside (each
+ * view.ts exports `createView` and a type `View`, each panel.ts `createPanel` and `Panel`, extra
+ * files say which part they belong to) and its scene.ts exports exactly the contract; the kit,
+ * render and the scenes import nothing of the shell (src/app); no file in src/ is over 450 lines and
+ * no function over 150 (its inner functions counted in); docs/architecture.md names every folder of
+ * src/; and the repository stands alone (nothing cites the lecture's private notes file or a folder
+ * outside the repository). Imports and exports are read with the TypeScript parser, so comments and
+ * strings do not count.
  */
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
@@ -163,7 +167,7 @@ describe('import cycles', () => {
   }, 60_000);
 });
 
-/** The files every scene folder has (issue 10; the README's "Code layout"). */
+/** The files every scene folder has (docs/architecture.md). */
 const SCENE_FILES = [
   'index.ts',
   'params.ts',
@@ -227,6 +231,131 @@ describe('every scene folder has the same shape', () => {
     });
   }
 });
+
+/** The names a module exports as types (interfaces, type aliases, `export type { … }`). */
+function typeExports(source: ts.SourceFile): string[] {
+  const names: string[] = [];
+  const exported = (n: ts.Node): boolean =>
+    ts.canHaveModifiers(n) && (ts.getModifiers(n) ?? []).some((m) => m.kind === ts.SyntaxKind.ExportKeyword);
+  for (const st of source.statements) {
+    if ((ts.isInterfaceDeclaration(st) || ts.isTypeAliasDeclaration(st)) && exported(st))
+      names.push(st.name.text);
+    else if ((ts.isClassDeclaration(st) || ts.isEnumDeclaration(st)) && exported(st) && st.name)
+      names.push(st.name.text);
+    else if (ts.isExportDeclaration(st) && st.exportClause && ts.isNamedExports(st.exportClause))
+      for (const el of st.exportClause.elements) if (st.isTypeOnly || el.isTypeOnly) names.push(el.name.text);
+  }
+  return names.sort();
+}
+
+/** The part an extra file of a scene belongs to, said by its name's prefix. */
+const EXTRA_FILE = /^(view|panel|model)-[a-z0-9]+(?:-[a-z0-9]+)*\.(ts|css|json)$/;
+/** Names that meant different things in different scenes. */
+const BANNED_SCENE_FILES = ['rig.ts', 'plot.ts', 'plots.ts'];
+
+describe('the same names in every scene', () => {
+  for (const id of sceneIds) {
+    const dir = join(SCENES_DIR, id);
+    it(`src/scenes/${id}: view.ts exports createView and View, panel.ts createPanel and Panel`, () => {
+      const found: string[] = [];
+      for (const [file, factory, type] of [
+        ['view.ts', 'createView', 'View'],
+        ['panel.ts', 'createPanel', 'Panel'],
+      ] as const) {
+        const path = join(dir, file);
+        if (!existsSync(path)) continue;
+        const src = parse(path);
+        if (!valueExports(src).includes(factory)) found.push(`${file} does not export ${factory}`);
+        if (!typeExports(src).includes(type)) found.push(`${file} does not export a type ${type}`);
+      }
+      expect(found, `src/scenes/${id}`).toEqual([]);
+    });
+    it(`src/scenes/${id}: every extra file is named view-…, panel-… or model-…; no rig.ts, plot.ts, plots.ts`, () => {
+      const standard = new Set([...SCENE_FILES, `${id}.css`]);
+      const odd = readdirSync(dir)
+        .filter((f) => statSync(join(dir, f)).isFile() && !standard.has(f))
+        .filter((f) => BANNED_SCENE_FILES.includes(f) || !EXTRA_FILE.test(f));
+      expect(odd, `src/scenes/${id}: files not named for their part`).toEqual([]);
+    });
+  }
+});
+
+describe('the kit apart from the shell', () => {
+  it('nothing in src/kit, src/render or src/scenes imports src/app (static, type-only or dynamic)', () => {
+    const APP = join(SRC, 'app');
+    const found: string[] = [];
+    for (const layer of ['kit', 'render', 'scenes'])
+      for (const file of walk(join(SRC, layer), isTs))
+        for (const spec of importsOf(parse(file))) {
+          const to = resolveImport(file, spec);
+          if (to && (to === APP || to.startsWith(`${APP}/`))) found.push(`${rel(file)} imports ${rel(to)}`);
+        }
+    expect(found, found.join('\n')).toEqual([]);
+  });
+});
+
+/** Functions longer than `max` lines, each counted with the functions inside it (the outermost only). */
+export function longFunctions(file: string, source: string, max: number): string[] {
+  const sf = ts.createSourceFile(file, source, ts.ScriptTarget.Latest, true);
+  const out: string[] = [];
+  const nameOf = (n: ts.Node): string => {
+    const named = (n as { name?: ts.Node }).name;
+    if (named) return named.getText(sf);
+    const p = n.parent;
+    if (p && (ts.isVariableDeclaration(p) || ts.isPropertyAssignment(p) || ts.isPropertyDeclaration(p)))
+      return p.name.getText(sf);
+    return '(anonymous)';
+  };
+  const visit = (n: ts.Node): void => {
+    if (ts.isFunctionLike(n) && (n as { body?: ts.Node }).body) {
+      const first = sf.getLineAndCharacterOfPosition(n.getStart(sf)).line;
+      const last = sf.getLineAndCharacterOfPosition(n.end).line;
+      const lines = last - first + 1;
+      if (lines > max) {
+        out.push(`${file}:${first + 1} ${nameOf(n)}: ${lines} lines`);
+        return; // its inner functions are counted in it
+      }
+    }
+    ts.forEachChild(n, visit);
+  };
+  visit(sf);
+  return out;
+}
+
+describe('functions of a size one can read', () => {
+  it('the measure counts inner functions in their outer one and reports the outermost', () => {
+    const inner = Array.from({ length: 8 }, (_, i) => `    const x${i} = ${i};`).join('\n');
+    const src = `function outer() {\n  function inner() {\n${inner}\n  }\n  return inner;\n}\nconst arrow = () => 1;\n`;
+    expect(longFunctions('a.ts', src, 10)).toEqual(['a.ts:1 outer: 13 lines']);
+    expect(longFunctions('a.ts', src, 13)).toEqual([]);
+  });
+  it('no function in src/ is over 150 lines (inner functions included)', () => {
+    const long = walk(SRC, isTs).flatMap((f) => longFunctions(rel(f), readFileSync(f, 'utf8'), 150));
+    expect(long, `functions over 150 lines:\n${long.join('\n')}`).toEqual([]);
+  });
+});
+
+describe('the code layout is written down', () => {
+  it('docs/architecture.md names every folder of src/', () => {
+    const doc = join(ROOT, 'docs', 'architecture.md');
+    const text = existsSync(doc) ? readFileSync(doc, 'utf8') : '';
+    const folders = foldersOf(SRC);
+    const missing = folders.map(rel).filter((f) => !new RegExp(`(^|[^\\w/-])${f}(/|\\b)`).test(text));
+    expect(existsSync(doc), 'docs/architecture.md exists').toBe(true);
+    expect(missing, `folders docs/architecture.md does not name:\n${missing.join('\n')}`).toEqual([]);
+  });
+});
+
+/** Every folder under `dir` (not `dir` itself), sorted. */
+function foldersOf(dir: string): string[] {
+  const out: string[] = [];
+  for (const name of readdirSync(dir)) {
+    if (name.startsWith('.') || name === 'node_modules') continue;
+    const path = join(dir, name);
+    if (statSync(path).isDirectory()) out.push(path, ...foldersOf(path));
+  }
+  return out.sort();
+}
 
 describe('small files', () => {
   it('no file in src/ is over 450 lines', () => {

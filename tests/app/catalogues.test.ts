@@ -1,5 +1,5 @@
 /**
- * The en/es text catalogues (issue 10): every scene's `strings.json` and the shell's `i18n.json`,
+ * The en/es text catalogues: every scene's `strings.json` and the shell's `i18n.json`,
  * `dialogs.json` and `notices.json`. Each is data, a translator's file: tables of `{ "en", "es" }`
  * entries (a table may group entries in nested tables or in a list of paragraphs). Every entry has
  * exactly the two languages, both non-empty strings with the same `{slot}`s and the same leading and
