@@ -119,6 +119,7 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
     // A PDF export switches to print media without beforeprint (see print.ts).
     window.matchMedia?.('print').addEventListener?.('change', (e) => e.matches && printAll());
   }
+  const anchor = createAnchor(list);
   const byRoot = new WeakMap<Element, LineView>();
   const seen =
     typeof IntersectionObserver === 'function'
@@ -215,18 +216,7 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
         setAttr(v.root, 'aria-current', line.highlight ? 'step' : null);
         if (line.highlight) current ??= v.root;
       });
-      // Bring the highlighted line into the panel's view without scrolling the page itself.
-      // (The panel scrolls as a whole; its sticky head covers the top, hence the margin.)
-      const scroller = live ? null : list.closest<HTMLElement>('.side');
-      if (current && scroller && scroller.scrollHeight > scroller.clientHeight) {
-        const c = current as HTMLElement;
-        const box = c.getBoundingClientRect();
-        const view = scroller.getBoundingClientRect();
-        const head = scroller.querySelector<HTMLElement>('.side-head')?.offsetHeight ?? 0;
-        if (box.top < view.top + head || box.bottom > view.bottom) {
-          scroller.scrollTop += box.top - view.top - head - 8;
-        }
-      }
+      if (!live) anchor.reveal(current);
     },
     clear() {
       pending = null;
@@ -240,4 +230,62 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
     },
   };
   return panel;
+}
+
+/** Room between the side panel's sticky head and a line scrolled to, in CSS px. */
+const REVEAL_GAP_PX = 8;
+
+/**
+ * Brings the step's highlighted line into the side panel's view (the panel scrolls as a whole; its
+ * sticky head covers the top), without scrolling the page itself. A line scrolled to stays where it
+ * landed while what is above it settles (KaTeX's fonts arriving, a formula above starting to scroll
+ * sideways and taking a scrollbar's height: about 40 px off, else), until the reader scrolls.
+ */
+function createAnchor(list: HTMLElement): { reveal(line: HTMLElement | null): void } {
+  let pinned: { line: HTMLElement; scroller: HTMLElement } | null = null;
+  const headOf = (scroller: HTMLElement): number =>
+    scroller.querySelector<HTMLElement>('.side-head')?.offsetHeight ?? 0;
+  /** How far the line's top is below where a line scrolled to lands. */
+  const offset = (line: HTMLElement, scroller: HTMLElement): number =>
+    line.getBoundingClientRect().top -
+    scroller.getBoundingClientRect().top -
+    headOf(scroller) -
+    REVEAL_GAP_PX;
+  const settle = (): void => {
+    if (!pinned) return;
+    const { line, scroller } = pinned;
+    if (!line.isConnected || !line.classList.contains('is-current')) pinned = null;
+    else {
+      const d = offset(line, scroller);
+      if (Math.abs(d) >= 1) scroller.scrollTop += d;
+    }
+  };
+  const sizes = typeof ResizeObserver === 'function' ? new ResizeObserver(settle) : null;
+  sizes?.observe(list);
+  const unpin = (): void => {
+    pinned = null;
+  };
+  let watched: HTMLElement | null = null;
+  return {
+    reveal(line) {
+      const scroller = list.closest<HTMLElement>('.side');
+      // The same line rendered again (its numbers, KaTeX arriving) stays pinned where it landed.
+      if (pinned && (pinned.line !== line || pinned.scroller !== scroller)) pinned = null;
+      if (!line || !scroller || scroller.scrollHeight <= scroller.clientHeight) return;
+      if (watched !== scroller) {
+        watched = scroller;
+        for (const type of ['wheel', 'touchstart', 'pointerdown', 'keydown'])
+          scroller.addEventListener(type, unpin, { passive: true });
+        const head = scroller.querySelector('.side-head');
+        if (head) sizes?.observe(head);
+      }
+      const box = line.getBoundingClientRect();
+      const view = scroller.getBoundingClientRect();
+      if (pinned) settle();
+      else if (box.top < view.top + headOf(scroller) || box.bottom > view.bottom) {
+        scroller.scrollTop += offset(line, scroller);
+        pinned = { line, scroller };
+      }
+    },
+  };
 }
