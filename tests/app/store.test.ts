@@ -263,3 +263,42 @@ describe('steps are presets', () => {
     expect(b.state.params.angle).toBe(30);
   });
 });
+
+describe('back and forward, and the page options', () => {
+  it('a history entry is restored as parseQuery validated it, once: no step preset, no second pass', () => {
+    const { store, log } = setup('scene=demo&t=0.2&embed=1&layout=stage');
+    const parsed = parseQuery('?scene=other&step=2&lang=es', scenes, env);
+    // A value no validation would give: restored as it is, so it was not validated a second time.
+    store.restore({ ...parsed, params: { angle: 1234 } });
+    expect(store.state.def.id).toBe('other');
+    expect(store.state.params).toEqual({ angle: 1234 });
+    expect(store.state.common).toMatchObject({ sceneId: 'other', step: 2, lang: 'es', embed: true });
+    expect(store.state.langGiven).toBe(true);
+    expect(store.state.page).toEqual({ layout: 'stage' });
+    expect(log.renders.at(-1)!.change).toMatchObject({ scene: true, fresh: false, lang: true });
+    // The entry's URL is not pushed again.
+    expect(log.urls.some((u) => u.push)).toBe(false);
+  });
+  it('the notices of a history entry are said, like a URL’s', () => {
+    const { store, log } = setup('scene=demo');
+    store.restore(parseQuery('?scene=demo&t=9', scenes, env));
+    expect(log.notices.map((n) => n.vars.name)).toEqual(['t']);
+    expect(store.state.params.t).toBe(0.5);
+  });
+  it('page options are part of the state: the URL carries them, nothing is shown again', () => {
+    const { store, log } = setup('scene=demo&layout=stage&embedHeight=auto');
+    expect(store.state.page).toEqual({ layout: 'stage', embedHeight: 'auto' });
+    expect(store.query()).toMatch(/layout=stage/);
+    const renders = log.renders.length;
+    store.setPage('layout', false);
+    expect(store.state.page).toEqual({ embedHeight: 'auto' });
+    expect(log.urls.at(-1)!.query).not.toMatch(/layout=/);
+    expect(log.urls.at(-1)!.query).toMatch(/embedHeight=auto/);
+    store.setPage('layout', true);
+    expect(log.urls.at(-1)).toMatchObject({ push: false });
+    expect(log.urls.at(-1)!.query).toMatch(/layout=stage/);
+    expect(log.renders.length).toBe(renders);
+    // A value other than the option's own is not a page option.
+    expect(setup('scene=demo&layout=wide').store.state.page).toEqual({});
+  });
+});
