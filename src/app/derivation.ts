@@ -15,7 +15,7 @@
 import 'katex/dist/katex.min.css';
 import { h, setAttr, setHidden, setText } from '../kit/dom';
 import { t } from './i18n';
-import { numberSlots, patchNumbers, type NumberSlots } from './tex-live';
+import type { NumberSlots } from './tex-live';
 import { tr, type DerivationLine, type Lang } from '../kit/types';
 
 const KATEX_OPTIONS = {
@@ -53,6 +53,21 @@ export function renderTex(el: HTMLElement, tex: string, displayMode = true): boo
 
 const typesetInto = (el: HTMLElement, tex: string): void => void renderTex(el, tex);
 
+type TexLive = typeof import('./tex-live');
+/** How long after the first frame `warmUp` fetches tex-live.ts. */
+const WARM_UP_DELAY_MS = 1000;
+let texLive: TexLive | null = null;
+let texLiveLoading: Promise<TexLive> | null = null;
+/**
+ * Writing an animation's numbers in place (tex-live.ts) is a chunk of its own: the first frame does
+ * not need it. Fetched once the first scene is on screen (`warmUp`) or at an animation's first frame;
+ * until it is in, a live line is typeset again, as any other.
+ */
+function loadTexLive(): Promise<TexLive> {
+  texLiveLoading ??= import('./tex-live').then((m) => (texLive = m));
+  return texLiveLoading;
+}
+
 interface LineView {
   root: HTMLElement;
   title: HTMLElement;
@@ -76,6 +91,8 @@ export interface DerivationPanel {
    */
   render(lines: readonly DerivationLine[], lang: Lang, live?: boolean): void;
   clear(): void;
+  /** The first scene is on screen: fetch what animations need (tex-live.ts), off the first load. */
+  warmUp(): void;
 }
 
 export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
@@ -102,6 +119,7 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
     // A PDF export switches to print media without beforeprint (see print.ts).
     window.matchMedia?.('print').addEventListener?.('change', (e) => e.matches && printAll());
   }
+  const anchor = createAnchor(list);
   const byRoot = new WeakMap<Element, LineView>();
   const seen =
     typeof IntersectionObserver === 'function'
@@ -146,9 +164,10 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
   function setFormula(v: LineView, tex: string, live: boolean): boolean {
     if (v.tex === tex) return true;
     // An animation's frame: write the new digits into the typeset line if only numbers moved.
-    if (live && v.tex !== null) {
-      if (v.slots === undefined) v.slots = numberSlots(v.math, v.tex, typesetInto);
-      if (v.slots && patchNumbers(v.slots, tex)) {
+    if (live && v.tex !== null && !texLive) void loadTexLive();
+    if (live && v.tex !== null && texLive) {
+      if (v.slots === undefined) v.slots = texLive.numberSlots(v.math, v.tex, typesetInto);
+      if (v.slots && texLive.patchNumbers(v.slots, tex)) {
         v.tex = tex;
         return true;
       }
@@ -197,18 +216,7 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
         setAttr(v.root, 'aria-current', line.highlight ? 'step' : null);
         if (line.highlight) current ??= v.root;
       });
-      // Bring the highlighted line into the panel's view without scrolling the page itself.
-      // (The panel scrolls as a whole; its sticky head covers the top, hence the margin.)
-      const scroller = live ? null : list.closest<HTMLElement>('.side');
-      if (current && scroller && scroller.scrollHeight > scroller.clientHeight) {
-        const c = current as HTMLElement;
-        const box = c.getBoundingClientRect();
-        const view = scroller.getBoundingClientRect();
-        const head = scroller.querySelector<HTMLElement>('.side-head')?.offsetHeight ?? 0;
-        if (box.top < view.top + head || box.bottom > view.bottom) {
-          scroller.scrollTop += box.top - view.top - head - 8;
-        }
-      }
+      if (!live) anchor.reveal(current);
     },
     clear() {
       pending = null;
@@ -216,6 +224,68 @@ export function createDerivationPanel(list: HTMLOListElement): DerivationPanel {
       for (const v of views) v.root.remove();
       views.length = 0;
     },
+    warmUp() {
+      // Once the page is idle after its first frame: the first load stays what the first frame needs.
+      setTimeout(() => void loadTexLive(), WARM_UP_DELAY_MS);
+    },
   };
   return panel;
+}
+
+/** Room between the side panel's sticky head and a line scrolled to, in CSS px. */
+const REVEAL_GAP_PX = 8;
+
+/**
+ * Brings the step's highlighted line into the side panel's view (the panel scrolls as a whole; its
+ * sticky head covers the top), without scrolling the page itself. A line scrolled to stays where it
+ * landed while what is above it settles (KaTeX's fonts arriving, a formula above starting to scroll
+ * sideways and taking a scrollbar's height: about 40 px off, else), until the reader scrolls.
+ */
+function createAnchor(list: HTMLElement): { reveal(line: HTMLElement | null): void } {
+  let pinned: { line: HTMLElement; scroller: HTMLElement } | null = null;
+  const headOf = (scroller: HTMLElement): number =>
+    scroller.querySelector<HTMLElement>('.side-head')?.offsetHeight ?? 0;
+  /** How far the line's top is below where a line scrolled to lands. */
+  const offset = (line: HTMLElement, scroller: HTMLElement): number =>
+    line.getBoundingClientRect().top -
+    scroller.getBoundingClientRect().top -
+    headOf(scroller) -
+    REVEAL_GAP_PX;
+  const settle = (): void => {
+    if (!pinned) return;
+    const { line, scroller } = pinned;
+    if (!line.isConnected || !line.classList.contains('is-current')) pinned = null;
+    else {
+      const d = offset(line, scroller);
+      if (Math.abs(d) >= 1) scroller.scrollTop += d;
+    }
+  };
+  const sizes = typeof ResizeObserver === 'function' ? new ResizeObserver(settle) : null;
+  sizes?.observe(list);
+  const unpin = (): void => {
+    pinned = null;
+  };
+  let watched: HTMLElement | null = null;
+  return {
+    reveal(line) {
+      const scroller = list.closest<HTMLElement>('.side');
+      // The same line rendered again (its numbers, KaTeX arriving) stays pinned where it landed.
+      if (pinned && (pinned.line !== line || pinned.scroller !== scroller)) pinned = null;
+      if (!line || !scroller || scroller.scrollHeight <= scroller.clientHeight) return;
+      if (watched !== scroller) {
+        watched = scroller;
+        for (const type of ['wheel', 'touchstart', 'pointerdown', 'keydown'])
+          scroller.addEventListener(type, unpin, { passive: true });
+        const head = scroller.querySelector('.side-head');
+        if (head) sizes?.observe(head);
+      }
+      const box = line.getBoundingClientRect();
+      const view = scroller.getBoundingClientRect();
+      if (pinned) settle();
+      else if (box.top < view.top + headOf(scroller) || box.bottom > view.bottom) {
+        scroller.scrollTop += offset(line, scroller);
+        pinned = { line, scroller };
+      }
+    },
+  };
 }
