@@ -249,7 +249,7 @@ function typeExports(source: ts.SourceFile): string[] {
 }
 
 /** The part an extra file of a scene belongs to, said by its name's prefix. */
-const EXTRA_FILE = /^(view|panel|model)-[a-z0-9]+(?:-[a-z0-9]+)*\.(ts|css|json)$/;
+const EXTRA_FILE = /^(view|panel|model|derivation)-[a-z0-9]+(?:-[a-z0-9]+)*\.(ts|css|json)$/;
 /** Names that meant different things in different scenes. */
 const BANNED_SCENE_FILES = ['rig.ts', 'plot.ts', 'plots.ts'];
 
@@ -270,7 +270,7 @@ describe('the same names in every scene', () => {
       }
       expect(found, `src/scenes/${id}`).toEqual([]);
     });
-    it(`src/scenes/${id}: every extra file is named view-…, panel-… or model-…; no rig.ts, plot.ts, plots.ts`, () => {
+    it(`src/scenes/${id}: every extra file is named view-…, panel-…, model-… or derivation-…; no rig.ts, plot.ts, plots.ts`, () => {
       const standard = new Set([...SCENE_FILES, `${id}.css`]);
       const odd = readdirSync(dir)
         .filter((f) => statSync(join(dir, f)).isFile() && !standard.has(f))
