@@ -15,7 +15,7 @@ import {
   unitAxis,
 } from '../../src/math/double-cover';
 import { createS3Frame, createS3Trace } from '../../src/render/s3-frame';
-import { fillAttemptPath, fillBeltStrip, fillLoopPath } from '../../src/scenes/double-cover/paths';
+import { fillAttemptPath, fillBeltStrip, fillLoopPath } from '../../src/scenes/double-cover/model-paths';
 
 const axisArb = fc
   .tuple(

@@ -7,7 +7,7 @@ import definition from '../../src/scenes/double-cover/index';
 import { antipodeAngleDeg, type DoubleCoverSnapshot } from '../../src/scenes/double-cover/model';
 import type { Params } from '../../src/scenes/double-cover/params';
 import * as scene from '../../src/scenes/double-cover/scene';
-import { PANEL_TEXT, SAY, VIEW_TEXT } from '../../src/scenes/double-cover/strings';
+import { DESCRIBE, PANEL, VIEW } from '../../src/scenes/double-cover/strings';
 import { sceneState, snapshotOf, maxDiff } from './helpers';
 
 const { model } = scene;
@@ -279,7 +279,7 @@ describe('double-cover: what a student reads (issue 13)', () => {
             expect(t).not.toMatch(IMPLEMENTATION);
             expect(t).not.toMatch(REMARK);
           }
-    for (const [key, t] of Object.entries(PANEL_TEXT)) {
+    for (const [key, t] of Object.entries(PANEL)) {
       expect(t.en, key).not.toMatch(IMPLEMENTATION);
       expect(t.es, key).not.toMatch(IMPLEMENTATION);
     }
@@ -288,9 +288,9 @@ describe('double-cover: what a student reads (issue 13)', () => {
   it('writes Spanish with giro, usted and «…»: no “…”, no tú, rotación only in the theorem’s fixed name', () => {
     const spanish = [
       ...ALL_STEPS.flatMap((step) => studentText(snap({ angle: 500 }, { step, lang: 'es' }))),
-      ...Object.values(PANEL_TEXT).map((t) => t.es),
-      ...Object.values(SAY).map((t) => t.es),
-      ...Object.values(VIEW_TEXT.es),
+      ...Object.values(PANEL).map((t) => t.es),
+      ...Object.values(DESCRIBE).map((t) => t.es),
+      ...Object.values(VIEW).map((t) => t.es),
     ];
     for (const t of spanish) {
       expect(t).not.toMatch(/[“”]/);
@@ -322,7 +322,7 @@ describe('double-cover: what a student reads (issue 13)', () => {
       expect(thm.erratum?.en).toMatch(/printed statement of Theorem 2\.1 says “clockwise”/);
       expect(thm.erratum?.es).toMatch(/dice «en sentido horario»/);
     }
-    expect(PANEL_TEXT.proofLink.en).toMatch(/reflections scene, step 6/);
+    expect(PANEL.proofLink.en).toMatch(/reflections scene, step 6/);
   });
 });
 

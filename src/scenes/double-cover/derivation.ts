@@ -1,14 +1,14 @@
 /**
  * The derivation panel's lines: data, not code paths. TeX templates get their numbers from the model
- * (src/math), never from user text; the prose, plain text in both languages, is the catalogue's DERIV
+ * (src/math), never from user text; the prose, plain text in both languages, is the catalogue's DERIVATION
  * table (strings.json), but for the quotient's, whose set braces {±1} the catalogue keeps for its
  * `{slot}`s. Spanish TeX writes "sen" and has no English word inside \text{}.
  */
-import { colored, degreesTex, matTex, num, quatTex, vecTex } from '../../kit/tex';
+import { colored, degreesTex, gathered, matTex, num, quatTex, sinTex, textTex, vecTex } from '../../kit/tex';
 import { fill } from '../../kit/format';
 import type { DerivationLine, Lang, Text } from '../../kit/types';
 import { atInfinity, type DoubleCoverModel, type DoubleCoverSnapshot } from './model';
-import { DERIV } from './strings';
+import { DERIVATION } from './strings';
 
 /** Which derivation lines (by key) each presenter step highlights. */
 const STEP_HIGHLIGHT: readonly (readonly string[])[] = [
@@ -29,10 +29,22 @@ function pointTex(p: readonly number[] | null): string {
   return p === null ? '\\infty' : vecTex(p);
 }
 
-/** Several formula lines, centred one under the other (long lines would overflow a phone). */
-function gathered(...rows: string[]): string {
-  return `\\begin{gathered}${rows.join(' \\\\ ')}\\end{gathered}`;
-}
+/**
+ * The quotient's prose, kept here rather than in the catalogue: its set braces {±1} are not
+ * `{slot}`s, and the catalogue holds braces for slots only.
+ */
+const QUOTIENT = {
+  title: { en: 'SO(3) ≅ S³/{±1} ≅ ℝP³', es: 'SO(3) ≅ S³/{±1} ≅ ℝP³' },
+  onto: { en: 'onto', es: 'sobreyectiva' },
+  note: {
+    en: 'Onto: every rotation has an axis and an angle (Euler’s rotation theorem), and Theorem 2.1 gives a q for them. Kernel: R_q = I only for real q, so q = ±1 on S³. A rotation is a pair {q, −q} of antipodal points: as a manifold SO(3) is ℝP³, as a group S³/{±1}.',
+    es: 'Sobreyectividad: todo giro tiene eje y ángulo (teorema de rotación de Euler), y el teorema 2.1 da un q para ellos. Núcleo: R_q = I solo para q real, así que q = ±1 en S³. Un giro es un par {q, −q} de puntos antípodas: como variedad SO(3) es ℝP³, como grupo S³/{±1}.',
+  },
+  erratum: {
+    en: 'The lecture credits the identification to Theorem 2.1 alone. The theorem shows that the map is onto SO(3); the kernel {±1} (observation (b) and its converse) is the other half.',
+    es: 'El texto atribuye la identificación solo al teorema 2.1. El teorema da la sobreyectividad de la aplicación en SO(3); el núcleo {±1} (la observación (b) y su recíproco) es la otra mitad.',
+  },
+} as const satisfies Readonly<Record<string, Text>>;
 
 /** A line with its key (what the steps highlight by); its `tex` is a getter, built only when read. */
 type Keyed = Omit<DerivationLine, 'highlight'> & { readonly key: string; highlight?: boolean };
@@ -50,11 +62,6 @@ function filled(text: Text, slots: Readonly<Record<string, string | number | Tex
   return { en: fill(text.en, inLang('en')), es: fill(text.es, inLang('es')) };
 }
 
-/** \sin, or \operatorname{sen} in Spanish. */
-function sinTex(lang: Lang): string {
-  return lang === 'es' ? '\\operatorname{sen}' : '\\sin';
-}
-
 function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
   const sin = sinTex(lang);
   const th = degreesTex(m.angleDeg, 4);
@@ -64,66 +71,60 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
 
   out.push({
     key: 'theorem',
-    title: DERIV.theoremTitle,
+    title: DERIVATION.theoremTitle,
     get tex() {
       return gathered(
         `\\theta = ${th},\\quad \\mathbf u = ${u}`,
         `${Q} = \\left(\\cos\\tfrac{\\theta}{2},\\ ${sin}\\tfrac{\\theta}{2}\\,\\mathbf u\\right) = ${colored('q', quatTex(m.q))}`,
       );
     },
-    note: DERIV.theoremNote,
-    erratum: DERIV.theoremErratum,
+    note: DERIVATION.theoremNote,
+    erratum: DERIVATION.theoremErratum,
   });
 
   out.push({
     key: 'antipode',
-    title: DERIV.antipodeTitle,
+    title: DERIVATION.antipodeTitle,
     get tex() {
       return (
         `${MQ} = \\left(\\cos\\tfrac{\\theta + 2\\pi}{2},\\ ${sin}\\tfrac{\\theta + 2\\pi}{2}\\,\\mathbf u\\right) = ` +
         colored('minusQ', quatTex(m.minusQ))
       );
     },
-    note: DERIV.antipodeNote,
+    note: DERIVATION.antipodeNote,
   });
 
   out.push({
     key: 'sameMatrix',
-    title: DERIV.sameMatrixTitle,
+    title: DERIVATION.sameMatrixTitle,
     get tex() {
       return `R_{${Q}} = ${matTex(m.R, 3, 3)}\\qquad R_{${MQ}} = ${matTex(m.RMinus, 3, 3)}`;
     },
-    note: filled(DERIV.sameMatrixNote, {
+    note: filled(DERIVATION.sameMatrixNote, {
       agree:
         m.matrixDiff === 0
-          ? DERIV.sameMatrixExact
-          : filled(DERIV.sameMatrixUpTo, { diff: m.matrixDiff.toExponential(1) }),
+          ? DERIVATION.sameMatrixExact
+          : filled(DERIVATION.sameMatrixUpTo, { diff: m.matrixDiff.toExponential(1) }),
     }),
   });
 
   out.push({
     key: 'quotient',
-    title: { en: 'SO(3) ≅ S³/{±1} ≅ ℝP³', es: 'SO(3) ≅ S³/{±1} ≅ ℝP³' },
+    title: QUOTIENT.title,
     get tex() {
       return gathered(
-        `S^3 \\to SO(3),\\ q \\mapsto R_q\\ \\text{${lang === 'es' ? 'sobreyectiva' : 'onto'}},\\quad \\ker = \\{1, -1\\}`,
+        `S^3 \\to SO(3),\\ q \\mapsto R_q\\ ${textTex(QUOTIENT.onto, lang)},\\quad \\ker = \\{1, -1\\}`,
         `\\Longrightarrow\\ SO(3) \\cong S^3/\\{\\pm 1\\} \\cong \\mathbb{R}P^3`,
       );
     },
-    note: {
-      en: 'Onto: every rotation has an axis and an angle (Euler’s rotation theorem), and Theorem 2.1 gives a q for them. Kernel: R_q = I only for real q, so q = ±1 on S³. A rotation is a pair {q, −q} of antipodal points: as a manifold SO(3) is ℝP³, as a group S³/{±1}.',
-      es: 'Sobreyectividad: todo giro tiene eje y ángulo (teorema de rotación de Euler), y el teorema 2.1 da un q para ellos. Núcleo: R_q = I solo para q real, así que q = ±1 en S³. Un giro es un par {q, −q} de puntos antípodas: como variedad SO(3) es ℝP³, como grupo S³/{±1}.',
-    },
-    erratum: {
-      en: 'The lecture credits the identification to Theorem 2.1 alone. The theorem shows that the map is onto SO(3); the kernel {±1} (observation (b) and its converse) is the other half.',
-      es: 'El texto atribuye la identificación solo al teorema 2.1. El teorema da la sobreyectividad de la aplicación en SO(3); el núcleo {±1} (la observación (b) y su recíproco) es la otra mitad.',
-    },
+    note: QUOTIENT.note,
+    erratum: QUOTIENT.erratum,
   });
 
   const pq = m.p;
   out.push({
     key: 'projection',
-    title: DERIV.projectionTitle,
+    title: DERIVATION.projectionTitle,
     get tex() {
       return pq === null
         ? `${PQ} = \\frac{\\mathbf x}{1 + a_0}:\\quad ${Q} = -1,\\ \\ 1 + a_0 = 0 \\ \\Rightarrow\\ ${PQ} = \\infty`
@@ -132,13 +133,13 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
             `= \\frac{${vecTex(m.q.slice(1))}}{${num(m.partsQ.onePlusA0, 6)}} = ${colored('q', vecTex(pq))}`,
           );
     },
-    note: DERIV.projectionNote,
+    note: DERIVATION.projectionNote,
   });
 
   const parts = m.partsQ;
   out.push({
     key: 'projectionAccurate',
-    title: DERIV.projectionAccurateTitle,
+    title: DERIVATION.projectionAccurateTitle,
     get tex() {
       return gathered(
         `1 + a_0 = ${num(parts.onePlusA0, 9)},\\quad |\\mathbf x|^2 = ${num(parts.xNormSq, 9)},\\quad 1 - a_0 = ${num(parts.oneMinusA0, 9)}`,
@@ -147,12 +148,12 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
           : `${PQ} = \\frac{\\mathbf x\\,(1 - a_0)}{|\\mathbf x|^2} = ${colored('q', vecTex(pq, 6))}`,
       );
     },
-    note: DERIV.projectionAccurateNote,
+    note: DERIVATION.projectionAccurateNote,
   });
 
   out.push({
     key: 'antipodeLine',
-    title: DERIV.antipodeLineTitle,
+    title: DERIVATION.antipodeLineTitle,
     get tex() {
       return inf === null
         ? gathered(
@@ -163,37 +164,37 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
           ? `${Q} = -1:\\ ${PQ} = \\infty,\\quad ${MQ} = 1:\\ ${PMQ} = ${colored('minusQ', pointTex(m.pMinus))}`
           : `${Q} = 1:\\ ${PQ} = ${colored('q', pointTex(m.p))},\\quad ${MQ} = -1:\\ ${PMQ} = \\infty`;
     },
-    note: DERIV.antipodeLineNote,
+    note: DERIVATION.antipodeLineNote,
   });
 
   out.push({
     key: 'loop',
-    title: DERIV.loopTitle,
+    title: DERIVATION.loopTitle,
     get tex() {
       return gathered(
         `${Q}(0) = 1,\\quad ${Q}(2\\pi) = -1,\\quad ${Q}(4\\pi) = 1;\\qquad R_{${Q}(2\\pi)} = R_{${Q}(4\\pi)} = I`,
         `${Q}(${th}) = ${colored('q', quatTex(m.q))}`,
       );
     },
-    note: DERIV.loopNote,
+    note: DERIVATION.loopNote,
   });
 
   const tau = m.untwist;
   out.push({
     key: 'belt',
-    title: DERIV.beltTitle,
+    title: DERIVATION.beltTitle,
     get tex() {
       return gathered(
         `F_\\tau(s) = R(2\\pi s, \\mathbf u)\\,R(2\\pi s, \\mathbf v_\\tau),\\quad \\mathbf v_\\tau = \\cos(\\pi\\tau)\\,\\mathbf u + ${sin}(\\pi\\tau)\\,\\mathbf w`,
         `\\tau = ${num(tau, 2)}:\\quad f_\\tau(1) = (\\cos\\pi, ${sin}\\pi\\,\\mathbf u)(\\cos\\pi, ${sin}\\pi\\,\\mathbf v_\\tau) = (-1)(-1) = 1`,
       );
     },
-    note: filled(DERIV.beltNote, {
+    note: filled(DERIVATION.beltNote, {
       now: !m.untwistable
-        ? filled(DERIV.beltNowStuck, { deg: num(m.angleDeg, 4) })
+        ? filled(DERIVATION.beltNowStuck, { deg: num(m.angleDeg, 4) })
         : m.angleDeg === 0
-          ? DERIV.beltNowZero
-          : DERIV.beltNow720,
+          ? DERIVATION.beltNowZero
+          : DERIVATION.beltNow720,
     }),
   });
 

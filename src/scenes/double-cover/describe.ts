@@ -5,28 +5,28 @@
 import { fill, fmt, fmtVec } from '../../kit/format';
 import type { Lang } from '../../kit/types';
 import { atInfinity, type DoubleCoverModel, type DoubleCoverSnapshot } from './model';
-import { ptext, SAY, type PanelKey } from './strings';
+import { ptext, DESCRIBE, type PanelKey } from './strings';
 
 /** One or two sentences for the aria-live region. */
 export function describe(snap: DoubleCoverSnapshot): string {
   const m = snap.model;
   const lang = snap.lang;
   const angle = fmt(m.angleDeg);
-  const parts = [fill(SAY.rotation[lang], { angle, u: fmtVec(m.u) })];
-  parts.push(fill(SAY.both[lang], { q: fmtVec(m.q), mq: fmtVec(m.minusQ) }));
+  const parts = [fill(DESCRIBE.rotation[lang], { angle, u: fmtVec(m.u) })];
+  parts.push(fill(DESCRIBE.both[lang], { q: fmtVec(m.q), mq: fmtVec(m.minusQ) }));
   const inf = atInfinity(m);
-  if (inf === 'q') parts.push(SAY.qInf[lang]);
-  else if (inf === '-q') parts.push(SAY.mqInf[lang]);
+  if (inf === 'q') parts.push(DESCRIBE.qInf[lang]);
+  else if (inf === '-q') parts.push(DESCRIBE.mqInf[lang]);
   else
     parts.push(
-      fill(SAY.points[lang], {
+      fill(DESCRIBE.points[lang], {
         p: fmtVec(m.p ?? [0, 0, 0]),
         pm: fmtVec(m.pMinus ?? [0, 0, 0]),
         prod: fmt(m.normProduct ?? 0),
       }),
     );
-  if (m.angleDeg === 720) parts.push(fill(SAY.beltFree[lang], { pct: Math.round(100 * m.untwist) }));
-  else if (m.angleDeg > 0) parts.push(fill(SAY.beltStuck[lang], { angle }));
+  if (m.angleDeg === 720) parts.push(fill(DESCRIBE.beltFree[lang], { pct: Math.round(100 * m.untwist) }));
+  else if (m.angleDeg > 0) parts.push(fill(DESCRIBE.beltStuck[lang], { angle }));
   return parts.join(' ');
 }
 

@@ -24,7 +24,7 @@ export interface PanelHandlers {
   useMinusQ(): void;
 }
 
-export interface DoubleCoverPanel {
+export interface Panel {
   /** Everything from a (stored) state: labels, table, notice, aside. */
   update(snap: DoubleCoverSnapshot, anim: AnimationShown): void;
   /** The animation's frame: the live angle and the table, from that frame's model. */
@@ -34,11 +34,7 @@ export interface DoubleCoverPanel {
   dispose(): void;
 }
 
-export function createDoubleCoverPanel(
-  host: HTMLElement,
-  initial: DoubleCoverSnapshot,
-  on: PanelHandlers,
-): DoubleCoverPanel {
+export function createPanel(host: HTMLElement, initial: DoubleCoverSnapshot, on: PanelHandlers): Panel {
   let lang: Lang = initial.lang;
   const t = (key: PanelKey, slots?: Readonly<Record<string, string>>): string => ptext(key, lang, slots);
 

@@ -7,7 +7,7 @@ import * as THREE from 'three';
 import type { Vec3 } from '../../math';
 import { BELT_SAMPLE_STRIDE, beltCurve, type BeltBasis } from '../../math/double-cover';
 import { MATERIAL_COLORS } from '../../render/colors';
-import { fillBeltStrip } from './paths';
+import { fillBeltStrip } from './model-paths';
 
 const BELT_WIDTH = 0.55;
 const BELT_SAMPLES = 96;
