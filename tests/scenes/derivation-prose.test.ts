@@ -7,10 +7,10 @@ import { describe, expect, it } from 'vitest';
 import type { DerivationLine, Lang, SceneState, Text } from '../../src/kit/types';
 import * as dc from '../../src/scenes/double-cover/scene';
 import { PARAMS as DC_PARAMS } from '../../src/scenes/double-cover/params';
-import { DERIV as DC_DERIV } from '../../src/scenes/double-cover/strings';
+import { DERIVATION as DC_DERIV } from '../../src/scenes/double-cover/strings';
 import * as st from '../../src/scenes/stereographic/scene';
 import { PARAMS as ST_PARAMS } from '../../src/scenes/stereographic/params';
-import { DERIV as ST_DERIV } from '../../src/scenes/stereographic/strings';
+import { DERIVATION as ST_DERIV } from '../../src/scenes/stereographic/strings';
 import { defaultsOf, sceneState, snapshotOf } from './helpers';
 
 const LANGS: readonly Lang[] = ['en', 'es'];

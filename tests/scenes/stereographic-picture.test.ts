@@ -1,5 +1,5 @@
 /**
- * The stereographic picture's meshes (src/scenes/stereographic/picture-mesh.ts): the plane's drawing
+ * The stereographic picture's meshes (src/scenes/stereographic/view-picture.ts): the plane's drawing
  * after `move` is, segment for segment, the picture's samples taken through the rotation seen from
  * the pole, p(R_q p⁻¹(ζ)) (computed here with rotate and the projections, not with the Möbius map
  * the mesh uses), kept where two neighbours both lie in the drawn disc and are closer than its
@@ -17,8 +17,8 @@ import {
   type MutVec3,
   type Quat,
 } from '../../src/math';
-import { samplePicture } from '../../src/scenes/stereographic/picture';
-import { createPictureMesh } from '../../src/scenes/stereographic/picture-mesh';
+import { samplePicture } from '../../src/scenes/stereographic/model-picture';
+import { createPictureMesh } from '../../src/scenes/stereographic/view-picture';
 import { unitQuat } from '../arbitraries';
 
 const R = 2.4;

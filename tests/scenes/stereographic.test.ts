@@ -17,7 +17,7 @@ import { circlePlane, type StereoSnapshot } from '../../src/scenes/stereographic
 import { PARAMS, STEPS, type Params } from '../../src/scenes/stereographic/params';
 import * as scene from '../../src/scenes/stereographic/scene';
 import { placeFor } from '../../src/scenes/stereographic/model';
-import { PANEL, SAY, VIEW } from '../../src/scenes/stereographic/strings';
+import { DESCRIBE, PANEL, VIEW } from '../../src/scenes/stereographic/strings';
 import { defaultsOf, sceneState, snapshotOf } from './helpers';
 
 const snap = (params: Record<string, ParamValue> = {}, extra: Partial<SceneState> = {}): StereoSnapshot =>
@@ -200,7 +200,7 @@ describe('stereographic scene: text in both languages', () => {
       });
 
   it('Spanish: usted, giro, «…», no file names anywhere', () => {
-    const all = [PANEL, SAY, VIEW].flatMap((rec) => Object.values(rec).map((t) => t.es));
+    const all = [PANEL, DESCRIBE, VIEW].flatMap((rec) => Object.values(rec).map((t) => t.es));
     const lines = [1, 2, 3, 4, 5].flatMap((s) => scene.derivation(stepSnap(s, 'es')));
     const prose = [
       ...all,
@@ -225,7 +225,8 @@ describe('stereographic scene: text in both languages', () => {
 
 describe('stereographic: the picture step 3 moves', () => {
   it('is the grid (7 lines each way) and the three strokes of the F, sampled end to end', async () => {
-    const { samplePicture, PICTURE_MAX_SAMPLES } = await import('../../src/scenes/stereographic/picture');
+    const { samplePicture, PICTURE_MAX_SAMPLES } =
+      await import('../../src/scenes/stereographic/model-picture');
     const pieces = samplePicture();
     expect(pieces).toHaveLength(17);
     expect(pieces.filter((p) => p.accent)).toHaveLength(3);

@@ -1,13 +1,13 @@
 /**
  * The derivation panel's lines: TeX templates filled with the model's numbers (src/math), never
- * user text; the prose, in both languages, is the catalogue's DERIV table (strings.json). Spanish TeX
+ * user text; the prose, in both languages, is the catalogue's DERIVATION table (strings.json). Spanish TeX
  * writes "sen" and has no English inside \text{}.
  */
-import { num, quatTex, vecTex } from '../../kit/tex';
+import { gathered, num, quatTex, sinTex, textTex, vecTex } from '../../kit/tex';
 import type { DerivationLine, Lang } from '../../kit/types';
 import type { Complex, Mobius, PlaneCurve, SpaceCurve } from '../../math';
 import type { StereoModel, StereoSnapshot } from './model';
-import { DERIV } from './strings';
+import { DERIVATION, DERIVATION_TEX as W } from './strings';
 
 /** Which lines (by key) each presenter step highlights. */
 const STEP_HIGHLIGHT: readonly (readonly string[])[] = [
@@ -20,10 +20,6 @@ const STEP_HIGHLIGHT: readonly (readonly string[])[] = [
 
 /** A line with its key (what the steps highlight by); its `tex` is a getter, built only when read. */
 type Keyed = Omit<DerivationLine, 'highlight'> & { readonly key: string; highlight?: boolean };
-
-function gathered(...rows: string[]): string {
-  return `\\begin{gathered}${rows.join(' \\\\ ')}\\end{gathered}`;
-}
 
 /** A complex number x + y i. */
 export function cTex(z: Complex | null, digits = 3, unit = 'i'): string {
@@ -43,26 +39,22 @@ function curveTex(k: PlaneCurve, lang: Lang): string {
   if (k.kind === 'circle') return `|z - (${cTex(k.centre)})| = ${num(k.radius)}`;
   const n: Complex = [-k.direction[1], k.direction[0]];
   const d = k.point[0] * n[0] + k.point[1] * n[1];
-  return `${num(n[0])}\\,\\operatorname{Re} z + ${num(n[1])}\\,\\operatorname{Im} z = ${num(d)}\\quad\\text{(${lang === 'es' ? 'una recta' : 'a line'})}`;
+  return `${num(n[0])}\\,\\operatorname{Re} z + ${num(n[1])}\\,\\operatorname{Im} z = ${num(d)}\\quad (${textTex(W.aLine, lang)})`;
 }
 
 function spaceCurveTex(k: SpaceCurve, lang: Lang): string {
   if (k.kind === 'circle')
-    return `\\text{${lang === 'es' ? 'centro' : 'centre'}}\\ ${vecTex(k.centre)},\\ \\text{${lang === 'es' ? 'radio' : 'radius'}}\\ ${num(k.radius)},\\ \\mathbf n = ${vecTex(k.normal)}`;
-  return `\\text{${lang === 'es' ? 'la recta por' : 'the line through'}}\\ ${vecTex(k.point)}\\ \\text{${lang === 'es' ? 'en la dirección' : 'along'}}\\ ${vecTex(k.direction)}`;
+    return `${textTex(W.centre, lang)}\\ ${vecTex(k.centre)},\\ ${textTex(W.radius, lang)}\\ ${num(k.radius)},\\ \\mathbf n = ${vecTex(k.normal)}`;
+  return `${textTex(W.lineThrough, lang)}\\ ${vecTex(k.point)}\\ ${textTex(W.along, lang)}\\ ${vecTex(k.direction)}`;
 }
 
-function lines(m: StereoModel, lang: Lang): Keyed[] {
-  const sin = lang === 'es' ? '\\operatorname{sen}' : '\\sin';
-  const es = lang === 'es';
-  const mq = m.mobius;
-  const [a, b, c, d] = [coef(mq, 0), coef(mq, 1), coef(mq, 2), coef(mq, 3)];
-  const q = m.q;
-  const out: Keyed[] = [];
+/** The projections: the ladder, S¹ → ℝ, S² → ℂ and the images of circles (steps 1 and 2). */
+function projectionLines(m: StereoModel, lang: Lang, out: Keyed[]): void {
+  const sin = sinTex(lang);
 
   out.push({
     key: 'ladder',
-    title: DERIV.ladderTitle,
+    title: DERIVATION.ladderTitle,
     get tex() {
       return gathered(
         `S^1 \\to \\mathbb R:\\quad (x_1, x_2) \\mapsto \\dfrac{x_1}{1 - x_2}`,
@@ -70,38 +62,38 @@ function lines(m: StereoModel, lang: Lang): Keyed[] {
         `S^3 \\to \\mathbb R^3:\\quad (a_0, \\mathbf x) \\mapsto \\dfrac{\\mathbf x}{1 + a_0}`,
       );
     },
-    note: DERIV.ladderNote,
+    note: DERIVATION.ladderNote,
   });
 
   const t = m.s1.image;
   out.push({
     key: 's1',
-    title: DERIV.s1Title,
+    title: DERIVATION.s1Title,
     get tex() {
       return gathered(
         `x = (\\cos\\varphi,\\ ${sin}\\varphi) = (${num(m.s1.x[0])},\\ ${num(m.s1.x[1])})`,
         `p(x) = \\dfrac{x_1}{1 - x_2} = ${t === null ? '\\infty' : num(t)}`,
       );
     },
-    note: DERIV.s1Note,
+    note: DERIVATION.s1Note,
   });
 
   out.push({
     key: 's2',
-    title: DERIV.s2Title,
+    title: DERIVATION.s2Title,
     get tex() {
       return gathered(
         `z = p(x) = \\dfrac{x_1 + i\\,x_2}{1 - x_3}`,
         `x = p^{-1}(z) = \\dfrac{(2\\operatorname{Re} z,\\ 2\\operatorname{Im} z,\\ |z|^2 - 1)}{|z|^2 + 1}`,
       );
     },
-    note: DERIV.s2Note,
+    note: DERIVATION.s2Note,
   });
 
   const n = m.circle.normal;
   out.push({
     key: 'circle',
-    title: DERIV.circleTitle,
+    title: DERIVATION.circleTitle,
     get tex() {
       return gathered(
         `C = \\{x \\in S^2 : \\mathbf n\\cdot x = d\\},\\quad \\mathbf n = ${vecTex(n)},\\ d = ${num(m.circle.offset)}`,
@@ -109,12 +101,18 @@ function lines(m: StereoModel, lang: Lang): Keyed[] {
         `p(C):\\quad ${curveTex(m.circle.image, lang)}`,
       );
     },
-    note: DERIV.circleNote,
+    note: DERIVATION.circleNote,
   });
+}
 
+/** The rotation of q as a Möbius map, its fixed points, and the claim of “any centre” (steps 3 and 4). */
+function mobiusLines(m: StereoModel, lang: Lang, out: Keyed[]): void {
+  const mq = m.mobius;
+  const [a, b, c, d] = [coef(mq, 0), coef(mq, 1), coef(mq, 2), coef(mq, 3)];
+  const q = m.q;
   out.push({
     key: 'c2',
-    title: DERIV.c2Title,
+    title: DERIVATION.c2Title,
     get tex() {
       return gathered(
         `q = ${quatTex(q)} = z + w\\,j`,
@@ -122,12 +120,12 @@ function lines(m: StereoModel, lang: Lang): Keyed[] {
         `w = a_2 - a_1\\,k = ${cTex([q[2], -q[1]], 3, 'k')}`,
       );
     },
-    note: DERIV.c2Note,
+    note: DERIVATION.c2Note,
   });
 
   out.push({
     key: 'mobius',
-    title: DERIV.mobiusTitle,
+    title: DERIVATION.mobiusTitle,
     get tex() {
       return gathered(
         `M_q(\\zeta) = \\dfrac{a\\zeta + b}{c\\zeta + d} = \\dfrac{z\\,\\zeta - w}{\\bar w\\,\\zeta + \\bar z}`,
@@ -137,40 +135,40 @@ function lines(m: StereoModel, lang: Lang): Keyed[] {
         `ad - bc = |a|^2 + |b|^2 = ${num(a[0] ** 2 + a[1] ** 2 + b[0] ** 2 + b[1] ** 2, 6)}`,
       );
     },
-    note: DERIV.mobiusNote,
+    note: DERIVATION.mobiusNote,
   });
 
   const fp = m.fixedPoints;
   out.push({
     key: 'fixed',
-    title: DERIV.fixedTitle,
+    title: DERIVATION.fixedTitle,
     get tex() {
       return fp
         ? `\\mathbf u = ${vecTex(m.axis)},\\quad p(\\mathbf u) = ${cTex(m.axisImages[0])},\\quad p(-\\mathbf u) = ${cTex(m.axisImages[1])}`
         : `q = \\pm 1:\\ M_q = \\mathrm{id}`;
     },
-    note: DERIV.fixedNote,
+    note: DERIVATION.fixedNote,
   });
 
   out.push({
     key: 'anyCentre',
-    title: DERIV.anyCentreTitle,
+    title: DERIVATION.anyCentreTitle,
     get tex() {
       return gathered(
         `b = 0 \\iff \\mathbf u = \\pm N \\iff M_q(\\zeta) = a^2\\,\\zeta`,
-        `b = ${cTex(b)}:\\ ${m.euclidean ? (es ? '\\text{giro en torno a } 0' : '\\text{a rotation about } 0') : es ? '\\text{no es un giro euclídeo}' : '\\text{not a Euclidean rotation}'}`,
-        `\\zeta \\mapsto e^{i\\alpha}(\\zeta - c) + c\\ \\text{${es ? 'fija' : 'fixes'}}\\ c\\ \\text{${es ? 'y' : 'and'}}\\ \\infty = p(N)`,
+        `b = ${cTex(b)}:\\ ${m.euclidean ? `${textTex(W.rotationAbout0, lang)}\\ 0` : textTex(W.notEuclidean, lang)}`,
+        `\\zeta \\mapsto e^{i\\alpha}(\\zeta - c) + c\\ ${textTex(W.fixes, lang)}\\ c\\ ${textTex(W.and, lang)}\\ \\infty = p(N)`,
         `c \\ne 0 \\implies p^{-1}(c) \\ne -N`,
       );
     },
-    note: DERIV.anyCentreNote,
-    erratum: DERIV.anyCentreErratum,
+    note: DERIVATION.anyCentreNote,
+    erratum: DERIVATION.anyCentreErratum,
   });
 
   const pm = m.poleMobius;
   out.push({
     key: 'pole',
-    title: DERIV.poleTitle,
+    title: DERIVATION.poleTitle,
     get tex() {
       return gathered(
         `P = ${vecTex(m.pole)},\\quad \\mathbf u = ${vecTex(m.axis)}`,
@@ -178,32 +176,43 @@ function lines(m: StereoModel, lang: Lang): Keyed[] {
         `a_P = ${cTex(coef(pm, 0))},\\quad b_P = ${cTex(coef(pm, 1))}`,
       );
     },
-    note: m.poleEuclidean ? DERIV.poleOnAxisNote : DERIV.poleOffAxisNote,
+    note: m.poleEuclidean ? DERIVATION.poleOnAxisNote : DERIVATION.poleOffAxisNote,
   });
+}
 
+/** The Hopf map and the first base point's fibre (step 5). */
+function hopfLines(m: StereoModel, lang: Lang, out: Keyed[]): void {
+  const sin = sinTex(lang);
   out.push({
     key: 'hopf',
-    title: DERIV.hopfTitle,
+    title: DERIVATION.hopfTitle,
     get tex() {
       return gathered(
         `h(q) = q\\,i\\,\\bar q = R_q(i) \\in S^2`,
         `h^{-1}(\\mathbf b) = \\{\\, q_0 (\\cos\\varphi + i\\,${sin}\\varphi) \\,\\},\\quad h(q_0) = \\mathbf b`,
       );
     },
-    note: DERIV.hopfNote,
+    note: DERIVATION.hopfNote,
   });
 
   const f0 = m.fibres[0];
   out.push({
     key: 'fibre',
-    title: DERIV.fibreTitle,
+    title: DERIVATION.fibreTitle,
     get tex() {
       return f0
         ? gathered(`\\mathbf b = ${vecTex(m.base[0])}`, spaceCurveTex(f0, lang))
-        : `\\text{${es ? 'ningún punto base' : 'no base point'}}`;
+        : textTex(W.noBase, lang);
     },
-    note: DERIV.fibreNote,
+    note: DERIVATION.fibreNote,
   });
+}
+
+function lines(m: StereoModel, lang: Lang): Keyed[] {
+  const out: Keyed[] = [];
+  projectionLines(m, lang, out);
+  mobiusLines(m, lang, out);
+  hopfLines(m, lang, out);
   return out;
 }
 

@@ -2,7 +2,7 @@
 import { fill, fmt, fmtDeg, fmtQuat, fmtVec } from '../../kit/format';
 import type { Complex } from '../../math';
 import type { StereoSnapshot } from './model';
-import { PANEL, SAY } from './strings';
+import { PANEL, DESCRIBE } from './strings';
 
 /** A complex number in plain text: 0.5 + 0.2i, ∞ for null. */
 export function fmtComplex(z: Complex | null, digits = 3): string {
@@ -19,23 +19,23 @@ export function describe(snap: StereoSnapshot): string {
   const L = snap.lang;
   switch (snap.step) {
     case 1:
-      return fill(SAY.s1[L], {
+      return fill(DESCRIBE.s1[L], {
         x: fmtVec(m.s1.x),
-        t: m.s1.image === null ? SAY.infinity[L] : fmt(m.s1.image),
+        t: m.s1.image === null ? DESCRIBE.infinity[L] : fmt(m.s1.image),
       });
     case 2: {
       const img = m.circle.image;
-      return fill(SAY.s2[L], {
+      return fill(DESCRIBE.s2[L], {
         n: fmtVec(m.circle.normal),
         d: fmt(m.circle.offset),
         image:
           img.kind === 'circle'
-            ? fill(SAY.circleImage[L], { c: fmtComplex(img.centre), r: fmt(img.radius) })
-            : SAY.lineImage[L],
+            ? fill(DESCRIBE.circleImage[L], { c: fmtComplex(img.centre), r: fmt(img.radius) })
+            : DESCRIBE.lineImage[L],
       });
     }
     case 3:
-      return fill(SAY.s3[L], {
+      return fill(DESCRIBE.s3[L], {
         q: fmtQuat(m.q),
         angle: fmtDeg(m.angleRad),
         u: fmtVec(m.axis),
@@ -43,15 +43,15 @@ export function describe(snap: StereoSnapshot): string {
         b: fmtComplex([m.mobius[2], m.mobius[3]]),
         fixed: m.fixedPoints
           ? `${fmtComplex(m.fixedPoints[0])}, ${fmtComplex(m.fixedPoints[1])}`
-          : SAY.identity[L],
+          : DESCRIBE.identity[L],
       });
     case 4:
-      return fill(SAY.s4[L], {
+      return fill(DESCRIBE.s4[L], {
         left: (m.euclidean ? PANEL.euclideanYes : PANEL.euclideanNo)[L],
         right: (m.poleEuclidean ? PANEL.euclideanYes : PANEL.euclideanNo)[L],
         pole: fmtVec(m.pole),
       });
     default:
-      return fill(SAY.s5[L], { n: m.base.length });
+      return fill(DESCRIBE.s5[L], { n: m.base.length });
   }
 }

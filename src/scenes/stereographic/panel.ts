@@ -18,7 +18,7 @@ export interface PanelHandlers {
   basePreset(kind: BasePreset): void;
 }
 
-export interface StereoPanel {
+export interface Panel {
   update(snap: StereoSnapshot, playing: boolean): void;
   dispose(): void;
 }
@@ -45,7 +45,7 @@ function ladderFigure(n: 1 | 2 | 3): SVGSVGElement {
   return svg('svg', { viewBox: '0 0 80 50', width: 80, height: 50, 'aria-hidden': 'true' }, ...parts);
 }
 
-export function createPanel(host: HTMLElement, on: PanelHandlers): StereoPanel {
+export function createPanel(host: HTMLElement, on: PanelHandlers): Panel {
   let lang: Lang = 'en';
   const texts: { el: HTMLElement; key: PanelKey }[] = [];
   const tx = <E extends HTMLElement>(el: E, key: PanelKey): E => {

@@ -1,12 +1,16 @@
 /**
  * Scene `stereographic`: the module the shell loads (its own chunk). It wires the view (view.ts) and
- * the panel (panel.ts) to the state, owns the animations (a step reached by keys plays towards its
- * preset: the point of S¹, the circle, the rotation from the identity; the pole gliding onto the
- * axis) and the drags (the point of S¹, the circle on S², clicks on the small S²). An animation's
- * values go to `ctx.live` (throttled) and are committed with `ctx.setParams` when it ends or pauses.
+ * the panel (panel.ts) to the state and says what moves, on the view's motion clock (`host.motion`):
+ * a step reached by keys plays towards its preset (the point of S¹, the circle, the rotation from
+ * the identity; the pole gliding onto the axis), and a drag (the point of S¹, the circle on S²) is a
+ * motion that runs until the pointer lets go. The clock owns the time, the live values (the
+ * derivation, the readout and `qlab:state` follow the frame) and the commit at the end; a pause
+ * commits the frame on screen. Clicks on the small S² of step 5 add base points.
  */
-import { LIVE_THROTTLE_MS, type SceneMount } from '../../kit/types';
+import type { Motion, MotionClock } from '../../kit/motion';
+import type { SceneChange, SceneMount } from '../../kit/types';
 import {
+  rotate,
   shortestTurn,
   slerp,
   stereographicS1,
@@ -17,14 +21,14 @@ import {
 } from '../../math';
 import { createLabelLayer } from '../../render/labels';
 import { capturePointers } from '../../render/pointer';
-import { circlePlane, type StereoModel, type StereoSnapshot } from './model';
+import type { Viewport } from '../../render/viewport';
+import { circlePlane, placeFor, round, sameNumbers, type StereoModel, type StereoSnapshot } from './model';
 import { createPanel, type BasePreset } from './panel';
 import { STEPS, type Params } from './params';
-import { createStereoView, type StereoView } from './view';
+import { createView, type View } from './view';
 import './stereographic.css';
 
 export { model, derive } from './model';
-import { placeFor, round, sameNumbers } from './model';
 export { derivation } from './derivation';
 export { describe } from './describe';
 
@@ -36,33 +40,20 @@ const PLACE_FROM_DEG = -60;
 /** A pointer that moves less than this between down and up is a click. */
 const CLICK_SLOP_PX = 6;
 
-type AnimKind = keyof typeof DURATION_MS;
-interface Anim {
-  kind: AnimKind;
-  elapsedMs: number;
+type GlideKind = keyof typeof DURATION_MS;
+/** A glide of one parameter from `from` to `to`; `extra` is committed with it (a step's whole preset). */
+interface Glide {
+  readonly kind: GlideKind;
   /** Numbers for angle/place; unit quaternions (q) or vectors (pole) as arrays. */
-  from: number | Quat | Vec3;
-  to: number | Quat | Vec3;
-  /** Committed together with the animated value at the end (a step's whole preset). */
-  extra: Partial<Params>;
+  readonly from: number | Quat | Vec3;
+  readonly to: number | Quat | Vec3;
+  readonly extra: Partial<Params>;
 }
 
 const ID: Quat = [1, 0, 0, 0];
-const _q: MutQuat = [1, 0, 0, 0];
-const _qa: MutQuat = [1, 0, 0, 0];
-const _qb: MutQuat = [1, 0, 0, 0];
+const _turn: MutQuat = [1, 0, 0, 0];
+const _part: MutQuat = [1, 0, 0, 0];
 const _pole: MutVec3 = [0, 0, 1];
-
-function sameParams(a: Params, b: Params): boolean {
-  for (const k of Object.keys(a) as (keyof Params)[]) {
-    const x = a[k];
-    const y = b[k];
-    if (Array.isArray(x) && Array.isArray(y)) {
-      if (!sameNumbers(x, y)) return false;
-    } else if (x !== y) return false;
-  }
-  return true;
-}
 
 function basePreset(kind: BasePreset): number[] {
   if (kind === 'clear') return [];
@@ -77,39 +68,275 @@ function basePreset(kind: BasePreset): number[] {
   return out;
 }
 
+/**
+ * The frame's values as parameters, rewritten in place each frame (the clock's `live`). The shell
+ * keeps the arrays it was given at its live tick (the snapshot shown), so after each tick the next
+ * frames write into the other of two arrays: the one shown is never written under it.
+ */
+function createLiveValues() {
+  const qs: [MutQuat, MutQuat] = [
+    [1, 0, 0, 0],
+    [1, 0, 0, 0],
+  ];
+  const poles: [MutVec3, MutVec3] = [
+    [0, 0, 1],
+    [0, 0, 1],
+  ];
+  let side = 0;
+  const patch: Partial<{ -readonly [K in keyof Params]: Params[K] }> = {};
+  return {
+    patch,
+    clear(extra: Partial<Params>): void {
+      for (const k of Object.keys(patch) as (keyof Params)[]) delete patch[k];
+      Object.assign(patch, extra);
+    },
+    q(q: Quat): void {
+      const out = qs[side];
+      for (let i = 0; i < 4; i++) out[i] = round(q[i], 6);
+      patch.q = out;
+    },
+    pole(p: Vec3): void {
+      const out = poles[side];
+      for (let i = 0; i < 3; i++) out[i] = round(p[i], 6);
+      patch.pole = out;
+    },
+    /** The shell took the arrays at its tick: write the next frames into the others. */
+    ticked(): void {
+      side = 1 - side;
+    },
+  };
+}
+
+/** The glides of the steps' parameters, on the clock; `draw` puts a frame's value on the view. */
+function createGlides(
+  motion: MotionClock<Params, StereoSnapshot>,
+  view: () => View,
+  circleKind: () => Params['circle'],
+  onChange: (playing: boolean) => void,
+) {
+  const values = createLiveValues();
+  let playing: Motion<Params> | null = null;
+  let turnFrom: Vec3 = [0, 0, 1];
+
+  /** Draws the glide at eased progress s, and writes its value into the live patch. */
+  function draw(g: Glide, s: number): void {
+    if (g.kind === 'angle' || g.kind === 'place') {
+      const v = (g.from as number) + ((g.to as number) - (g.from as number)) * s;
+      if (g.kind === 'angle') {
+        const r = (v * Math.PI) / 180;
+        view().setS1(r, Math.abs(v - 90) < 1e-9 ? null : stereographicS1(Math.cos(r), Math.sin(r)));
+        values.patch.angle = round(v, 2);
+      } else {
+        const kind = (g.extra.circle ?? circleKind()) as Params['circle'];
+        const c = circlePlane(kind, v);
+        view().setCircle(c.normal, c.offset);
+        values.patch.place = round(v, 2);
+        values.patch.circle = kind;
+      }
+    } else if (g.kind === 'q') {
+      slerp(g.from as Quat, g.to as Quat, s, undefined, _part);
+      view().setRotation(_part);
+      values.q(_part);
+    } else {
+      // The pole turns along the great circle from where it is to where it goes.
+      slerp(ID, _turn, s, undefined, _part);
+      const p = rotate(_part, turnFrom, _pole);
+      view().setPole(p);
+      values.pole(p);
+    }
+  }
+
+  function endOf(g: Glide): Partial<Params> {
+    if (g.kind === 'angle') return { ...g.extra, angle: g.to as number };
+    if (g.kind === 'place') return { ...g.extra, place: g.to as number };
+    if (g.kind === 'q') return { ...g.extra, q: g.to as Quat };
+    const p = g.to as Vec3;
+    return { ...g.extra, pole: [round(p[0], 6), round(p[1], 6), round(p[2], 6)] };
+  }
+
+  return {
+    get playing(): boolean {
+      return playing?.running === true;
+    },
+    start(g: Glide): void {
+      values.clear(g.extra);
+      if (g.kind === 'pole') {
+        turnFrom = g.from as Vec3;
+        shortestTurn(turnFrom, g.to as Vec3, null, _turn);
+      }
+      const m = motion.play({
+        durationMs: DURATION_MS[g.kind],
+        frame: (s) => draw(g, s),
+        live: () => values.patch,
+        shown: () => values.ticked(),
+        end() {
+          playing = null;
+          onChange(false);
+          return endOf(g);
+        },
+      });
+      playing = m.running ? m : null;
+      onChange(playing !== null);
+    },
+    /** Stops the glide; `commit` stores the frame reached (a pause). */
+    stop(commit: boolean): void {
+      const m = playing;
+      playing = null;
+      if (m?.running) m.stop(commit ? { ...values.patch } : null);
+      onChange(false);
+    },
+  };
+}
+
+/**
+ * The drags of steps 1 and 2 (the point of S¹, the circle on S²) as motions that run until the
+ * pointer lets go, which commits the value reached; and step 5's clicks on the small S², which add
+ * a base point. `get` is the state now.
+ */
+function listenForDrags(
+  viewport: Viewport,
+  motion: MotionClock<Params, StereoSnapshot>,
+  view: () => View,
+  get: () => StereoSnapshot,
+  commit: (patch: Partial<Params>) => void,
+  beforeDrag: () => void,
+): { dragging(): boolean; release(): void } {
+  let drag: 'angle' | 'place' | null = null;
+  let dragging: Motion<Params> | null = null;
+  let downX = 0;
+  let downY = 0;
+  let value = 0;
+  let drawn = NaN;
+  const patch: { angle?: number; place?: number } = {};
+
+  function draw(): void {
+    if (value === drawn) return;
+    drawn = value;
+    if (drag === 'angle') {
+      const r = (value * Math.PI) / 180;
+      view().setS1(r, Math.abs(value - 90) < 1e-9 ? null : stereographicS1(Math.cos(r), Math.sin(r)));
+    } else {
+      const c = circlePlane(get().params.circle, value);
+      view().setCircle(c.normal, c.offset);
+    }
+  }
+  const live = (): Partial<Params> => {
+    if (drag === 'angle') patch.angle = value;
+    else patch.place = value;
+    return patch;
+  };
+  const committed = (): Partial<Params> => (drag === 'angle' ? { angle: value } : { place: value });
+
+  /** The value under the pointer, or null where the pointer is off the figure. */
+  function valueAt(e: PointerEvent): number | null {
+    if (drag === 'angle') {
+      const r = view().pickS1(e.clientX, e.clientY);
+      return r === null ? null : round((r * 180) / Math.PI, 1);
+    }
+    const x = view().pickSphere(e.clientX, e.clientY);
+    return x ? placeFor(get().params.circle, x) : null;
+  }
+
+  const onMove = (e: PointerEvent): void => {
+    if (!drag) return;
+    const v = valueAt(e);
+    if (v === null) return;
+    value = v;
+    // Under reduced motion a drag runs no motion: each move is committed as it comes.
+    if (!dragging?.running)
+      dragging = motion.loop({
+        frame: draw,
+        live,
+        reduced() {
+          draw();
+          return committed();
+        },
+      });
+  };
+  const onDown = (e: PointerEvent): void => {
+    downX = e.clientX;
+    downY = e.clientY;
+    const step = get().step;
+    if (step === 1 && view().pickS1(e.clientX, e.clientY) !== null) drag = 'angle';
+    else if (step === 2 && view().pickSphere(e.clientX, e.clientY)) drag = 'place';
+    else return;
+    for (const k of Object.keys(patch) as (keyof typeof patch)[]) delete patch[k];
+    drawn = NaN;
+    beforeDrag();
+    viewport.controls.enabled = false;
+    onMove(e);
+  };
+  const onUp = (e: PointerEvent): void => {
+    if (drag) {
+      const end = committed();
+      const m = dragging;
+      dragging = null;
+      viewport.controls.enabled = true;
+      if (m?.running) m.stop(end);
+      else commit(end);
+      drag = null;
+      return;
+    }
+    const snap = get();
+    if (snap.step !== 5 || Math.hypot(e.clientX - downX, e.clientY - downY) > CLICK_SLOP_PX) return;
+    const b = view().pickBase(e.clientX, e.clientY);
+    if (!b) return;
+    const l = Math.hypot(b[0], b[1], b[2]);
+    const next = [...snap.params.base, round(b[0] / l, 4), round(b[1] / l, 4), round(b[2] / l, 4)];
+    commit({ base: next.length > 48 ? next.slice(3) : next });
+  };
+  const release = capturePointers(viewport, { down: onDown, move: onMove, up: onUp });
+  return {
+    dragging: () => drag !== null,
+    release() {
+      dragging?.stop();
+      release();
+    },
+  };
+}
+
 export const mount: SceneMount<Params, StereoModel> = (host, first, ctx) => {
-  const { viewport } = host;
+  const { viewport, motion } = host;
   let snap = first;
   const labels = createLabelLayer(viewport);
-  let view: StereoView = createStereoView(viewport, labels, snap.theme, snap.lang);
-  let anim: Anim | null = null;
-  let stopLoop: (() => void) | null = null;
-  let sinceLiveMs = 0;
+  let view: View = createView(viewport, labels, snap.theme, snap.lang);
+  const glides = createGlides(
+    motion,
+    () => view,
+    () => snap.params.circle,
+    (playing) => panel.update(snap, playing),
+  );
 
   const panel = createPanel(host.panel, {
     play() {
-      if (anim) {
-        pause();
-        return;
-      }
-      replay();
+      if (glides.playing) glides.stop(true);
+      else replay();
     },
     followAxis() {
       const u = snap.model.axis;
       const p = snap.model.pole;
       const s = u[0] * p[0] + u[1] * p[1] + u[2] * p[2] < 0 ? -1 : 1;
-      start({ kind: 'pole', elapsedMs: 0, from: [...p], to: [s * u[0], s * u[1], s * u[2]], extra: {} });
+      glides.start({ kind: 'pole', from: [...p], to: [s * u[0], s * u[1], s * u[2]], extra: {} });
     },
     poleNorth() {
-      start({ kind: 'pole', elapsedMs: 0, from: [...snap.model.pole], to: [0, 0, 1], extra: {} });
+      glides.start({ kind: 'pole', from: [...snap.model.pole], to: [0, 0, 1], extra: {} });
     },
     basePreset(kind) {
-      stop();
+      glides.stop(false);
       ctx.setParams({ base: basePreset(kind) });
     },
   });
 
-  // ---- Drawing a state (stored or live) -----------------------------------------------------
+  const drags = listenForDrags(
+    viewport,
+    motion,
+    () => view,
+    () => snap,
+    (patch) => ctx.setParams(patch),
+    () => glides.stop(false),
+  );
+
+  /** Draws a stored state. */
   function drawAll(m: StereoModel): void {
     view.show(snap.step);
     view.setS1(m.s1.angleRad, m.s1.image);
@@ -119,116 +346,13 @@ export const mount: SceneMount<Params, StereoModel> = (host, first, ctx) => {
     view.setBase(m.base);
   }
 
-  /** The frame of an animation at progress u ∈ [0, 1]: drawn, and (throttled) shown as live values. */
-  function drawFrame(a: Anim, u: number, forceLive: boolean): Partial<Params> {
-    const s = u * u * (3 - 2 * u);
-    let patch: Partial<Params>;
-    if (a.kind === 'angle' || a.kind === 'place') {
-      const v = (a.from as number) + ((a.to as number) - (a.from as number)) * s;
-      if (a.kind === 'angle') {
-        const r = (v * Math.PI) / 180;
-        view.setS1(r, Math.abs(v - 90) < 1e-9 ? null : stereographicS1(Math.cos(r), Math.sin(r)));
-        patch = { angle: round(v, 2) };
-      } else {
-        const kind = (a.extra.circle ?? snap.params.circle) as Params['circle'];
-        const c = circlePlane(kind, v);
-        view.setCircle(c.normal, c.offset);
-        patch = { place: round(v, 2), circle: kind };
-      }
-    } else if (a.kind === 'q') {
-      slerp(a.from as Quat, a.to as Quat, s, undefined, _q);
-      view.setRotation(_q);
-      patch = { q: [round(_q[0], 6), round(_q[1], 6), round(_q[2], 6), round(_q[3], 6)] };
-    } else {
-      shortestTurn(a.from as Vec3, a.to as Vec3, null, _qa);
-      slerp(ID, _qa, s, undefined, _qb);
-      const f = a.from as Vec3;
-      const x = _qb;
-      // R(x) f, inline
-      const cx = x[2] * f[2] - x[3] * f[1];
-      const cy = x[3] * f[0] - x[1] * f[2];
-      const cz = x[1] * f[1] - x[2] * f[0];
-      _pole[0] = f[0] + 2 * (x[0] * cx + x[2] * cz - x[3] * cy);
-      _pole[1] = f[1] + 2 * (x[0] * cy + x[3] * cx - x[1] * cz);
-      _pole[2] = f[2] + 2 * (x[0] * cz + x[1] * cy - x[2] * cx);
-      view.setPole(_pole);
-      patch = { pole: [round(_pole[0], 6), round(_pole[1], 6), round(_pole[2], 6)] };
-    }
-    if (forceLive || sinceLiveMs >= LIVE_THROTTLE_MS) {
-      sinceLiveMs = 0;
-      ctx.live({ ...a.extra, ...patch });
-    }
-    return patch;
-  }
-
-  function tick(dtMs: number): boolean {
-    const a = anim;
-    if (!a) return false;
-    a.elapsedMs += dtMs;
-    sinceLiveMs += dtMs;
-    const u = Math.min(1, a.elapsedMs / DURATION_MS[a.kind]);
-    drawFrame(a, u, false);
-    if (u < 1) return true;
-    finish(a);
-    return false;
-  }
-
-  function finish(a: Anim): void {
-    anim = null;
-    stopLoop = null;
-    ctx.live(null);
-    const end: Partial<Params> =
-      a.kind === 'angle'
-        ? { angle: a.to as number }
-        : a.kind === 'place'
-          ? { place: a.to as number }
-          : a.kind === 'q'
-            ? { q: a.to as Quat }
-            : {
-                pole: [round((a.to as Vec3)[0], 6), round((a.to as Vec3)[1], 6), round((a.to as Vec3)[2], 6)],
-              };
-    ctx.setParams({ ...a.extra, ...end });
-    panel.update(snap, false);
-  }
-
-  function start(a: Anim): void {
-    stop();
-    if (snap.reducedMotion) {
-      finish(a);
-      return;
-    }
-    anim = a;
-    sinceLiveMs = LIVE_THROTTLE_MS;
-    drawFrame(a, 0, true);
-    stopLoop = viewport.animate(tick);
-    panel.update(snap, true);
-  }
-
-  function stop(): void {
-    stopLoop?.();
-    stopLoop = null;
-    if (anim) ctx.live(null);
-    anim = null;
-  }
-
-  /** Pause: the frame reached becomes the state. */
-  function pause(): void {
-    const a = anim;
-    if (!a) return;
-    const patch = drawFrame(a, Math.min(1, a.elapsedMs / DURATION_MS[a.kind]), false);
-    stop();
-    ctx.setParams({ ...a.extra, ...patch });
-    panel.update(snap, false);
-  }
-
   /** The current step's animation, from its start to the values the state holds now. */
   function replay(): void {
     const p = snap.params;
-    if (snap.step === 1) start({ kind: 'angle', elapsedMs: 0, from: ANGLE_FROM_DEG, to: p.angle, extra: {} });
-    else if (snap.step === 2)
-      start({ kind: 'place', elapsedMs: 0, from: PLACE_FROM_DEG, to: p.place, extra: {} });
+    if (snap.step === 1) glides.start({ kind: 'angle', from: ANGLE_FROM_DEG, to: p.angle, extra: {} });
+    else if (snap.step === 2) glides.start({ kind: 'place', from: PLACE_FROM_DEG, to: p.place, extra: {} });
     else if (snap.step <= 4)
-      start({ kind: 'q', elapsedMs: 0, from: ID, to: [...p.q] as unknown as Quat, extra: {} });
+      glides.start({ kind: 'q', from: ID, to: [...p.q] as unknown as Quat, extra: {} });
   }
 
   /** A step reached by keys or a message with only `step`: play towards the step's preset. */
@@ -236,19 +360,17 @@ export const mount: SceneMount<Params, StereoModel> = (host, first, ctx) => {
     const pre = STEPS[step - 1]?.preset ?? {};
     const p = snap.params;
     if (step === 1)
-      start({ kind: 'angle', elapsedMs: 0, from: ANGLE_FROM_DEG, to: pre.angle ?? p.angle, extra: {} });
+      glides.start({ kind: 'angle', from: ANGLE_FROM_DEG, to: pre.angle ?? p.angle, extra: {} });
     else if (step === 2)
-      start({
+      glides.start({
         kind: 'place',
-        elapsedMs: 0,
         from: PLACE_FROM_DEG,
         to: pre.place ?? p.place,
         extra: { circle: pre.circle ?? p.circle },
       });
     else if (step === 3 || step === 4)
-      start({
+      glides.start({
         kind: 'q',
-        elapsedMs: 0,
         from: ID,
         to: (pre.q ?? p.q) as Quat,
         extra: step === 4 ? { pole: pre.pole ?? p.pole } : {},
@@ -256,88 +378,31 @@ export const mount: SceneMount<Params, StereoModel> = (host, first, ctx) => {
     else if (pre.base && !sameNumbers(pre.base, p.base)) ctx.setParams({ base: [...pre.base] });
   }
 
-  // ---- Drags and clicks --------------------------------------------------------------------
-  let drag: 'angle' | 'place' | null = null;
-  let downX = 0;
-  let downY = 0;
-  let dragValue = 0;
-  const onDown = (e: PointerEvent): void => {
-    downX = e.clientX;
-    downY = e.clientY;
-    if (snap.step === 1 && view.pickS1(e.clientX, e.clientY) !== null) drag = 'angle';
-    else if (snap.step === 2 && view.pickSphere(e.clientX, e.clientY)) drag = 'place';
-    else return;
-    stop();
-    viewport.controls.enabled = false;
-    onMove(e);
-  };
-  const onMove = (e: PointerEvent): void => {
-    if (!drag) return;
-    if (drag === 'angle') {
-      const r = view.pickS1(e.clientX, e.clientY);
-      if (r === null) return;
-      dragValue = round((r * 180) / Math.PI, 1);
-      const a: Anim = { kind: 'angle', elapsedMs: 0, from: dragValue, to: dragValue, extra: {} };
-      sinceLiveMs += 16;
-      drawFrame(a, 1, false);
-    } else {
-      const x = view.pickSphere(e.clientX, e.clientY);
-      if (!x) return;
-      dragValue = placeFor(snap.params.circle, x);
-      const a: Anim = { kind: 'place', elapsedMs: 0, from: dragValue, to: dragValue, extra: {} };
-      sinceLiveMs += 16;
-      drawFrame(a, 1, false);
-    }
-  };
-  const onUp = (e: PointerEvent): void => {
-    if (drag) {
-      const which = drag;
-      drag = null;
-      viewport.controls.enabled = true;
-      ctx.live(null);
-      ctx.setParams(which === 'angle' ? { angle: dragValue } : { place: dragValue });
-      return;
-    }
-    if (snap.step !== 5 || Math.hypot(e.clientX - downX, e.clientY - downY) > CLICK_SLOP_PX) return;
-    const b = view.pickBase(e.clientX, e.clientY);
-    if (!b) return;
-    const l = Math.hypot(b[0], b[1], b[2]);
-    const next = [...snap.params.base, round(b[0] / l, 4), round(b[1] / l, 4), round(b[2] / l, 4)];
-    ctx.setParams({ base: next.length > 48 ? next.slice(3) : next });
-  };
-  const releasePointers = capturePointers(viewport, { down: onDown, move: onMove, up: onUp });
-
-  // ---- Updates -------------------------------------------------------------------------------
-  function apply(next: StereoSnapshot, isFirst: boolean): void {
-    const prev = snap;
+  function update(next: StereoSnapshot, change?: SceneChange<Params>): void {
     snap = next;
-    if (!isFirst && next.lang !== prev.lang) {
-      stop();
+    if (change?.lang) {
+      glides.stop(false);
       view.dispose();
-      view = createStereoView(viewport, labels, next.theme, next.lang);
-    } else if (!isFirst && next.theme !== prev.theme) view.setTheme(next.theme);
-    const paramsChanged = !sameParams(prev.params, next.params);
-    const stepChanged = next.step !== prev.step;
-    // Someone else moved a parameter (a control, a message): theirs wins over a running animation.
-    if (paramsChanged && anim && !drag) stop();
-    if (!anim && !drag) drawAll(next.model);
+      view = createView(viewport, labels, next.theme, next.lang);
+    } else if (change?.theme) view.setTheme(next.theme);
+    // Someone else moved a parameter (a control, a message): theirs wins over a running glide.
+    if (change && change.params.size > 0 && glides.playing && !drags.dragging()) glides.stop(false);
+    if (!glides.playing && !drags.dragging()) drawAll(next.model);
     else view.show(next.step);
-    if (isFirst) view.frame(next.step, false);
-    else if (stepChanged) {
+    if (!change) view.frame(next.step, false);
+    else if (change.step) {
       view.frame(next.step, !next.reducedMotion);
-      if (!paramsChanged) playStep(next.step);
+      if (change.onlyStep) playStep(next.step);
     }
-    panel.update(next, anim !== null);
+    panel.update(next, glides.playing);
   }
-  apply(first, true);
+  update(first);
 
   return {
-    update(next) {
-      apply(next, false);
-    },
+    update,
     dispose() {
-      stop();
-      releasePointers();
+      glides.stop(false);
+      drags.release();
       view.dispose();
       labels.dispose();
       panel.dispose();

@@ -9,7 +9,7 @@ import { COLORS } from '../../render/colors';
 import { setLabelColor, type LabelLayer } from '../../render/labels';
 import { createS3Frame, type S3Frame } from '../../render/s3-frame';
 import { disposeObject } from '../../render/dispose';
-import { createBrokenCurve, type BrokenCurve } from './curves';
+import { createBrokenCurve, type BrokenCurve } from './view-curves';
 
 export const MAX_BASE = 16;
 export const S3_BOUND = 2.4;

@@ -21,7 +21,7 @@ import {
 import { COLORS } from '../../render/colors';
 import { lineMaterial, wantsCaps } from '../../render/polyline';
 import { createThickSegments, type ThickSegments } from '../../render/thick-segments';
-import { samplePicture } from './picture';
+import { samplePicture } from './model-picture';
 
 /** One line of the picture (a grid line or a stroke of the F), sampled. */
 interface Piece {

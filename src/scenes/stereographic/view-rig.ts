@@ -24,13 +24,8 @@ import { COLORS } from '../../render/colors';
 import { LABEL_PRIORITY, type LabelLayer, setLabelColor } from '../../render/labels';
 import { createPolyline, type Polyline } from '../../render/polyline';
 import { disposeObject } from '../../render/dispose';
-import { createBrokenCurve } from './curves';
-import { createPictureMesh } from './picture-mesh';
-
-/** Radius of the drawn part of the plane; the picture is clipped there. */
-export const PLANE_R = 2.4;
-const CIRCLE_SAMPLES = 181;
-const RAYS = 10;
+import { createCircleFigure, PLANE_R } from './view-rig-circle';
+import { createPictureMesh } from './view-picture';
 
 export interface RigColors {
   grid: string;
@@ -59,18 +54,91 @@ const _y: MutVec3 = [0, 0, 0];
 const _m: number[] = [1, 0, 0, 0, 0, 0, 1, 0];
 const ID: Quat = [1, 0, 0, 0];
 
-export function createRig(
+/**
+ * The axis of q through the sphere (dashed), its label u, and where its two ends project: the
+ * Möbius map's fixed points p(u) and p(−u), each with its label, where they fall inside the disc.
+ */
+function createAxisMarks(
+  group: THREE.Group,
   layer: LabelLayer,
-  text: { pole: string; plane: string; u: string; pu: string; pmu: string; c: string; pc: string },
-): Rig {
-  const group = new THREE.Group();
-  const e1: MutVec3 = [1, 0, 0];
-  const e2: MutVec3 = [0, 1, 0];
-  const en: MutVec3 = [0, 0, 1];
-  let pole: MutVec3 = [0, 0, 1];
-  /** The rotation that carries N to the pole (poleFrame), kept with it. */
-  const poleR: MutQuat = [1, 0, 0, 0];
+  dot: THREE.BufferGeometry,
+  text: { u: string; pu: string; pmu: string },
+) {
+  const axisMat = new THREE.MeshBasicMaterial({ color: COLORS.axis });
+  const fixA = new THREE.Mesh(dot, axisMat);
+  const fixB = new THREE.Mesh(dot, axisMat);
+  group.add(fixA, fixB);
+  const axisLine = createPolyline({
+    color: COLORS.axis,
+    maxPoints: 2,
+    widthPx: 2,
+    dashed: true,
+    dashSize: 0.08,
+  });
+  group.add(axisLine.object);
+  const uLabel = layer.add(group, text.u, COLORS.axis);
+  const fixALabel = layer.add(group, text.pu, COLORS.axis, undefined, { priority: LABEL_PRIORITY.key });
+  const fixBLabel = layer.add(group, text.pmu, COLORS.axis, undefined, { priority: LABEL_PRIORITY.key });
+  const ends = new Float32Array(6);
 
+  /** The image of the axis's end sign·u (in `_y`), where it falls inside the drawn disc. */
+  function placeFixedPoint(
+    sign: 1 | -1,
+    mesh: THREE.Object3D,
+    label: CSS2DObject,
+    poleR: Quat,
+    toPlane: (w: MutComplex, out: MutVec3) => MutVec3,
+  ): void {
+    _x[0] = sign * _y[0];
+    _x[1] = sign * _y[1];
+    _x[2] = sign * _y[2];
+    const z = stereographicFromPole(poleR, _x, _z);
+    if (z === null || z[0] * z[0] + z[1] * z[1] > PLANE_R * PLANE_R) return;
+    toPlane(z, _x);
+    mesh.position.set(_x[0], _x[1], _x[2]);
+    mesh.visible = true;
+    label.visible = true;
+    label.position.set(_x[0] + 0.1, _x[1], _x[2] + (sign > 0 ? 0.2 : -0.22));
+  }
+
+  return {
+    labels: [uLabel, fixALabel, fixBLabel],
+    /** The axis of q, and its ends' images from the pole whose frame is `poleR`. */
+    set(q: Quat, poleR: Quat, toPlane: (w: MutComplex, out: MutVec3) => MutVec3): void {
+      // The axis of q (through the sphere), its ends' images: the fixed points.
+      const sn = Math.hypot(q[1], q[2], q[3]);
+      const still = sn < 1e-12;
+      axisLine.object.visible = !still;
+      fixA.visible = fixB.visible = false;
+      uLabel.visible = fixALabel.visible = fixBLabel.visible = false;
+      if (still) return;
+      const s = q[0] < 0 ? -1 : 1;
+      _y[0] = (s * q[1]) / sn;
+      _y[1] = (s * q[2]) / sn;
+      _y[2] = (s * q[3]) / sn;
+      ends[0] = -1.45 * _y[0];
+      ends[1] = -1.45 * _y[1];
+      ends[2] = -1.45 * _y[2];
+      ends[3] = 1.45 * _y[0];
+      ends[4] = 1.45 * _y[1];
+      ends[5] = 1.45 * _y[2];
+      axisLine.setPoints(ends, 2);
+      uLabel.visible = true;
+      uLabel.position.set(1.52 * _y[0], 1.52 * _y[1], 1.52 * _y[2] + 0.08);
+      placeFixedPoint(1, fixA, fixALabel, poleR, toPlane);
+      placeFixedPoint(-1, fixB, fixBLabel, poleR, toPlane);
+    },
+    setWidth(px: number): void {
+      axisLine.setWidth(px);
+    },
+    dispose(): void {
+      axisLine.dispose();
+    },
+  };
+}
+
+/** The rig's glass sphere (front and back), the plane's disc, its rim and its unit circle, in `group`. */
+function createSphereAndPlane(group: THREE.Group) {
   // The glass sphere seen from both sides: its back faces, then its front faces, as two meshes. This
   // is what three.js's own transparent DoubleSide draws, but three.js does it by flipping `side` and
   // `needsUpdate` twice per draw, which rebuilds the program's parameters every frame (kilobytes of
@@ -105,54 +173,43 @@ export function createRig(
   const unitCircle = createPolyline({ color: COLORS.body, maxPoints: 97, widthPx: 1, dashed: true });
   group.add(rim.object, unitCircle.object);
 
+  return { sphere, disc, rim, unitCircle };
+}
+
+export function createRig(
+  layer: LabelLayer,
+  text: { pole: string; plane: string; u: string; pu: string; pmu: string; c: string; pc: string },
+): Rig {
+  const group = new THREE.Group();
+  const e1: MutVec3 = [1, 0, 0];
+  const e2: MutVec3 = [0, 1, 0];
+  const en: MutVec3 = [0, 0, 1];
+  let pole: MutVec3 = [0, 0, 1];
+  /** The rotation that carries N to the pole (poleFrame), kept with it. */
+  const poleR: MutQuat = [1, 0, 0, 0];
+
+  const { sphere, disc, rim, unitCircle } = createSphereAndPlane(group);
+
   const dot = new THREE.SphereGeometry(0.055, 16, 12);
   const poleMat = new THREE.MeshBasicMaterial({ color: COLORS.k });
   const poleDot = new THREE.Mesh(dot, poleMat);
   group.add(poleDot);
-  const axisMat = new THREE.MeshBasicMaterial({ color: COLORS.axis });
-  const fixA = new THREE.Mesh(dot, axisMat);
-  const fixB = new THREE.Mesh(dot, axisMat);
-  group.add(fixA, fixB);
-  const axisLine = createPolyline({
-    color: COLORS.axis,
-    maxPoints: 2,
-    widthPx: 2,
-    dashed: true,
-    dashSize: 0.08,
-  });
-  group.add(axisLine.object);
 
   const poleLabel = layer.add(group, text.pole, COLORS.k, undefined, { priority: LABEL_PRIORITY.key });
   const planeLabel = layer.add(group, text.plane, undefined, undefined, { priority: LABEL_PRIORITY.axis });
-  const uLabel = layer.add(group, text.u, COLORS.axis);
-  const fixALabel = layer.add(group, text.pu, COLORS.axis, undefined, { priority: LABEL_PRIORITY.key });
-  const fixBLabel = layer.add(group, text.pmu, COLORS.axis, undefined, { priority: LABEL_PRIORITY.key });
-  const cLabel = layer.add(group, text.c, COLORS.circle, undefined, { priority: LABEL_PRIORITY.key });
-  const pcLabel = layer.add(group, text.pc, COLORS.circle, undefined, { priority: LABEL_PRIORITY.key });
-  const all = [poleLabel, planeLabel, uLabel, fixALabel, fixBLabel, cLabel, pcLabel];
+  const axis = createAxisMarks(group, layer, dot, text);
+  const all = [poleLabel, planeLabel, ...axis.labels];
 
   // ---- The picture -------------------------------------------------------------------------
   /** The sphere's picture, every piece drawn as lifted: R_q turns this group (setRotation). */
   const spherePicture = new THREE.Group();
   group.add(spherePicture);
   const picture = createPictureMesh(group, spherePicture);
-  // Scratch for the circle C and its image (the rim's 97 points and the axis fit in it too).
-  const xyz = new Float64Array(3 * CIRCLE_SAMPLES);
-  const ok = new Uint8Array(CIRCLE_SAMPLES);
-  const flat = new Float32Array(3 * CIRCLE_SAMPLES);
+  // Scratch for the rim's 97 points (the axis's two fit in it too).
+  const flat = new Float32Array(3 * 97);
 
   // ---- Step 2: the circle C, its image and rays from N ---------------------------------------
-  const circle = createPolyline({ color: COLORS.circle, maxPoints: CIRCLE_SAMPLES, widthPx: 3 });
-  const image = createBrokenCurve({ maxPoints: CIRCLE_SAMPLES, color: COLORS.circle, widthPx: 3 });
-  const rays: Polyline[] = [];
-  for (let i = 0; i < RAYS; i++) {
-    const r = createPolyline({ color: COLORS.circle, maxPoints: 2, widthPx: 1, opacity: 0.6 });
-    rays.push(r);
-    group.add(r.object);
-  }
-  group.add(circle.object, image.group);
-  const circleXyz = new Float64Array(3 * CIRCLE_SAMPLES);
-  const rayXyz = new Float32Array(6);
+  const circle = createCircleFigure(group, layer, { c: text.c, pc: text.pc });
 
   function toPlane(w: MutComplex, out: MutVec3): MutVec3 {
     out[0] = e1[0] * w[0] + e2[0] * w[1];
@@ -205,128 +262,24 @@ export function createRig(
     // R_q on the sphere is a rigid turn: the picture's rotation (three.js turns by q x q⁻¹ too,
     // with the scalar last), not 1,100 points written again every frame.
     spherePicture.quaternion.set(q[1], q[2], q[3], q[0]).normalize();
-    // The axis of q (through the sphere), its ends' images: the fixed points.
-    const sn = Math.hypot(q[1], q[2], q[3]);
-    const still = sn < 1e-12;
-    axisLine.object.visible = !still;
-    fixA.visible = fixB.visible = false;
-    uLabel.visible = fixALabel.visible = fixBLabel.visible = false;
-    if (still) return;
-    const s = q[0] < 0 ? -1 : 1;
-    _y[0] = (s * q[1]) / sn;
-    _y[1] = (s * q[2]) / sn;
-    _y[2] = (s * q[3]) / sn;
-    flat[0] = -1.45 * _y[0];
-    flat[1] = -1.45 * _y[1];
-    flat[2] = -1.45 * _y[2];
-    flat[3] = 1.45 * _y[0];
-    flat[4] = 1.45 * _y[1];
-    flat[5] = 1.45 * _y[2];
-    axisLine.setPoints(flat, 2);
-    uLabel.visible = true;
-    place(uLabel, _y, 0.52 * _y[0], 0.52 * _y[1], 0.52 * _y[2] + 0.08);
-    placeFixedPoint(1, fixA, fixALabel);
-    placeFixedPoint(-1, fixB, fixBLabel);
-  }
-
-  /** The image of the axis's end sign·u (in `_y`), where it falls inside the drawn disc. */
-  function placeFixedPoint(sign: 1 | -1, mesh: THREE.Object3D, label: CSS2DObject): void {
-    _x[0] = sign * _y[0];
-    _x[1] = sign * _y[1];
-    _x[2] = sign * _y[2];
-    const z = stereographicFromPole(poleR, _x, _z);
-    if (z === null || z[0] * z[0] + z[1] * z[1] > PLANE_R * PLANE_R) return;
-    toPlane(z, _x);
-    mesh.position.set(_x[0], _x[1], _x[2]);
-    mesh.visible = true;
-    label.visible = true;
-    place(label, _x, 0.1, 0, sign > 0 ? 0.2 : -0.22);
-  }
-
-  function setCircle(n: Vec3 | null, d: number): void {
-    const show = n !== null;
-    circle.object.visible = show;
-    image.group.visible = show;
-    cLabel.visible = pcLabel.visible = show;
-    for (const r of rays) r.object.visible = show;
-    if (!n) return;
-    // Points of the circle: centre d·n, radius √(1 − d²), in the plane ⊥ n.
-    const a: Vec3 = Math.abs(n[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0];
-    const b1x = n[1] * a[2] - n[2] * a[1];
-    const b1y = n[2] * a[0] - n[0] * a[2];
-    const b1z = n[0] * a[1] - n[1] * a[0];
-    const bl = Math.hypot(b1x, b1y, b1z);
-    const u1: Vec3 = [b1x / bl, b1y / bl, b1z / bl];
-    const u2: Vec3 = [n[1] * u1[2] - n[2] * u1[1], n[2] * u1[0] - n[0] * u1[2], n[0] * u1[1] - n[1] * u1[0]];
-    const rr = Math.sqrt(Math.max(0, 1 - d * d));
-    for (let i = 0; i < CIRCLE_SAMPLES; i++) {
-      const t = (2 * Math.PI * i) / (CIRCLE_SAMPLES - 1);
-      const c = rr * Math.cos(t);
-      const s = rr * Math.sin(t);
-      for (let k = 0; k < 3; k++) circleXyz[3 * i + k] = d * n[k] + c * u1[k] + s * u2[k];
-      flat[3 * i] = circleXyz[3 * i];
-      flat[3 * i + 1] = circleXyz[3 * i + 1];
-      flat[3 * i + 2] = circleXyz[3 * i + 2];
-      _x[0] = circleXyz[3 * i];
-      _x[1] = circleXyz[3 * i + 1];
-      _x[2] = circleXyz[3 * i + 2];
-      const z = stereographicFromPole(ID, _x, _z);
-      const inside = z !== null && z[0] * z[0] + z[1] * z[1] <= PLANE_R * PLANE_R;
-      ok[i] = inside ? 1 : 0;
-      if (inside) {
-        xyz[3 * i] = z[0];
-        xyz[3 * i + 1] = z[1];
-        xyz[3 * i + 2] = 0;
-      }
-    }
-    circle.setPoints(flat, CIRCLE_SAMPLES);
-    image.set(xyz, ok, CIRCLE_SAMPLES, PLANE_R);
-    // Rays from N through points of C to their images (or to the plane's edge).
-    for (let j = 0; j < RAYS; j++) {
-      const i = Math.round((j * (CIRCLE_SAMPLES - 1)) / RAYS);
-      rayXyz[0] = 0;
-      rayXyz[1] = 0;
-      rayXyz[2] = 1;
-      let tx = circleXyz[3 * i];
-      let ty = circleXyz[3 * i + 1];
-      let tz = circleXyz[3 * i + 2];
-      if (ok[i]) {
-        tx = xyz[3 * i];
-        ty = xyz[3 * i + 1];
-        tz = 0;
-      }
-      rayXyz[3] = tx;
-      rayXyz[4] = ty;
-      rayXyz[5] = tz;
-      rays[j].setPoints(rayXyz, 2);
-    }
-    // Labels: C at its lowest point seen from the front, p(C) at an image point inside the plane.
-    let lo = 0;
-    for (let i = 1; i < CIRCLE_SAMPLES; i++) if (circleXyz[3 * i + 1] < circleXyz[3 * lo + 1]) lo = i;
-    place(cLabel, [circleXyz[3 * lo], circleXyz[3 * lo + 1], circleXyz[3 * lo + 2]], 0, -0.12, 0.14);
-    let best = -1;
-    for (let i = 0; i < CIRCLE_SAMPLES; i++)
-      if (ok[i] && (best < 0 || xyz[3 * i + 1] < xyz[3 * best + 1])) best = i;
-    pcLabel.visible = best >= 0;
-    if (best >= 0) place(pcLabel, [xyz[3 * best], xyz[3 * best + 1], 0], 0, -0.18, 0.05);
+    axis.set(q, poleR, toPlane);
   }
 
   setPole([0, 0, 1]);
-  setCircle(null, 0);
+  circle.set(null, 0);
 
   return {
     group,
     sphere,
     setPole,
     setRotation,
-    setCircle,
+    setCircle: circle.set,
     setColors(c, w) {
       rim.setColor(c.ghost);
       unitCircle.setColor(c.ghost);
       picture.setColors(c.grid, c.ghost, w);
       circle.setWidth(w + 1);
-      image.setWidth(w + 1);
-      axisLine.setWidth(w);
+      axis.setWidth(w);
       setLabelColor(planeLabel, c.text);
     },
     setPictureVisible(v) {
@@ -335,12 +288,10 @@ export function createRig(
     labels: () => all,
     dispose() {
       picture.dispose();
-      for (const r of rays) r.dispose();
       circle.dispose();
-      image.dispose();
       rim.dispose();
       unitCircle.dispose();
-      axisLine.dispose();
+      axis.dispose();
       for (const l of all) {
         l.removeFromParent();
         l.element.remove();

@@ -10,12 +10,12 @@ import { THEME_VIEW, type ThemeName } from '../../render/colors';
 import type { Box3Like } from '../../render/framing';
 import { setLabelColor, type LabelLayer } from '../../render/labels';
 import type { Viewport } from '../../render/viewport';
-import { BASE_CENTRE, BASE_RADIUS, createHopfFigure, S3_BOUND } from './hopf-view';
-import { createRig } from './rig';
-import { createS1Figure } from './s1';
+import { BASE_CENTRE, BASE_RADIUS, createHopfFigure, S3_BOUND } from './view-hopf';
+import { createRig } from './view-rig';
+import { createS1Figure } from './view-s1';
 import { VIEW } from './strings';
 
-export interface StereoView {
+export interface View {
   show(step: number): void;
   setS1(angleRad: number, image: number | null): void;
   setCircle(normal: Vec3, offset: number): void;
@@ -55,12 +55,23 @@ function box(min: [number, number, number], max: [number, number, number]): Box3
   return { min, max };
 }
 
-export function createStereoView(
-  viewport: Viewport,
-  layer: LabelLayer,
-  theme: ThemeName,
-  lang: Lang,
-): StereoView {
+/** Sets the picking ray through the canvas pixel (clientX, clientY). */
+function ndc(viewport: Viewport, clientX: number, clientY: number): void {
+  const r = viewport.canvas.getBoundingClientRect();
+  _ndc.set(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+  _ray.setFromCamera(_ndc, viewport.camera);
+}
+
+/** Where the picking ray first meets `mesh`, in the frame of a sphere of `radius` about `centre`. */
+function hitLocal(mesh: THREE.Mesh, centre: THREE.Vector3, radius: number): MutVec3 | null {
+  _hits.length = 0;
+  _ray.intersectObject(mesh, false, _hits);
+  if (_hits.length === 0) return null;
+  const h = _hits[0].point;
+  return [(h.x - centre.x) / radius, (h.y - centre.y) / radius, (h.z - centre.z) / radius];
+}
+
+export function createView(viewport: Viewport, layer: LabelLayer, theme: ThemeName, lang: Lang): View {
   const t = (k: keyof typeof VIEW): string => VIEW[k][lang];
   const root = new THREE.Group();
   root.name = 'stereographic';
@@ -130,20 +141,6 @@ export function createStereoView(
   }
   applyTheme(theme);
 
-  function ndc(clientX: number, clientY: number): void {
-    const r = viewport.canvas.getBoundingClientRect();
-    _ndc.set(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
-    _ray.setFromCamera(_ndc, viewport.camera);
-  }
-
-  function hitLocal(mesh: THREE.Mesh, centre: THREE.Vector3, radius: number): MutVec3 | null {
-    _hits.length = 0;
-    _ray.intersectObject(mesh, false, _hits);
-    if (_hits.length === 0) return null;
-    const h = _hits[0].point;
-    return [(h.x - centre.x) / radius, (h.y - centre.y) / radius, (h.z - centre.z) / radius];
-  }
-
   return {
     show(s) {
       step = s;
@@ -185,18 +182,18 @@ export function createStereoView(
       viewport.frameBox(stepBox(), { fill: 1, animate, durationMs: 700, direction: d });
     },
     pickS1(clientX, clientY) {
-      ndc(clientX, clientY);
+      ndc(viewport, clientX, clientY);
       if (!_ray.ray.intersectPlane(_plane, _p)) return null;
       const r = Math.hypot(_p.x, _p.z);
       if (Math.abs(r - 1) > 0.35) return null;
       return Math.atan2(_p.z, _p.x);
     },
     pickSphere(clientX, clientY) {
-      ndc(clientX, clientY);
+      ndc(viewport, clientX, clientY);
       return hitLocal(rigA.sphere, rigA.group.position, 1);
     },
     pickBase(clientX, clientY) {
-      ndc(clientX, clientY);
+      ndc(viewport, clientX, clientY);
       return hitLocal(hopf.baseSphere, BASE_CENTRE, BASE_RADIUS);
     },
     dispose() {
