@@ -2,9 +2,10 @@
  * Scene `double-cover`, issue 12 in a real Chromium: each step opened by a URL with only `step=N`
  * shows its figure (the state says so), its labels do not pile up, its objects fill the view and
  * are not cut by the canvas edge; while the loop plays, the panel, the derivation and `qlab:state`
- * follow the frame on screen; no slider is narrower than 96 px.
+ * follow the frame on screen; no slider is narrower than 96 px; at 1280x720 the projected S³'s sphere
+ * spans at least 40 % of the view's shorter side at every step.
  */
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import {
   drawnPixels,
   expectAsTypeset,
@@ -193,4 +194,91 @@ test('no slider of the page is narrower than 96 px', async ({ page }) => {
     expect(widths.length).toBeGreaterThan(0);
     for (const w of widths) expect(w, `a slider at ${size.width}x${size.height}`).toBeGreaterThanOrEqual(96);
   }
+});
+
+/**
+ * The width of the sphere of pure unit quaternions as drawn, in canvas pixels: the widest row of its
+ * fill (neutral pixels a little darker than the background, over the left 70 % of the canvas, where
+ * the frame stands; the bench on the right is left out), the labels hidden, the canvas's edge left
+ * out. The coloured axes do not count, nor the sphere's outline, far darker than its fill.
+ */
+async function sphereWidth(page: Page): Promise<{ width: number; shorter: number }> {
+  await page.addStyleTag({ content: '.qlab-labels { visibility: hidden !important; }' });
+  const png = await page.locator('canvas.qlab-canvas').first().screenshot();
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const g = c.getContext('2d', { willReadFrequently: true })!;
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    // The view's border and its shade run round the canvas's edge: the background is read inside.
+    const EDGE = 6;
+    const k = 4 * (2 * EDGE * c.width + 2 * EDGE);
+    const bg = (d[k] + d[k + 1] + d[k + 2]) / 3;
+    let widest = 0;
+    for (let y = EDGE; y < c.height - EDGE; y++) {
+      let first = -1;
+      let last = -1;
+      for (let x = EDGE; x < 0.7 * c.width; x++) {
+        const i = 4 * (y * c.width + x);
+        const hi = Math.max(d[i], d[i + 1], d[i + 2]);
+        const lo = Math.min(d[i], d[i + 1], d[i + 2]);
+        const darker = bg - (d[i] + d[i + 1] + d[i + 2]) / 3;
+        if (hi - lo < 12 && darker >= 4 && darker <= 60) {
+          if (first < 0) first = x;
+          last = x;
+        }
+      }
+      if (first >= 0) widest = Math.max(widest, last - first + 1);
+    }
+    return { width: widest, shorter: Math.min(c.width, c.height) };
+  }, png.toString('base64'));
+}
+
+test('at 1280x720 the sphere of the projected S³ spans at least 40 % of the view’s shorter side, at every step', async ({
+  page,
+}) => {
+  const consoleWatch = watchConsole(page);
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  for (const step of [1, 2, 3, 4, 5, 6]) {
+    await openScene(page, `scene=double-cover&step=${step}&lang=en&theme=light`, 'double-cover', PATIENT);
+    const { width, shorter } = await sphereWidth(page);
+    expect(width / shorter, `step ${step}: ${width} of ${shorter} px`).toBeGreaterThanOrEqual(0.4);
+    // Not the whole view either: the measure finds the sphere, not a band across the canvas.
+    expect(width / shorter, `step ${step}`).toBeLessThan(0.6);
+  }
+  consoleWatch.expectNone();
+});
+
+/** The side panel's display formulas that need sideways scrolling: `title: scrollWidth > clientWidth`. */
+function overflowingFormulas(page: Page): Promise<string[]> {
+  return page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('.deriv-math .katex-display')]
+      .filter((el) => el.scrollWidth > el.clientWidth + 1)
+      .map(
+        (el) =>
+          `${el.closest('.deriv-line')?.querySelector('.deriv-title')?.textContent ?? ''}: ${el.scrollWidth} > ${el.clientWidth}`,
+      ),
+  );
+}
+
+test('at 1280x720 no display formula of the side panel needs sideways scrolling, in either language', async ({
+  page,
+}) => {
+  test.setTimeout(600_000);
+  const consoleWatch = watchConsole(page);
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  // The steps' own figures, and an angle whose numbers are long (every matrix entry has digits).
+  const queries = [1, 2, 3, 4, 5, 6].map((step) => `step=${step}`);
+  queries.push('step=2&angle=137.37&axis=1,2,3', 'step=5&angle=720&untwist=0.37');
+  for (const lang of ['en', 'es'])
+    for (const q of queries) {
+      await openScene(page, `scene=double-cover&${q}&lang=${lang}`, 'double-cover', PATIENT);
+      expect(await overflowingFormulas(page), `${q} ${lang}`).toEqual([]);
+    }
+  consoleWatch.expectNone();
 });

@@ -217,3 +217,15 @@ test('the belt untwists at 720° only; presenter steps play the loop and the bel
   await expect(page).toHaveURL(/step=5/);
   consoleWatch.expectNone();
 });
+
+test('on a phone the link to Theorem 2.1’s proof is a tap target at least 44 px tall', async ({ page }) => {
+  const consoleWatch = watchConsole(page);
+  await page.setViewportSize({ width: 390, height: 844 });
+  await openScene(page, 'scene=double-cover&lang=en', 'double-cover');
+  const link = page.locator('.dc-proof');
+  await link.scrollIntoViewIfNeeded();
+  const box = (await link.boundingBox())!;
+  expect(box.height).toBeGreaterThanOrEqual(44);
+  await expect(link).toHaveAttribute('href', /scene=reflections&step=6/);
+  consoleWatch.expectNone();
+});

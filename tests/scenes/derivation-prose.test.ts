@@ -99,9 +99,12 @@ describe('derivation prose from the catalogue', () => {
         (x) => x.title === DC_DERIV.sameMatrixTitle,
       );
       const { en, es } = l.note!;
-      expect(en).toMatch(/agree to (the last digit|\d\.\de[-+]\d+)\. Both points drive the same body\.$/);
+      // A difference is written as a reader writes it (1.1·10⁻¹⁶), never as 1.1e-16.
+      expect(en).toMatch(
+        /agree to (the last digit|\d\.\d·10⁻?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)\. Both points drive the same body\.$/,
+      );
       expect(es).toMatch(
-        /coinciden hasta (la última cifra|\d\.\de[-+]\d+)\. Los dos puntos mueven el mismo cuerpo\.$/,
+        /coinciden hasta (la última cifra|\d\.\d·10⁻?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)\. Los dos puntos mueven el mismo cuerpo\.$/,
       );
       expect(en.includes('the last digit')).toBe(es.includes('la última cifra'));
     }

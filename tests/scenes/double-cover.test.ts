@@ -253,7 +253,7 @@ const IMPLEMENTATION =
 /** Remarks on how the page computes: only in the panel's collapsed "How this is computed" aside. */
 const REMARK = /computed exactly|is the form used/;
 
-describe('double-cover: what a student reads (issue 13)', () => {
+describe('double-cover: what a student reads', () => {
   it('renders every step’s derivation in both languages, Spanish TeX without English words and with “sen”', () => {
     for (const step of ALL_STEPS)
       for (const angle of ANGLES)
@@ -326,7 +326,7 @@ describe('double-cover: what a student reads (issue 13)', () => {
   });
 });
 
-describe('double-cover steps are presets (issue 12)', () => {
+describe('double-cover steps are presets', () => {
   /** The state a URL with only `step=N` gets: the defaults with the step's preset. */
   const atStep = (step: number) => snap({ ...definition.steps[step - 1].preset }, { step });
 
@@ -344,5 +344,55 @@ describe('double-cover steps are presets (issue 12)', () => {
     expect(d5.untwist).toBe(1);
     expect(d5.beltUntwistable).toBe(true);
     for (const step of [1, 2, 6]) expect(derive(atStep(step)).angleDeg).toBe(120);
+  });
+});
+
+describe('double-cover: notation as typeset, not as a program writes it', () => {
+  /** 9e-5, 1.1e-16, 2e+3: a number in e-notation. */
+  const E_NOTATION = /\d(\.\d+)?e[-+]?\d/;
+  /** a0 … a3 written without their subscripts. */
+  const BARE_INDEX = /\ba[0-3]\b/;
+  it('writes powers of ten and the components a₀ … a₃ as a reader does, in every step, language and table', () => {
+    const texts = [
+      ...ALL_STEPS.flatMap((step) =>
+        ANGLES.flatMap((angle) =>
+          (['en', 'es'] as const).flatMap((lang) =>
+            studentText(snap({ angle: angle + 0.37 }, { step, lang })),
+          ),
+        ),
+      ),
+      ...Object.values(PANEL).flatMap((t) => [t.en, t.es]),
+      ...Object.values(DESCRIBE).flatMap((t) => [t.en, t.es]),
+      ...Object.values(VIEW).flatMap((t) => [t.en, t.es]),
+    ];
+    for (const t of texts) {
+      expect(t).not.toMatch(E_NOTATION);
+      expect(t).not.toMatch(BARE_INDEX);
+    }
+    // The two matrices of a generic angle differ by rounding: said as 1.1·10⁻¹⁶, say.
+    const note = scene.derivation(snap({ angle: 37 })).find((l) => l.note?.en.includes('agree'))!.note!.en;
+    expect(note).toMatch(/agree to (the last digit|\d\.\d·10⁻[⁰¹²³⁴⁵⁶⁷⁸⁹]+)\./);
+  });
+
+  it('the belt paragraph writes no raw subscripts (R_q, f_τ): the formula above typesets them', () => {
+    for (const lang of ['en', 'es'] as const) {
+      const belt = scene
+        .derivation(snap({ angle: 720 }, { step: 5, lang }))
+        .find((l) => l.tex.includes('F_\\tau'))!;
+      expect(belt.note![lang]).not.toMatch(/[A-Za-z]_[A-Za-zτ{]/);
+      // f, the lift, is defined in the formula before f_τ(1) is used
+      expect(belt.tex.indexOf('f_\\tau(s) =')).toBeGreaterThanOrEqual(0);
+      expect(belt.tex.indexOf('f_\\tau(s) =')).toBeLessThan(belt.tex.indexOf('f_\\tau(1)'));
+    }
+  });
+
+  it('the quotient’s erratum does not claim that Theorem 2.1 alone makes the map onto: Euler’s theorem is needed too', () => {
+    for (const lang of ['en', 'es'] as const) {
+      const q = scene.derivation(snap({ angle: 120 }, { step: 6, lang })).find((l) => l.highlight)!;
+      expect(q.erratum![lang]).toMatch(
+        lang === 'en' ? /Euler’s rotation theorem/ : /teorema de rotación de Euler/,
+      );
+      expect(q.erratum!.en).not.toMatch(/theorem shows that the map is onto/);
+    }
   });
 });

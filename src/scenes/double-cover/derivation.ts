@@ -8,6 +8,7 @@ import { colored, degreesTex, gathered, matTex, num, quatTex, sinTex, textTex, v
 import { fill } from '../../kit/format';
 import type { DerivationLine, Lang, Text } from '../../kit/types';
 import { atInfinity, type DoubleCoverModel, type DoubleCoverSnapshot } from './model';
+import { sciText } from './describe';
 import { DERIVATION } from './strings';
 
 /** Which derivation lines (by key) each presenter step highlights. */
@@ -41,8 +42,8 @@ const QUOTIENT = {
     es: 'Sobreyectividad: todo giro tiene eje y ángulo (teorema de rotación de Euler), y el teorema 2.1 da un q para ellos. Núcleo: R_q = I solo para q real, así que q = ±1 en S³. Un giro es un par {q, −q} de puntos antípodas: como variedad SO(3) es ℝP³, como grupo S³/{±1}.',
   },
   erratum: {
-    en: 'The lecture credits the identification to Theorem 2.1 alone. The theorem shows that the map is onto SO(3); the kernel {±1} (observation (b) and its converse) is the other half.',
-    es: 'El texto atribuye la identificación solo al teorema 2.1. El teorema da la sobreyectividad de la aplicación en SO(3); el núcleo {±1} (la observación (b) y su recíproco) es la otra mitad.',
+    en: 'The lecture credits the identification to Theorem 2.1 alone. The theorem gives a q for each axis and angle; that the map is onto SO(3) needs Euler’s rotation theorem as well (every rotation has an axis and an angle), and the kernel {±1} (observation (b) and its converse) is the other half.',
+    es: 'El texto atribuye la identificación solo al teorema 2.1. El teorema da un q para cada eje y ángulo; que la aplicación sea sobreyectiva sobre SO(3) requiere además el teorema de rotación de Euler (todo giro tiene eje y ángulo), y el núcleo {±1} (la observación (b) y su recíproco) es la otra mitad.',
   },
 } as const satisfies Readonly<Record<string, Text>>;
 
@@ -86,9 +87,9 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
     key: 'antipode',
     title: DERIVATION.antipodeTitle,
     get tex() {
-      return (
-        `${MQ} = \\left(\\cos\\tfrac{\\theta + 2\\pi}{2},\\ ${sin}\\tfrac{\\theta + 2\\pi}{2}\\,\\mathbf u\\right) = ` +
-        colored('minusQ', quatTex(m.minusQ))
+      return gathered(
+        `${MQ} = \\left(\\cos\\tfrac{\\theta + 2\\pi}{2},\\ ${sin}\\tfrac{\\theta + 2\\pi}{2}\\,\\mathbf u\\right)`,
+        `= ${colored('minusQ', quatTex(m.minusQ))}`,
       );
     },
     note: DERIVATION.antipodeNote,
@@ -98,13 +99,13 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
     key: 'sameMatrix',
     title: DERIVATION.sameMatrixTitle,
     get tex() {
-      return `R_{${Q}} = ${matTex(m.R, 3, 3)}\\qquad R_{${MQ}} = ${matTex(m.RMinus, 3, 3)}`;
+      return gathered(`R_{${Q}} = ${matTex(m.R, 3, 3)}`, `R_{${MQ}} = ${matTex(m.RMinus, 3, 3)}`);
     },
     note: filled(DERIVATION.sameMatrixNote, {
       agree:
         m.matrixDiff === 0
           ? DERIVATION.sameMatrixExact
-          : filled(DERIVATION.sameMatrixUpTo, { diff: m.matrixDiff.toExponential(1) }),
+          : filled(DERIVATION.sameMatrixUpTo, { diff: sciText(m.matrixDiff) }),
     }),
   });
 
@@ -142,10 +143,11 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
     title: DERIVATION.projectionAccurateTitle,
     get tex() {
       return gathered(
-        `1 + a_0 = ${num(parts.onePlusA0, 9)},\\quad |\\mathbf x|^2 = ${num(parts.xNormSq, 9)},\\quad 1 - a_0 = ${num(parts.oneMinusA0, 9)}`,
-        pq === null
-          ? `\\mathbf x = 0:\\ ${PQ} = \\infty`
-          : `${PQ} = \\frac{\\mathbf x\\,(1 - a_0)}{|\\mathbf x|^2} = ${colored('q', vecTex(pq, 6))}`,
+        `1 + a_0 = ${num(parts.onePlusA0, 9)},\\quad 1 - a_0 = ${num(parts.oneMinusA0, 9)}`,
+        `|\\mathbf x|^2 = ${num(parts.xNormSq, 9)}`,
+        ...(pq === null
+          ? [`\\mathbf x = 0:\\ ${PQ} = \\infty`]
+          : [`${PQ} = \\frac{\\mathbf x\\,(1 - a_0)}{|\\mathbf x|^2}`, `= ${colored('q', vecTex(pq, 6))}`]),
       );
     },
     note: DERIVATION.projectionAccurateNote,
@@ -172,7 +174,8 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
     title: DERIVATION.loopTitle,
     get tex() {
       return gathered(
-        `${Q}(0) = 1,\\quad ${Q}(2\\pi) = -1,\\quad ${Q}(4\\pi) = 1;\\qquad R_{${Q}(2\\pi)} = R_{${Q}(4\\pi)} = I`,
+        `${Q}(0) = 1,\\quad ${Q}(2\\pi) = -1,\\quad ${Q}(4\\pi) = 1`,
+        `R_{${Q}(2\\pi)} = R_{${Q}(4\\pi)} = I`,
         `${Q}(${th}) = ${colored('q', quatTex(m.q))}`,
       );
     },
@@ -185,8 +188,10 @@ function lines(m: DoubleCoverModel, lang: Lang): Keyed[] {
     title: DERIVATION.beltTitle,
     get tex() {
       return gathered(
-        `F_\\tau(s) = R(2\\pi s, \\mathbf u)\\,R(2\\pi s, \\mathbf v_\\tau),\\quad \\mathbf v_\\tau = \\cos(\\pi\\tau)\\,\\mathbf u + ${sin}(\\pi\\tau)\\,\\mathbf w`,
-        `\\tau = ${num(tau, 2)}:\\quad f_\\tau(1) = (\\cos\\pi, ${sin}\\pi\\,\\mathbf u)(\\cos\\pi, ${sin}\\pi\\,\\mathbf v_\\tau) = (-1)(-1) = 1`,
+        `F_\\tau(s) = R(2\\pi s, \\mathbf u)\\,R(2\\pi s, \\mathbf v_\\tau)`,
+        `\\mathbf v_\\tau = \\cos(\\pi\\tau)\\,\\mathbf u + ${sin}(\\pi\\tau)\\,\\mathbf w,\\quad \\tau = ${num(tau, 2)}`,
+        `f_\\tau(s) = (\\cos\\pi s, ${sin}\\pi s\\,\\mathbf u)(\\cos\\pi s, ${sin}\\pi s\\,\\mathbf v_\\tau)`,
+        `R_{f_\\tau(s)} = F_\\tau(s),\\quad f_\\tau(1) = (-1)(-1) = 1`,
       );
     },
     note: filled(DERIVATION.beltNote, {

@@ -3,6 +3,7 @@
  * (`readoutRows`), both from the model, numbers through src/kit/format.
  */
 import { fill, fmt, fmtVec } from '../../kit/format';
+import { pow10Label } from '../../kit/plot';
 import type { Lang } from '../../kit/types';
 import { atInfinity, type DoubleCoverModel, type DoubleCoverSnapshot } from './model';
 import { ptext, DESCRIBE, type PanelKey } from './strings';
@@ -62,4 +63,19 @@ export function readout(key: ReadoutKey, m: DoubleCoverModel, lang: Lang): strin
       if (m.angleDeg === 720) return t('beltFree', { pct: String(Math.round(100 * m.untwist)) });
       return t('beltTwisted', { angle: fmt(m.angleDeg, 2) });
   }
+}
+
+/**
+ * A small positive number as a reader writes it, one digit after the point and a power of ten:
+ * 1.1·10⁻¹⁶ (never a programmer's 1.1e-16).
+ */
+export function sciText(x: number): string {
+  if (!(x > 0) || !Number.isFinite(x)) return fmt(x);
+  let e = Math.floor(Math.log10(x));
+  let mant = Math.round((x / 10 ** e) * 10) / 10;
+  if (mant >= 10) {
+    mant /= 10;
+    e += 1;
+  }
+  return `${mant.toFixed(1)}·${pow10Label(e)}`;
 }

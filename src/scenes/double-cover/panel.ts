@@ -6,7 +6,7 @@
 import { h } from '../../kit/dom';
 import { fmt } from '../../kit/format';
 import type { Lang } from '../../kit/types';
-import { READOUT_KEYS, readout, type ReadoutKey } from './describe';
+import { READOUT_KEYS, readout, sciText, type ReadoutKey } from './describe';
 import type { DoubleCoverModel, DoubleCoverSnapshot } from './model';
 import { ptext, type PanelKey } from './strings';
 
@@ -150,10 +150,10 @@ export function createPanel(host: HTMLElement, initial: DoubleCoverSnapshot, on:
     howSummary.textContent = t('howHeading');
     howExact.textContent = t('howExact');
     howProjection.textContent = t('howProjection', {
-      form: m.partsQ.useAccurateForm ? 'x(1 − a0)/|x|²' : 'x/(1 + a0)',
+      form: m.partsQ.useAccurateForm ? 'x(1 − a₀)/|x|²' : 'x/(1 + a₀)',
     });
     howMatrices.textContent = t('howMatrices', {
-      agree: m.matrixDiff === 0 ? t('agreeExactly') : t('agreeTo', { diff: m.matrixDiff.toExponential(1) }),
+      agree: m.matrixDiff === 0 ? t('agreeExactly') : t('agreeTo', { diff: sciText(m.matrixDiff) }),
     });
     showAngle(anim.angleDeg);
     showTable(m);

@@ -60,7 +60,7 @@ export function createBenchPart(labels: LabelLayer, text: (key: ViewKey) => stri
   const axisLabel = labels.add(axisHead, 'u', COLORS.axis, new THREE.Vector3(0, 0.22, 0));
 
   const wall = new THREE.Mesh(
-    new THREE.BoxGeometry(1.6, 1.1, 0.12),
+    new THREE.BoxGeometry(1.25, 1.1, 0.12),
     new THREE.MeshStandardMaterial({ color: COLORS.body, roughness: 0.8 }),
   );
   wall.position.set(0, 0, 0.06);

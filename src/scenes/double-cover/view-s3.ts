@@ -15,8 +15,13 @@ import { createS3Frame, createS3Trace, type S3Frame, type S3ProjectStatus } from
 import { fillAttemptPath, fillLoopPath } from './model-paths';
 import type { ViewKey } from './strings';
 
-/** Radius of the frame's bounded region (world units; the pure unit quaternions are the unit sphere). */
-export const FRAME_BOUND = 2.4;
+/**
+ * Radius of the frame's bounded region (world units; the pure unit quaternions are the unit
+ * sphere). 1.8 keeps the sphere, the lecture's central picture, large in the view: the frame's
+ * height is its axes' 2 × 1.8 and their labels, and the sphere is 2 of it. p(−q) of the default
+ * 120° (1/tan 30° ≈ 1.73) still lies inside.
+ */
+export const FRAME_BOUND = 1.8;
 /** The untwist swings the second axis towards this side (in the picture's plane). */
 export const TILT_TOWARDS: Vec3 = [1, 0, 0];
 /** The loop's trace: q(θ') for θ' = 0°, 1°, ..., 720° (computed once per axis). */
@@ -105,6 +110,30 @@ function createTraces(frame: S3Frame, widthPx: number) {
   };
 }
 
+/** q as a sphere and −q as a diamond (octahedron), in their colours, with their labels: colour, shape and name. */
+function createMarkers(group: THREE.Group, labels: LabelLayer, say: (key: ViewKey) => string) {
+  // q: a sphere; −q: a diamond (octahedron). Colour and shape and label.
+  const qMarker = new THREE.Mesh(
+    new THREE.SphereGeometry(MARKER_Q_RADIUS, 24, 16),
+    new THREE.MeshStandardMaterial({ color: COLORS.q, roughness: 0.4 }),
+  );
+  qMarker.name = 'point-q';
+  qMarker.userData.point = 'q';
+  const mqMarker = new THREE.Mesh(
+    new THREE.OctahedronGeometry(MARKER_MQ_RADIUS),
+    new THREE.MeshStandardMaterial({ color: COLORS.minusQ, roughness: 0.4, flatShading: true }),
+  );
+  mqMarker.name = 'point-minus-q';
+  mqMarker.userData.point = '-q';
+  group.add(qMarker, mqMarker);
+  // The two points' names win a contested spot over every other label.
+  const key = { priority: LABEL_PRIORITY.key };
+  const qLabel = labels.add(qMarker, say('q'), COLORS.q, undefined, key);
+  const mqLabel = labels.add(mqMarker, say('minusQ'), COLORS.minusQ, undefined, key);
+
+  return { qMarker, mqMarker, qLabel, mqLabel };
+}
+
 export function createS3Part(labels: LabelLayer, text: (key: ViewKey) => string, theme: ThemeName): S3Part {
   let say = text;
   let widthPx: number = THEME_VIEW[theme].lineWidthPx;
@@ -112,9 +141,19 @@ export function createS3Part(labels: LabelLayer, text: (key: ViewKey) => string,
     bound: FRAME_BOUND,
     labels,
     lineWidthPx: widthPx,
-    infinityText: say('infinity'),
+    // The frame's own "−1 (at infinity)" stands high above the k axis's arrowhead; this view draws
+    // its own beside the arrowhead, so the sphere can fill more of the view's height.
+    infinityText: '',
     neutralColor: COLORS.body,
   });
+  const infinityLabel = labels.add(
+    frame.group,
+    say('infinity'),
+    THEME_VIEW[theme].text,
+    new THREE.Vector3(1.1, 0, FRAME_BOUND + 0.12),
+    // The longest label of the frame, and the least needed: it gives way to every other.
+    { priority: LABEL_PRIORITY.axis - 10 },
+  );
 
   // The line through 1 along u: p(q) and p(−q) both lie on it (the great circle of q, projected).
   const uLine = createPolyline({
@@ -132,24 +171,7 @@ export function createS3Part(labels: LabelLayer, text: (key: ViewKey) => string,
 
   const traces = createTraces(frame, widthPx);
 
-  // q: a sphere; −q: a diamond (octahedron). Colour and shape and label.
-  const qMarker = new THREE.Mesh(
-    new THREE.SphereGeometry(MARKER_Q_RADIUS, 24, 16),
-    new THREE.MeshStandardMaterial({ color: COLORS.q, roughness: 0.4 }),
-  );
-  qMarker.name = 'point-q';
-  qMarker.userData.point = 'q';
-  const mqMarker = new THREE.Mesh(
-    new THREE.OctahedronGeometry(MARKER_MQ_RADIUS),
-    new THREE.MeshStandardMaterial({ color: COLORS.minusQ, roughness: 0.4, flatShading: true }),
-  );
-  mqMarker.name = 'point-minus-q';
-  mqMarker.userData.point = '-q';
-  frame.group.add(qMarker, mqMarker);
-  // The two points' names win a contested spot over every other label.
-  const key = { priority: LABEL_PRIORITY.key };
-  const qLabel = labels.add(qMarker, say('q'), COLORS.q, undefined, key);
-  const mqLabel = labels.add(mqMarker, say('minusQ'), COLORS.minusQ, undefined, key);
+  const { qMarker, mqMarker, qLabel, mqLabel } = createMarkers(frame.group, labels, say);
 
   let lastU0 = NaN;
   let lastU1 = NaN;
@@ -194,7 +216,7 @@ export function createS3Part(labels: LabelLayer, text: (key: ViewKey) => string,
     // Beyond the bounded region the point is drawn on its edge, smaller, and says so; at −1 itself
     // it sits on the frame's "−1 (at infinity)" mark, which then names it.
     marker.scale.setScalar(status === 'finite' ? 1 : 0.75);
-    if (status === 'infinity') marker.position.set(0, 0, FRAME_BOUND + 0.3);
+    if (status === 'infinity') marker.position.set(0, 0, FRAME_BOUND + 0.14);
     if (status !== previous) {
       labels.setText(label, status === 'clamped' ? edgeText : finiteText);
       label.visible = status !== 'infinity';
@@ -207,7 +229,8 @@ export function createS3Part(labels: LabelLayer, text: (key: ViewKey) => string,
     placeMarker(qMarker, qLabel, qs, qStatus, say('q'), say('qEdge'));
     placeMarker(mqMarker, mqLabel, ms, mqStatus, say('minusQ'), say('minusQEdge'));
     if (qs !== qStatus || ms !== mqStatus) {
-      frame.setInfinityText(
+      labels.setText(
+        infinityLabel,
         qs === 'infinity' ? say('qInfinity') : ms === 'infinity' ? say('minusQInfinity') : say('infinity'),
       );
     }
@@ -222,6 +245,7 @@ export function createS3Part(labels: LabelLayer, text: (key: ViewKey) => string,
     frame.setLineWidth(widthPx);
     frame.setNeutralColor(COLORS.body, THEME_VIEW[t].text);
     setLabelColor(lineLabel, THEME_VIEW[t].text);
+    setLabelColor(infinityLabel, THEME_VIEW[t].text);
     uLine.setWidth(Math.max(1, widthPx / 2));
     traces.setWidth(widthPx);
   }
@@ -241,7 +265,7 @@ export function createS3Part(labels: LabelLayer, text: (key: ViewKey) => string,
     dispose() {
       traces.dispose();
       uLine.dispose();
-      for (const l of [qLabel, mqLabel, lineLabel]) {
+      for (const l of [qLabel, mqLabel, lineLabel, infinityLabel]) {
         l.removeFromParent();
         l.element.remove();
       }

@@ -28,7 +28,7 @@ export type { PointName } from './view-s3';
  * never rotated, so i, j, k point the same way in both. Side by side on a wide view, stacked on a
  * tall one (a phone).
  */
-interface Layout {
+export interface Layout {
   readonly frame: readonly [number, number, number];
   /** The point where the belt meets the wall; the body hangs BELT_LENGTH below it. */
   readonly wall: readonly [number, number, number];
@@ -36,21 +36,27 @@ interface Layout {
   readonly cameraDir: readonly [number, number, number];
 }
 // The camera looks from −y (a little from +x and above): x runs to the right, so the body's letter F
-// reads the right way round, and the belt's front face looks at the reader.
-const WIDE: Layout = { frame: [-2.2, 0, 0], wall: [1.7, 0, 1.9], cameraDir: [0.28, -1, 0.36] };
-const TALL: Layout = { frame: [0, 0, -2.6], wall: [0, 0, 4.8], cameraDir: [0.3, -1, 0.2] };
+// reads the right way round, and the belt's front face looks at the reader. The bench stands as tall
+// as the frame, so the frame sets the height the view is fitted to.
+export const WIDE: Layout = { frame: [-1.65, 0, 0], wall: [1.3, 0, 1.7], cameraDir: [0.05, -1, 0.32] };
+export const TALL: Layout = { frame: [0, 0, -2.1], wall: [0, 0, 4.0], cameraDir: [0.3, -1, 0.2] };
 /** The frame's extent around its centre (its labels reach a little beyond the bounded region). */
-const FRAME_HALF = [FRAME_BOUND + 0.1, 0.5, FRAME_BOUND + 0.5] as const;
+const FRAME_HALF = [FRAME_BOUND + 0.1, 0.5, FRAME_BOUND + 0.3] as const;
+/**
+ * The bench is drawn at this scale beside the frame (the two are pictures of different spaces that
+ * share only their directions), so that the frame's sphere can fill most of the view's height.
+ */
+const BENCH_SCALE = 0.72;
 /** The bench's extent around the wall point: the wall above, the body below, the belt's swing. */
-const BENCH_MIN = [-1.0, -0.5, -BELT_LENGTH - 1.0] as const;
-const BENCH_MAX = [1.0, 0.5, 0.6] as const;
+const BENCH_MIN = [-BENCH_SCALE, -0.5 * BENCH_SCALE, -(BELT_LENGTH + 1.0) * BENCH_SCALE] as const;
+const BENCH_MAX = [BENCH_SCALE, 0.5 * BENCH_SCALE, 0.6 * BENCH_SCALE] as const;
 /**
  * What each presenter step frames: the S³ alone (the bench is not drawn), or the S³ and the bench
  * (the body's rotation, the loop, the belt beside the points that drive them).
  */
 const STEP_FRAMES: readonly ('frame' | 'both')[] = ['frame', 'both', 'both', 'both', 'both', 'frame'];
-/** Share of the view's shorter side the framed objects fill. */
-const FILL = 0.98;
+/** Share of the view's shorter side the framed objects fill (a margin for the perspective and labels). */
+const FILL = 0.95;
 
 export interface View {
   /** Theme and language of the state (the pose is `setPose`'s). */
@@ -77,9 +83,13 @@ function framed(step: number): 'frame' | 'both' {
   return STEP_FRAMES[Math.min(STEP_FRAMES.length, Math.max(1, step)) - 1];
 }
 
-/** The box of a step's objects; on a wide view (aspect > 1) its width (x, across the screen) counts
- * 1/aspect, so the figure fills the view's height (frameBox fits a sphere to the shorter side). */
-function stepBox(layout: Layout, step: number, aspect: number = 1): Box3Like {
+/**
+ * What `frameBox` fits for a step: a box whose bounding sphere is the step's objects' extent along
+ * the view's longer side counted by the view's aspect, or along its shorter side, whichever is the
+ * larger. frameBox fits a bounding sphere to the view's shorter side; the box's own bounding sphere
+ * (its half-diagonal) would leave the figure at two thirds of it, the projected S³ with it.
+ */
+export function stepBox(layout: Layout, step: number, aspect: number = 1): Box3Like {
   const what = framed(step);
   const min: [number, number, number] = [0, 0, 0];
   const max: [number, number, number] = [0, 0, 0];
@@ -91,11 +101,13 @@ function stepBox(layout: Layout, step: number, aspect: number = 1): Box3Like {
       max[i] = Math.max(max[i], layout.wall[i] + BENCH_MAX[i]);
     }
   }
-  const mid = (min[0] + max[0]) / 2;
-  const half = (max[0] - min[0]) / 2 / Math.max(1, aspect);
-  min[0] = mid - half;
-  max[0] = mid + half;
-  return { min, max };
+  // x runs across the screen and z up it; y is the depth.
+  const a = Math.max(aspect, 1e-6);
+  const halfAcross = (max[0] - min[0]) / 2 / Math.max(1, a);
+  const halfUp = ((max[2] - min[2]) / 2) * Math.min(1, a);
+  const r = Math.max(halfAcross, halfUp, (max[1] - min[1]) / 2);
+  const c = [(min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2] as const;
+  return { min: [c[0], c[1], c[2] - r], max: [c[0], c[1], c[2] + r] };
 }
 
 /** The point under a pointer: a marker hit by the ray, else one the ray passes near (they are small). */
@@ -137,6 +149,7 @@ export function createView(viewport: Viewport, labels: LabelLayer, initial: Doub
 
   const s3 = createS3Part(labels, say, theme);
   const bench = createBenchPart(labels, say);
+  bench.group.scale.setScalar(BENCH_SCALE);
   root.add(s3.group, bench.group);
 
   // ---- Layout and framing -----------------------------------------------------------------
