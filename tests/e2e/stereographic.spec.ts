@@ -10,8 +10,10 @@ import { expect, test, type Page } from '@playwright/test';
 // Software WebGL on shared cores: a page load alone can take half a minute here.
 test.setTimeout(180_000);
 import {
+  fromAxisAngle,
   hopf,
   inverseStereographic,
+  inverseStereographicS2,
   mobiusApply,
   rotate,
   stereographicS2,
@@ -81,7 +83,7 @@ async function expectFilled(page: Page): Promise<void> {
   expect(Math.max(p.x1 - p.x0, p.y1 - p.y0) / Math.min(p.w, p.h)).toBeGreaterThan(0.5);
 }
 
-test('step 4 opened by URL with only step: the print’s map is not Euclidean, the pole on the axis makes it one', async ({
+test('step 4 opened by URL with only step: the one projection’s map fixes c but is no rotation of the plane; the sphere over c turns the plane about c', async ({
   page,
 }) => {
   const con = watchConsole(page);
@@ -89,8 +91,6 @@ test('step 4 opened by URL with only step: the print’s map is not Euclidean, t
   const s = await getState(page);
   const d = s.derived;
   expect(d.euclidean).toBe(false);
-  expect(d.poleOnAxis).toBe(true);
-  expect(d.poleEuclidean).toBe(true);
   // M(p(x)) = p(R_q x), ad − bc = 1
   const m = mob(d);
   const q = d.quaternion as Quat;
@@ -104,21 +104,36 @@ test('step 4 opened by URL with only step: the print’s map is not Euclidean, t
     expect(Math.hypot(w[0] - want[0], w[1] - want[1])).toBeLessThan(1e-9);
   }
   expect(m[0] * m[6] - m[1] * m[7] - (m[2] * m[4] - m[3] * m[5])).toBeCloseTo(1, 9);
+  // c is fixed by M_q and lies over the lower end of the axis; ∞ is moved (the grid bends)
+  const c = d.centre as [number, number];
+  const fixed = mobiusApply(m, c)!;
+  expect(Math.hypot(fixed[0] - c[0], fixed[1] - c[1])).toBeLessThan(1e-9);
+  expect(d.infinityImage).not.toBeNull();
+  // the sphere over c: p_c(R x) = c + e^{iα}(p_c(x) − c), checked here with src/math's rotation
+  const alpha = ((d.centreTurnDeg as number) * Math.PI) / 180;
+  const r = d.centreMobius as Record<string, [number, number]>;
+  const rot: Mobius = [...r.a, ...r.b, ...r.c, ...r.d];
+  for (const zeta of [
+    [1, 0],
+    [-0.5, 1.2],
+  ] as [number, number][]) {
+    const x = inverseStereographicS2([zeta[0] - c[0], zeta[1] - c[1]]);
+    const y = rotate(fromAxisAngle([0, 0, 1], alpha), x);
+    const back = stereographicS2(y)!;
+    const got = mobiusApply(rot, zeta)!;
+    expect(Math.hypot(got[0] - back[0] - c[0], got[1] - back[1] - c[1])).toBeLessThan(1e-9);
+  }
   await expectFormulas(page);
   await expectDrawn(page);
   await expectFilled(page);
   await expectLabelsApart(page);
   await expect(page.locator('.st-step4 .st-claim')).toBeVisible();
   await expect(page.locator('.st-step4 .st-fix')).toBeVisible();
-  // The pole back to N: now the right-hand map is not Euclidean either.
-  await page.locator('.st-north').click();
-  const off = await until(
-    page,
-    (x) => x.poleEuclidean === false && Math.abs((x.pole as number[])[2] - 1) < 1e-6,
-  );
-  expect(off.derived.poleOnAxis).toBe(false);
-  await page.locator('.st-follow').click();
-  await until(page, (x) => x.poleEuclidean === true);
+  await expect(page.locator('.st-step4 .st-status').first()).toContainText('fixes c');
+  // Both pictures are named, neither as the lecture's: the lecture names no pole.
+  await expect(page.locator('.qlab-label', { hasText: 'One projection, from N' })).toBeVisible();
+  await expect(page.locator('.qlab-label', { hasText: 'The sphere over c' })).toBeVisible();
+  await expect(page.locator('.qlab-label', { hasText: 'As printed' })).toHaveCount(0);
   con.expectNone();
 });
 
@@ -207,8 +222,8 @@ test('Spanish, step 4: the claim and its correction in Spanish, formulas typeset
   const con = watchConsole(page);
   await openScene(page, 'scene=stereographic&step=4&lang=es', 'stereographic');
   await expect(page.locator('.st-claim blockquote')).toContainText('«');
-  await expect(page.locator('.st-fix')).toContainText('el polo sigue al eje');
-  await expect(page.locator('.st-follow')).toHaveText('Polo en el eje');
+  await expect(page.locator('.st-fix')).toContainText('Una esfera para cada centro');
+  await expect(page.locator('.qlab-label', { hasText: 'La esfera sobre c' })).toBeVisible();
   await expectFormulas(page);
   con.expectNone();
 });
@@ -221,5 +236,35 @@ test('embed, step 5: the fibres drawn with no chrome', async ({ page }) => {
   await expectDrawn(page);
   const s = await getState(page);
   expect((s.derived.fibres as unknown[]).length).toBe(5);
+  con.expectNone();
+});
+
+/** The side panel's display formulas that need sideways scrolling: `title: scrollWidth > clientWidth`. */
+function overflowingFormulas(page: Page): Promise<string[]> {
+  return page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('.deriv-math .katex-display')]
+      .filter((el) => el.scrollWidth > el.clientWidth + 1)
+      .map(
+        (el) =>
+          `${el.closest('.deriv-line')?.querySelector('.deriv-title')?.textContent ?? ''}: ${el.scrollWidth} > ${el.clientWidth}`,
+      ),
+  );
+}
+
+test('at 1280x720 no display formula of the side panel needs sideways scrolling, in either language', async ({
+  page,
+}) => {
+  test.setTimeout(600_000);
+  const con = watchConsole(page);
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await page.setViewportSize({ width: 1280, height: 720 });
+  const queries = [1, 2, 3, 4, 5].map((step) => `step=${step}`);
+  // Long numbers everywhere: a generic rotation, a circle through N, a point near N.
+  queries.push('step=4&q=0.8123,0.3312,-0.2871,0.3978', 'step=2&circle=north&place=17', 'step=1&angle=83');
+  for (const lang of ['en', 'es'])
+    for (const q of queries) {
+      await openScene(page, `scene=stereographic&${q}&lang=${lang}`, 'stereographic');
+      expect(await overflowingFormulas(page), `${q} ${lang}`).toEqual([]);
+    }
   con.expectNone();
 });

@@ -43,26 +43,19 @@ describe('derivation prose from the catalogue', () => {
       for (const l of lines) {
         const key = titleKey(table, l);
         expect(key, l.title?.en).toBeDefined();
-        if (key === 'pole') expect([ST_DERIV.poleOnAxisNote, ST_DERIV.poleOffAxisNote]).toContain(l.note);
+        if (key === 'onePole') expect([ST_DERIV.onePoleNote, ST_DERIV.onePolarNote]).toContain(l.note);
         else expect(l.note).toBe(table[`${key}Note`]);
         expect(l.erratum).toBe(table[`${key}Erratum`]);
       }
     }
   });
 
-  it('stereographic: the pole line says whether P is on the axis', () => {
-    const q = ST_PARAMS.q.default;
-    const axis = [q[1], q[2], q[3]];
-    const l = Math.hypot(...axis);
-    const poleNote = (pole: readonly number[]) =>
-      linesOf(st, { pole }, defaultsOf(ST_PARAMS), { step: 4 }).find((x) => x.title === ST_DERIV.poleTitle)!
+  it('stereographic: the one projection’s line says whether its map is a rotation of the plane (polar axis) or not', () => {
+    const onePole = (q: readonly number[]) =>
+      linesOf(st, { q }, defaultsOf(ST_PARAMS), { step: 4 }).find((x) => x.title === ST_DERIV.onePoleTitle)!
         .note;
-    expect(poleNote(axis.map((c) => c / l))).toBe(ST_DERIV.poleOnAxisNote);
-    expect(
-      poleNote(
-        [axis[1] / l, -axis[0] / l, 0].some((c) => c !== 0) ? [axis[1] / l, -axis[0] / l, 0] : [1, 0, 0],
-      ),
-    ).toBe(ST_DERIV.poleOffAxisNote);
+    expect(onePole([Math.SQRT1_2, 0, 0, Math.SQRT1_2])).toBe(ST_DERIV.onePolarNote);
+    expect(onePole(ST_PARAMS.q.default)).toBe(ST_DERIV.onePoleNote);
   });
 
   it('double-cover: the titles are the DERIV entries (the quotient’s stays inline) and no {slot} is left', () => {

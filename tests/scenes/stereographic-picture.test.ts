@@ -3,31 +3,19 @@
  * after `move` is, segment for segment, the picture's samples taken through the rotation seen from
  * the pole, p(R_q p⁻¹(ζ)) (computed here with rotate and the projections, not with the Möbius map
  * the mesh uses), kept where two neighbours both lie in the drawn disc and are closer than its
- * radius; the sphere's drawing is the lifted picture, and each piece's ghost is one segment.
+ * radius; the sphere's drawing is the lifted picture (onto the sphere over c: p⁻¹(ζ − c) in the
+ * sphere's frame), and each piece's ghost is one segment; after and before in two colours.
  */
 import fc from 'fast-check';
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
-import {
-  inverseStereographicS2,
-  mobiusOfQuatFromPole,
-  rotate,
-  stereographicS2,
-  type MutComplex,
-  type MutVec3,
-  type Quat,
-} from '../../src/math';
+import { inverseStereographicS2, mobiusOfQuat, rotate, stereographicS2, type Quat } from '../../src/math';
+import { COLORS } from '../../src/render/colors';
 import { samplePicture } from '../../src/scenes/stereographic/model-picture';
 import { createPictureMesh } from '../../src/scenes/stereographic/view-picture';
 import { unitQuat } from '../arbitraries';
 
 const R = 2.4;
-const toPlane = (w: MutComplex, out: MutVec3): MutVec3 => {
-  out[0] = w[0];
-  out[1] = w[1];
-  out[2] = 0;
-  return out;
-};
 
 /** The segments a mesh of segments draws now, as [ax, ay, az, bx, by, bz]. */
 function drawn(mesh: THREE.Mesh): number[][] {
@@ -71,15 +59,15 @@ describe('the stereographic picture meshes', () => {
   const plane = new THREE.Group();
   const sphere = new THREE.Group();
   const pic = createPictureMesh(plane, sphere);
-  pic.lift([1, 0, 0], [0, 1, 0], [0, 0, 1], toPlane);
-  // Added in order: per batch (the grid, then the F) the plane's mesh and the ghost's.
-  const [gridPlane, gridGhost, fPlane, fGhost] = plane.children as THREE.Mesh[];
+  pic.lift([0, 0]);
+  // Added in order: per batch (the grid, then the F) the ghost's mesh and the plane's.
+  const [gridGhost, gridPlane, fGhost, fPlane] = plane.children as THREE.Mesh[];
   const [gridSphere, fSphere] = sphere.children as THREE.Mesh[];
 
   it('draws the plane as the rotation seen from the pole, p(R_q p⁻¹(ζ)), inside the disc', () => {
     fc.assert(
       fc.property(unitQuat, (q) => {
-        pic.move(mobiusOfQuatFromPole(q, [0, 0, 1]), R, toPlane);
+        pic.move(mobiusOfQuat(q), R);
         for (const [mesh, accent] of [
           [gridPlane, false],
           [fPlane, true],
@@ -119,5 +107,34 @@ describe('the stereographic picture meshes', () => {
         want.forEach((v, j) => expect(ghosts[k][j]).toBeCloseTo(v, 5));
       });
     }
+  });
+});
+
+describe('the stereographic picture: before and after', () => {
+  it('draws the picture moved (plane and sphere) in q’s colour and its ghost in the body’s grey; the sphere’s grid faint', () => {
+    const plane = new THREE.Group();
+    const sphere = new THREE.Group();
+    createPictureMesh(plane, sphere);
+    const [gridGhost, gridPlane, fGhost, fPlane] = plane.children as THREE.Mesh[];
+    const [gridSphere, fSphere] = sphere.children as THREE.Mesh[];
+    const color = (m: THREE.Mesh) => `#${(m.material as THREE.MeshBasicMaterial).color.getHexString()}`;
+    const opacity = (m: THREE.Mesh) => (m.material as THREE.MeshBasicMaterial).opacity;
+    for (const m of [gridPlane, fPlane, gridSphere, fSphere]) expect(color(m)).toBe(COLORS.q.toLowerCase());
+    for (const m of [gridGhost, fGhost]) expect(color(m)).toBe(COLORS.body.toLowerCase());
+    expect(opacity(gridSphere)).toBeLessThan(0.5);
+    expect(opacity(gridPlane)).toBeGreaterThan(0.9);
+  });
+
+  it('lifts onto the sphere over c: each lifted point is p⁻¹(ζ − c), in the sphere’s own frame', () => {
+    const plane = new THREE.Group();
+    const sphere = new THREE.Group();
+    const pic = createPictureMesh(plane, sphere);
+    const c: [number, number] = [0.5, -0.25];
+    pic.lift(c);
+    const [, fSphere] = sphere.children as THREE.Mesh[];
+    const stem = samplePicture().find((p) => p.accent)!;
+    const segs = drawn(fSphere);
+    const a = inverseStereographicS2([stem.zeta[0] - c[0], stem.zeta[1] - c[1]]);
+    a.forEach((v, k) => expect(segs[0][k]).toBeCloseTo(v, 5));
   });
 });

@@ -93,15 +93,32 @@ describe('stereographic scene: derived values', () => {
     expect(id.fixedPoints).toEqual([]);
   });
 
-  it('step 4: the print’s map from N is not Euclidean, the map from the pole on the axis is', () => {
+  it('step 4: the one projection’s map fixes c and −1/c̄ and moves ∞; the sphere over c turns the plane about c', () => {
     const d = scene.derive(stepSnap(4));
     expect(d.euclidean).toBe(false);
-    expect(d.poleOnAxis).toBe(true);
-    expect(d.poleEuclidean).toBe(true);
-    const off = scene.derive(
-      snap({ ...(STEPS[3].preset as Record<string, ParamValue>), pole: [0, 0, 1] }, { step: 4 }),
-    );
-    expect(off.poleEuclidean).toBe(false);
+    const c = d.centre as [number, number];
+    expect(c[0]).toBeCloseTo(0.5, 12);
+    expect(c[1]).toBeCloseTo(0, 12);
+    const anti = d.antiCentre as [number, number];
+    expect(anti[0]).toBeCloseTo(-2, 12);
+    for (const z of [c, anti]) {
+      const w = mobiusApply(mob(d), z)!;
+      expect(Math.hypot(w[0] - z[0], w[1] - z[1])).toBeLessThan(1e-12);
+    }
+    expect(d.infinityImage).not.toBeNull();
+    // The sphere over c: ζ ↦ c + e^{iα}(ζ − c), α the turn of M_q at c (−60° for this q)
+    expect(d.centreTurnDeg as number).toBeCloseTo(-60, 9);
+    const m = d.centreMobius as Record<string, [number, number]>;
+    const rot = [...m.a, ...m.b, ...m.c, ...m.d];
+    const w = mobiusApply(rot, [1.5, 0])!;
+    expect(w[0]).toBeCloseTo(1, 12);
+    expect(w[1]).toBeCloseTo(-Math.sqrt(3) / 2, 12);
+    // The polar axis: c = 0 and the map a rotation about 0
+    const polar = scene.derive(snap({ q: [Math.SQRT1_2, 0, 0, Math.SQRT1_2] }, { step: 4 }));
+    expect(polar.euclidean).toBe(true);
+    expect(Math.hypot(...(polar.centre as [number, number]))).toBe(0);
+    expect(polar.antiCentre).toBeNull();
+    expect(polar.infinityImage).toBeNull();
   });
 
   it('fibres: each point of a projected fibre, lifted back to S³, maps to its base point under h', () => {
@@ -214,12 +231,26 @@ describe('stereographic scene: text in both languages', () => {
     expect(PANEL.claim.en).toMatch(/^“.*”$/);
   });
 
-  it('the erratum on “with any centre” is said politely, beside the correction', () => {
+  it('the erratum on “with any centre” is said politely, beside the reading that holds', () => {
     const l = scene.derivation(stepSnap(4)).find((x) => x.erratum)!;
     expect(l.highlight).toBe(true);
     expect(l.erratum!.en).toMatch(/with any centre/);
-    expect(l.erratum!.en).toMatch(/pole moved onto the axis/);
-    expect(l.erratum!.es).toMatch(/llevar el polo al eje/);
+    expect(l.erratum!.en).toMatch(/names no pole/);
+    expect(l.erratum!.en).toMatch(/sphere placed over it/);
+    expect(l.erratum!.es).toMatch(/no nombra ningún polo/);
+    expect(l.erratum!.es).toMatch(/esfera colocada sobre él/);
+    // Nothing says the pole on the axis gives another centre, nor calls the lecture's pole N.
+    const all = [1, 2, 3, 4, 5].flatMap((st) =>
+      scene.derivation(stepSnap(st)).flatMap((x) => [x.title?.en, x.note?.en, x.erratum?.en]),
+    );
+    const text = [
+      ...all,
+      ...Object.values(PANEL).map((t) => t.en),
+      ...Object.values(VIEW).map((t) => t.en),
+    ].join(' ');
+    expect(text).not.toMatch(
+      /pole (must )?move[sd]? onto the (rotation’s )?axis|pole follows the axis|As printed|print’s single projection/,
+    );
   });
 });
 
@@ -234,9 +265,41 @@ describe('stereographic: the picture step 3 moves', () => {
       expect(p.zeta).toHaveLength(2 * p.count);
       expect(p.count).toBeLessThanOrEqual(PICTURE_MAX_SAMPLES);
     }
-    // The F's stem runs from (−0.3, −0.6) to (−0.3, 0.6).
+    // The F's stem runs from (−1, −2) to (−1, −0.5): in front of the spheres, away from ζ = 0.
     const stem = pieces.find((p) => p.accent)!;
-    expect([stem.zeta[0], stem.zeta[1]]).toEqual([-0.3, -0.6]);
-    expect([stem.zeta[2 * stem.count - 2], stem.zeta[2 * stem.count - 1]]).toEqual([-0.3, 0.6]);
+    expect([stem.zeta[0], stem.zeta[1]]).toEqual([-1, -2]);
+    expect([stem.zeta[2 * stem.count - 2], stem.zeta[2 * stem.count - 1]]).toEqual([-1, -0.5]);
+  });
+});
+
+describe('stereographic: notation as typeset, and one meaning per letter', () => {
+  it('writes no e-notation and no bare a0 … a3 in any step, language or table', () => {
+    const texts = [1, 2, 3, 4, 5].flatMap((step) =>
+      (['en', 'es'] as const).flatMap((lang) => {
+        const s = stepSnap(step, lang);
+        return [
+          scene.describe(s),
+          ...scene
+            .derivation(s)
+            .flatMap((l) => [l.title, l.note, l.erratum].filter(Boolean).map((t) => t![lang])),
+        ];
+      }),
+    );
+    texts.push(...[PANEL, DESCRIBE, VIEW].flatMap((rec) => Object.values(rec).flatMap((t) => [t.en, t.es])));
+    for (const t of texts) {
+      expect(t).not.toMatch(/\d(\.\d+)?e[-+]?\d/);
+      expect(t).not.toMatch(/\ba[0-3]\b/);
+    }
+  });
+
+  it('the Möbius map is written in z and w (q’s complex parts) of ζ (the plane’s variable): no a, b, c, d coefficients', () => {
+    for (const step of [1, 2, 3, 4, 5]) {
+      const lines = scene.derivation(stepSnap(step));
+      const tex = lines.map((l) => l.tex).join(' ');
+      // c is the centre alone, d the circle's offset alone
+      expect(tex).not.toMatch(/c\\zeta|\{c\s*\\zeta|ad - bc|d = \\bar a|c = -\\bar b/);
+      // the plane's variable is ζ everywhere, z only q's complex part
+      expect(tex).not.toMatch(/\\operatorname\{Re\} z|p\^\{-1\}\(z\)|z = p\(x\)/);
+    }
   });
 });

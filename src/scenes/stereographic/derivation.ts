@@ -3,9 +3,9 @@
  * user text; the prose, in both languages, is the catalogue's DERIVATION table (strings.json). Spanish TeX
  * writes "sen" and has no English inside \text{}.
  */
-import { gathered, num, quatTex, sinTex, textTex, vecTex } from '../../kit/tex';
+import { degTex, gathered, num, quatTex, sinTex, textTex, vecTex } from '../../kit/tex';
 import type { DerivationLine, Lang } from '../../kit/types';
-import type { Complex, Mobius, PlaneCurve, SpaceCurve } from '../../math';
+import type { Complex, PlaneCurve, SpaceCurve } from '../../math';
 import type { StereoModel, StereoSnapshot } from './model';
 import { DERIVATION, DERIVATION_TEX as W } from './strings';
 
@@ -14,7 +14,7 @@ const STEP_HIGHLIGHT: readonly (readonly string[])[] = [
   ['ladder', 's1'],
   ['s2', 'circle'],
   ['c2', 'mobius', 'fixed'],
-  ['anyCentre', 'pole'],
+  ['anyCentre', 'onePole'],
   ['hopf', 'fibre'],
 ];
 
@@ -31,15 +31,15 @@ export function cTex(z: Complex | null, digits = 3, unit = 'i'): string {
   return re === '0' ? `${z[1] < 0 ? '-' : ''}${im}\\,${unit}` : `${re} ${sign} ${im}\\,${unit}`;
 }
 
-function coef(m: Mobius, i: number): Complex {
-  return [m[2 * i], m[2 * i + 1]];
-}
-
-function curveTex(k: PlaneCurve, lang: Lang): string {
-  if (k.kind === 'circle') return `|z - (${cTex(k.centre)})| = ${num(k.radius)}`;
+/** The rows that give the image p(C): a circle, or a line (said in words on a row of its own). */
+function curveRows(k: PlaneCurve, lang: Lang): string[] {
+  if (k.kind === 'circle') return [`p(C):\\quad |\\zeta - (${cTex(k.centre)})| = ${num(k.radius)}`];
   const n: Complex = [-k.direction[1], k.direction[0]];
   const d = k.point[0] * n[0] + k.point[1] * n[1];
-  return `${num(n[0])}\\,\\operatorname{Re} z + ${num(n[1])}\\,\\operatorname{Im} z = ${num(d)}\\quad (${textTex(W.aLine, lang)})`;
+  return [
+    `p(C):\\quad ${num(n[0])}\\,\\operatorname{Re} \\zeta + ${num(n[1])}\\,\\operatorname{Im} \\zeta = ${num(d)}`,
+    `(${textTex(W.aLine, lang)})`,
+  ];
 }
 
 function spaceCurveTex(k: SpaceCurve, lang: Lang): string {
@@ -83,8 +83,8 @@ function projectionLines(m: StereoModel, lang: Lang, out: Keyed[]): void {
     title: DERIVATION.s2Title,
     get tex() {
       return gathered(
-        `z = p(x) = \\dfrac{x_1 + i\\,x_2}{1 - x_3}`,
-        `x = p^{-1}(z) = \\dfrac{(2\\operatorname{Re} z,\\ 2\\operatorname{Im} z,\\ |z|^2 - 1)}{|z|^2 + 1}`,
+        `\\zeta = p(x) = \\dfrac{x_1 + i\\,x_2}{1 - x_3}`,
+        `x = p^{-1}(\\zeta) = \\dfrac{(2\\operatorname{Re} \\zeta,\\ 2\\operatorname{Im} \\zeta,\\ |\\zeta|^2 - 1)}{|\\zeta|^2 + 1}`,
       );
     },
     note: DERIVATION.s2Note,
@@ -96,9 +96,10 @@ function projectionLines(m: StereoModel, lang: Lang, out: Keyed[]): void {
     title: DERIVATION.circleTitle,
     get tex() {
       return gathered(
-        `C = \\{x \\in S^2 : \\mathbf n\\cdot x = d\\},\\quad \\mathbf n = ${vecTex(n)},\\ d = ${num(m.circle.offset)}`,
-        `(n_3 - d)\\,|z|^2 + 2(n_1 \\operatorname{Re} z + n_2 \\operatorname{Im} z) - (n_3 + d) = 0`,
-        `p(C):\\quad ${curveTex(m.circle.image, lang)}`,
+        `C = \\{x \\in S^2 : \\mathbf n\\cdot x = d\\}`,
+        `\\mathbf n = ${vecTex(n)},\\quad d = ${num(m.circle.offset)}`,
+        `(n_3 - d)\\,|\\zeta|^2 + 2(n_1 \\operatorname{Re} \\zeta + n_2 \\operatorname{Im} \\zeta) - (n_3 + d) = 0`,
+        ...curveRows(m.circle.image, lang),
       );
     },
     note: DERIVATION.circleNote,
@@ -106,9 +107,9 @@ function projectionLines(m: StereoModel, lang: Lang, out: Keyed[]): void {
 }
 
 /** The rotation of q as a Möbius map, its fixed points, and the claim of “any centre” (steps 3 and 4). */
-function mobiusLines(m: StereoModel, lang: Lang, out: Keyed[]): void {
-  const mq = m.mobius;
-  const [a, b, c, d] = [coef(mq, 0), coef(mq, 1), coef(mq, 2), coef(mq, 3)];
+function mobiusLines(m: StereoModel, out: Keyed[]): void {
+  const z: Complex = [m.mobius[0], m.mobius[1]];
+  const w: Complex = [-m.mobius[2], -m.mobius[3]];
   const q = m.q;
   out.push({
     key: 'c2',
@@ -116,8 +117,8 @@ function mobiusLines(m: StereoModel, lang: Lang, out: Keyed[]): void {
     get tex() {
       return gathered(
         `q = ${quatTex(q)} = z + w\\,j`,
-        `z = a_0 + a_3\\,k = ${cTex(a, 3, 'k')}`,
-        `w = a_2 - a_1\\,k = ${cTex([q[2], -q[1]], 3, 'k')}`,
+        `z = a_0 + a_3\\,k = ${cTex(z, 3, 'k')}`,
+        `w = a_2 - a_1\\,k = ${cTex(w, 3, 'k')}`,
       );
     },
     note: DERIVATION.c2Note,
@@ -128,11 +129,8 @@ function mobiusLines(m: StereoModel, lang: Lang, out: Keyed[]): void {
     title: DERIVATION.mobiusTitle,
     get tex() {
       return gathered(
-        `M_q(\\zeta) = \\dfrac{a\\zeta + b}{c\\zeta + d} = \\dfrac{z\\,\\zeta - w}{\\bar w\\,\\zeta + \\bar z}`,
-        `M_q(p(x)) = p(R_q\\,x)`,
-        `a = ${cTex(a)},\\quad b = ${cTex(b)}`,
-        `c = -\\bar b = ${cTex(c)},\\quad d = \\bar a = ${cTex(d)}`,
-        `ad - bc = |a|^2 + |b|^2 = ${num(a[0] ** 2 + a[1] ** 2 + b[0] ** 2 + b[1] ** 2, 6)}`,
+        `M_q(\\zeta) = \\dfrac{z\\,\\zeta - w}{\\bar w\\,\\zeta + \\bar z},\\quad M_q(p(x)) = p(R_q\\,x)`,
+        `|z|^2 + |w|^2 = ${num(z[0] ** 2 + z[1] ** 2 + w[0] ** 2 + w[1] ** 2, 6)}`,
       );
     },
     note: DERIVATION.mobiusNote,
@@ -144,39 +142,45 @@ function mobiusLines(m: StereoModel, lang: Lang, out: Keyed[]): void {
     title: DERIVATION.fixedTitle,
     get tex() {
       return fp
-        ? `\\mathbf u = ${vecTex(m.axis)},\\quad p(\\mathbf u) = ${cTex(m.axisImages[0])},\\quad p(-\\mathbf u) = ${cTex(m.axisImages[1])}`
+        ? gathered(
+            `\\mathbf u = ${vecTex(m.axis)}`,
+            `p(\\mathbf u) = ${cTex(m.axisImages[0])},\\quad p(-\\mathbf u) = ${cTex(m.axisImages[1])}`,
+          )
         : `q = \\pm 1:\\ M_q = \\mathrm{id}`;
     },
     note: DERIVATION.fixedNote,
   });
+}
 
+/** Step 4: the lecture's “with any centre”, the sphere over c beside the one projection's map. */
+function centreLines(m: StereoModel, lang: Lang, out: Keyed[]): void {
+  const alpha = degTex(m.centreTurnRad);
   out.push({
     key: 'anyCentre',
     title: DERIVATION.anyCentreTitle,
     get tex() {
       return gathered(
-        `b = 0 \\iff \\mathbf u = \\pm N \\iff M_q(\\zeta) = a^2\\,\\zeta`,
-        `b = ${cTex(b)}:\\ ${m.euclidean ? `${textTex(W.rotationAbout0, lang)}\\ 0` : textTex(W.notEuclidean, lang)}`,
-        `\\zeta \\mapsto e^{i\\alpha}(\\zeta - c) + c\\ ${textTex(W.fixes, lang)}\\ c\\ ${textTex(W.and, lang)}\\ \\infty = p(N)`,
-        `c \\ne 0 \\implies p^{-1}(c) \\ne -N`,
+        `c = ${cTex(m.centre)}:\\quad p_c(x) = c + p(x - c)`,
+        `R(\\alpha, \\mathbf k)\\ ${textTex(W.about, lang)}\\ c:\\quad \\zeta \\mapsto c + e^{i\\alpha}(\\zeta - c)`,
+        `\\alpha = ${alpha}`,
       );
     },
     note: DERIVATION.anyCentreNote,
     erratum: DERIVATION.anyCentreErratum,
   });
 
-  const pm = m.poleMobius;
   out.push({
-    key: 'pole',
-    title: DERIVATION.poleTitle,
+    key: 'onePole',
+    title: DERIVATION.onePoleTitle,
     get tex() {
       return gathered(
-        `P = ${vecTex(m.pole)},\\quad \\mathbf u = ${vecTex(m.axis)}`,
-        `M^P_q(\\zeta) = \\dfrac{a_P\\,\\zeta + b_P}{c_P\\,\\zeta + d_P}`,
-        `a_P = ${cTex(coef(pm, 0))},\\quad b_P = ${cTex(coef(pm, 1))}`,
+        `M_q(c) = c,\\quad M_q'(c) = e^{i\\alpha}`,
+        `M_q(-1/\\bar c) = -1/\\bar c = ${cTex(m.antiCentre)}`,
+        `M_q(\\infty) = z/\\bar w = ${cTex(m.infinityImage)}`,
+        `w = 0 \\iff \\mathbf u = \\pm N \\iff c = 0`,
       );
     },
-    note: m.poleEuclidean ? DERIVATION.poleOnAxisNote : DERIVATION.poleOffAxisNote,
+    note: m.euclidean ? DERIVATION.onePolarNote : DERIVATION.onePoleNote,
   });
 }
 
@@ -189,7 +193,7 @@ function hopfLines(m: StereoModel, lang: Lang, out: Keyed[]): void {
     get tex() {
       return gathered(
         `h(q) = q\\,i\\,\\bar q = R_q(i) \\in S^2`,
-        `h^{-1}(\\mathbf b) = \\{\\, q_0 (\\cos\\varphi + i\\,${sin}\\varphi) \\,\\},\\quad h(q_0) = \\mathbf b`,
+        `h^{-1}(\\mathbf b) = \\{\\, q_0 (\\cos\\psi + i\\,${sin}\\psi) \\,\\},\\quad h(q_0) = \\mathbf b`,
       );
     },
     note: DERIVATION.hopfNote,
@@ -211,7 +215,8 @@ function hopfLines(m: StereoModel, lang: Lang, out: Keyed[]): void {
 function lines(m: StereoModel, lang: Lang): Keyed[] {
   const out: Keyed[] = [];
   projectionLines(m, lang, out);
-  mobiusLines(m, lang, out);
+  mobiusLines(m, out);
+  centreLines(m, lang, out);
   hopfLines(m, lang, out);
   return out;
 }

@@ -39,17 +39,18 @@ export function describe(snap: StereoSnapshot): string {
         q: fmtQuat(m.q),
         angle: fmtDeg(m.angleRad),
         u: fmtVec(m.axis),
-        a: fmtComplex([m.mobius[0], m.mobius[1]]),
-        b: fmtComplex([m.mobius[2], m.mobius[3]]),
+        // z (k read as i) is the map's a, and w its −b
+        z: fmtComplex([m.mobius[0], m.mobius[1]]),
+        w: fmtComplex([-m.mobius[2], -m.mobius[3]]),
         fixed: m.fixedPoints
           ? `${fmtComplex(m.fixedPoints[0])}, ${fmtComplex(m.fixedPoints[1])}`
           : DESCRIBE.identity[L],
       });
     case 4:
       return fill(DESCRIBE.s4[L], {
+        c: fmtComplex(m.centre),
+        alpha: fmtDeg(m.centreTurnRad),
         left: (m.euclidean ? PANEL.euclideanYes : PANEL.euclideanNo)[L],
-        right: (m.poleEuclidean ? PANEL.euclideanYes : PANEL.euclideanNo)[L],
-        pole: fmtVec(m.pole),
       });
     default:
       return fill(DESCRIBE.s5[L], { n: m.base.length });

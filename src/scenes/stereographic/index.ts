@@ -1,7 +1,8 @@
 /**
- * Scene `stereographic` (lecture 2.1's "stereographic projection(s)"): S¹ → ℝ, S² → ℂ, rotations of
- * S² as Möbius maps, the print's "with any centre" corrected, and the Hopf fibration of S³. Small: it
- * is in the main chunk; `load` brings the rest as the scene's own chunk.
+ * Scene `stereographic` (lecture 2.1's "stereographic projection(s)"): S¹ → ℝ, S² → ℂ, the
+ * lecture's "with any centre" read as the sphere placed over the centre, and, beyond the lecture,
+ * rotations of S² as Möbius maps and the Hopf fibration of S³. Small: it is in the main chunk; `load`
+ * brings the rest as the scene's own chunk.
  */
 import { defineScene } from '../../kit/types';
 import { PARAMS, STEPS } from './params';
@@ -11,8 +12,8 @@ export default defineScene({
   order: 6,
   title: { en: 'Stereographic projections', es: 'Proyecciones estereográficas' },
   summary: {
-    en: 'S¹ → ℝ, S² → ℂ, rotations as Möbius maps, the Hopf fibration (2.1)',
-    es: 'S¹ → ℝ, S² → ℂ, giros como transformaciones de Möbius, la fibración de Hopf (2.1)',
+    en: 'S¹ → ℝ, S² → ℂ and “with any centre” (2.1); beyond the lecture, rotations as Möbius maps and the Hopf fibration',
+    es: 'S¹ → ℝ, S² → ℂ y «con cualquier centro» (2.1); más allá del texto, giros como transformaciones de Möbius y la fibración de Hopf',
   },
   params: PARAMS,
   steps: STEPS,

@@ -8,11 +8,14 @@ const GRID_STEP = 0.5;
 const GRID_HALF = 3;
 const GRID_SAMPLES = 81;
 const F_SAMPLES = 41;
-/** The letter F: three strokes in the plane. */
+/**
+ * The letter F: three strokes in the plane, in front of the spheres (Im ζ < 0 is towards the
+ * camera), away from the centre that the sphere stands over and would hide from above.
+ */
 const F_STROKES: readonly (readonly [number, number, number, number])[] = [
-  [-0.3, -0.6, -0.3, 0.6],
-  [-0.3, 0.6, 0.35, 0.6],
-  [-0.3, 0.1, 0.2, 0.1],
+  [-1, -2, -1, -0.5],
+  [-1, -0.5, -0.2, -0.5],
+  [-1, -1.2, -0.4, -1.2],
 ];
 
 /** The most samples of any piece. */

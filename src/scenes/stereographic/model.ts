@@ -7,27 +7,23 @@ import {
   circleImageS2,
   fibreCurve,
   isEuclideanRotation,
+  mobiusApply,
   mobiusFixedPoints,
   mobiusOfQuat,
-  mobiusOfQuatFromPole,
-  poleFrame,
   stereographicS1,
   stereographicS2,
   toAxisAngle,
   type Mobius,
   type MutComplex,
-  type MutQuat,
   type MutVec3,
   type PlaneCurve,
   type SpaceCurve,
   type Vec3,
 } from '../../math';
+import { centreOf, rotationAbout, turnAt } from './model-centre';
 import type { Params } from './params';
 
 export type StereoSnapshot = Snapshot<Params, StereoModel>;
-
-/** A pole on the axis within this angle (radians) counts as "on the axis". */
-export const ON_AXIS_RAD = 1e-6;
 
 export interface StereoModel {
   /** Step 1: the point x = (cos φ, sin φ) of S¹ and its image x₁/(1 − x₂) (null at N). */
@@ -43,14 +39,17 @@ export interface StereoModel {
   /** p(u) and p(−u) (null for ∞), or null for the identity. */
   readonly fixedPoints: [MutComplex | null, MutComplex | null] | null;
   readonly euclidean: boolean;
-  /** Step 4: the unit pole P, its frame r (R_r N = P), the map M^P_q and whether P is on the axis. */
-  readonly pole: MutVec3;
-  readonly poleFrame: MutQuat;
-  readonly poleMobius: Mobius;
-  readonly poleEuclidean: boolean;
-  readonly poleOnAxis: boolean;
   /** Where the axis' ends go under p: p(u), p(−u) (null at ∞). */
   readonly axisImages: [MutComplex | null, MutComplex | null];
+  /**
+   * Step 4: the centre c (model-centre.ts `centreOf`: p of the axis's lower end, 0 for q = ±1), the
+   * other fixed point −1/c̄ (null when c = 0: ∞), the turn α of M_q at c, and where M_q sends ∞
+   * (null: ∞ itself, the map a rotation of the plane about 0).
+   */
+  readonly centre: MutComplex;
+  readonly antiCentre: MutComplex | null;
+  readonly centreTurnRad: number;
+  readonly infinityImage: MutComplex | null;
   /** Step 5: the base points (unit) and their projected fibres. */
   readonly base: MutVec3[];
   readonly fibres: SpaceCurve[];
@@ -66,11 +65,6 @@ export function circlePlane(kind: Params['circle'], placeDeg: number): { normal:
   const nz = Math.cos(t);
   const l = Math.hypot(nx, nz);
   return { normal: [nx / l, 0, nz / l], offset: nz / l };
-}
-
-function unit(v: readonly number[]): MutVec3 {
-  const l = Math.hypot(v[0], v[1], v[2]);
-  return l > 0 ? [v[0] / l, v[1] / l, v[2] / l] : [0, 0, 1];
 }
 
 /**
@@ -124,12 +118,12 @@ export function model(state: SceneState<Params>): StereoModel {
   const fixedPoints = mobiusFixedPoints(mobius);
   const euclidean = isEuclideanRotation(mobius);
 
-  const pole = unit(p.pole);
-  const frame = poleFrame(pole);
-  const poleMobius = mobiusOfQuatFromPole(q, pole);
-  const cosPA = Math.abs(pole[0] * axis[0] + pole[1] * axis[1] + pole[2] * axis[2]);
-  const identity = aa.angleRad === 0 || aa.angleRad === 2 * Math.PI;
-  const poleOnAxis = !identity && Math.acos(Math.min(1, cosPA)) < ON_AXIS_RAD;
+  const centre = centreOf(q) ?? [0, 0];
+  const r2 = centre[0] * centre[0] + centre[1] * centre[1];
+  const antiCentre: MutComplex | null = r2 > 0 ? [-centre[0] / r2, -centre[1] / r2] : null;
+  const atInfinity = mobiusApply(mobius, null);
+  const infinityImage =
+    atInfinity && Number.isFinite(atInfinity[0]) && Number.isFinite(atInfinity[1]) ? atInfinity : null;
   const axisImages: [MutComplex | null, MutComplex | null] = [
     stereographicS2(axis),
     stereographicS2([-axis[0], -axis[1], -axis[2]]),
@@ -146,12 +140,11 @@ export function model(state: SceneState<Params>): StereoModel {
     mobius,
     fixedPoints,
     euclidean,
-    pole,
-    poleFrame: frame,
-    poleMobius,
-    poleEuclidean: isEuclideanRotation(poleMobius, 1e-9),
-    poleOnAxis,
     axisImages,
+    centre,
+    antiCentre,
+    centreTurnRad: fixedPoints === null ? 0 : turnAt(mobius, centre),
+    infinityImage,
     base,
     fibres,
   };
@@ -190,10 +183,11 @@ export function derive(snap: StereoSnapshot): Record<string, unknown> {
     fixedPoints: m.fixedPoints ? [fp(m.fixedPoints[0]), fp(m.fixedPoints[1])] : [],
     identity: m.fixedPoints === null,
     euclidean: m.euclidean,
-    pole: [...m.pole],
-    poleMobius: mobiusJson(m.poleMobius),
-    poleEuclidean: m.poleEuclidean,
-    poleOnAxis: m.poleOnAxis,
+    centre: [...m.centre],
+    antiCentre: m.antiCentre ? [...m.antiCentre] : null,
+    centreTurnDeg: (m.centreTurnRad * 180) / Math.PI,
+    infinityImage: m.infinityImage ? [...m.infinityImage] : null,
+    centreMobius: mobiusJson(rotationAbout(m.centre, m.centreTurnRad)),
     base: m.base.map((b) => [...b]),
     fibres: m.fibres.map(curveJson),
   };

@@ -1,9 +1,10 @@
 /**
  * The scene's own panel (DOM only): the ladder S¹ → ℝ, S² → ℂ, S³ → ℝ³ as three small figures (the
- * current rung marked), a hint for the step, Play, and per step: the claim and its correction side
- * by side with the pole buttons (step 4), the base-point presets (step 5).
+ * current rung marked), a hint for the step, Play, and per step: the claim and how it holds side by
+ * side, with what each of the two pictures shows (step 4), the base-point presets (step 5).
  */
-import { fill } from '../../kit/format';
+import { fill, fmtDeg } from '../../kit/format';
+import { fmtComplex } from './describe';
 import { h, svg } from '../../kit/dom';
 import type { Lang } from '../../kit/types';
 import type { StereoSnapshot } from './model';
@@ -13,8 +14,6 @@ export type BasePreset = 'one' | 'circle' | 'few' | 'clear';
 
 export interface PanelHandlers {
   play(): void;
-  followAxis(): void;
-  poleNorth(): void;
   basePreset(kind: BasePreset): void;
 }
 
@@ -85,17 +84,13 @@ export function createPanel(host: HTMLElement, on: PanelHandlers): Panel {
     tx(h('h3', { class: 'st-heading' }), 'fixHeading'),
     tx(h('p'), 'fix'),
   );
-  const follow = tx(h('button', { type: 'button', class: 'st-follow' }), 'followAxis');
-  const north = tx(h('button', { type: 'button', class: 'st-north' }), 'poleNorth');
-  follow.addEventListener('click', () => on.followAxis());
-  north.addEventListener('click', () => on.poleNorth());
-  const status = h('p', { class: 'st-status', role: 'status' });
+  const leftStatus = h('p', { class: 'st-status' });
+  const rightStatus = h('p', { class: 'st-status' });
   const step4 = h(
     'section',
     { class: 'st-step4' },
     h('div', { class: 'st-columns' }, claim, fix),
-    h('div', { class: 'st-buttons' }, follow, north),
-    status,
+    h('div', { class: 'st-statuses', role: 'status' }, leftStatus, rightStatus),
   );
 
   const presetButtons = (
@@ -139,8 +134,10 @@ export function createPanel(host: HTMLElement, on: PanelHandlers): Panel {
       step4.hidden = snap.step !== 4;
       step5.hidden = snap.step !== 5;
       const m = snap.model;
-      const what = (e: boolean): string => (e ? PANEL.euclideanYes : PANEL.euclideanNo)[lang];
-      status.textContent = `${fill(PANEL.leftMap[lang], { what: what(m.euclidean) })} ${fill(PANEL.rightMap[lang], { what: what(m.poleEuclidean) })}`;
+      const alpha = fmtDeg(m.centreTurnRad);
+      const what = (m.euclidean ? PANEL.euclideanYes : PANEL.euclideanNo)[lang];
+      leftStatus.textContent = fill(PANEL.leftMap[lang], { alpha, what });
+      rightStatus.textContent = fill(PANEL.rightMap[lang], { alpha, c: fmtComplex(m.centre) });
       count.textContent = fill(PANEL.baseCount[lang], { n: m.base.length });
     },
     dispose() {

@@ -41,13 +41,6 @@ export const PARAMS = {
     nonzero: true,
     normalize: true,
   },
-  pole: {
-    kind: 'vec3',
-    label: { en: 'Pole P (step 4)', es: 'Polo P (paso 4)' },
-    default: [0, 0, 1],
-    nonzero: true,
-    maxAbs: 1,
-  },
   base: {
     kind: 'vec3list',
     label: { en: 'Base points (step 5)', es: 'Puntos base (paso 5)' },
@@ -60,8 +53,12 @@ export const PARAMS = {
 
 export type Params = ParamsOf<typeof PARAMS>;
 
-/** Step 4's rotation: 90° about u = (0.8, 0, −0.6), whose end projects to c = 0.5. */
-const TILTED_Q = [Math.SQRT1_2, 0.8 * Math.SQRT1_2, 0, -0.6 * Math.SQRT1_2] as const;
+/**
+ * Step 4's rotation: 60° about u = (0.8, 0, −0.6), whose lower end projects to the centre c = 0.5
+ * (and the other to −1/c̄ = −2, inside the drawn disc too). Not a quarter turn, which would take
+ * the square grid onto itself and hide the turn about c.
+ */
+const TILTED_Q = [Math.sqrt(3) / 2, 0.4, 0, -0.3] as const;
 
 export const STEPS: readonly StepSpec<Params>[] = [
   {
@@ -77,8 +74,8 @@ export const STEPS: readonly StepSpec<Params>[] = [
     preset: { q: [0.5, 0.5, 0.5, 0.5] },
   },
   {
-    title: { en: '“With any centre”: the pole on the axis', es: '«Con cualquier centro»: el polo en el eje' },
-    preset: { q: TILTED_Q, pole: [0.8, 0, -0.6] },
+    title: { en: '“With any centre”: the sphere over c', es: '«Con cualquier centro»: la esfera sobre c' },
+    preset: { q: TILTED_Q },
   },
   {
     title: { en: 'S³ → ℝ³ and the Hopf fibration', es: 'S³ → ℝ³ y la fibración de Hopf' },

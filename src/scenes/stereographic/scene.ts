@@ -2,23 +2,14 @@
  * Scene `stereographic`: the module the shell loads (its own chunk). It wires the view (view.ts) and
  * the panel (panel.ts) to the state and says what moves, on the view's motion clock (`host.motion`):
  * a step reached by keys plays towards its preset (the point of S¹, the circle, the rotation from
- * the identity; the pole gliding onto the axis), and a drag (the point of S¹, the circle on S²) is a
+ * the identity), and a drag (the point of S¹, the circle on S²) is a
  * motion that runs until the pointer lets go. The clock owns the time, the live values (the
  * derivation, the readout and `qlab:state` follow the frame) and the commit at the end; a pause
  * commits the frame on screen. Clicks on the small S² of step 5 add base points.
  */
 import type { Motion, MotionClock } from '../../kit/motion';
 import type { SceneChange, SceneMount } from '../../kit/types';
-import {
-  rotate,
-  shortestTurn,
-  slerp,
-  stereographicS1,
-  type MutQuat,
-  type MutVec3,
-  type Quat,
-  type Vec3,
-} from '../../math';
+import { slerp, stereographicS1, type MutQuat, type Quat } from '../../math';
 import { createLabelLayer } from '../../render/labels';
 import { capturePointers } from '../../render/pointer';
 import type { Viewport } from '../../render/viewport';
@@ -33,7 +24,7 @@ export { derivation } from './derivation';
 export { describe } from './describe';
 
 /** How long each step's animation plays. */
-const DURATION_MS = { angle: 2500, place: 2000, q: 3000, pole: 1500 } as const;
+const DURATION_MS = { angle: 2500, place: 2000, q: 3000 } as const;
 /** Where step 1's point and step 2's circle start their animations. */
 const ANGLE_FROM_DEG = -90;
 const PLACE_FROM_DEG = -60;
@@ -44,16 +35,14 @@ type GlideKind = keyof typeof DURATION_MS;
 /** A glide of one parameter from `from` to `to`; `extra` is committed with it (a step's whole preset). */
 interface Glide {
   readonly kind: GlideKind;
-  /** Numbers for angle/place; unit quaternions (q) or vectors (pole) as arrays. */
-  readonly from: number | Quat | Vec3;
-  readonly to: number | Quat | Vec3;
+  /** Numbers for angle/place; unit quaternions (q) as arrays. */
+  readonly from: number | Quat;
+  readonly to: number | Quat;
   readonly extra: Partial<Params>;
 }
 
 const ID: Quat = [1, 0, 0, 0];
-const _turn: MutQuat = [1, 0, 0, 0];
 const _part: MutQuat = [1, 0, 0, 0];
-const _pole: MutVec3 = [0, 0, 1];
 
 function basePreset(kind: BasePreset): number[] {
   if (kind === 'clear') return [];
@@ -70,17 +59,13 @@ function basePreset(kind: BasePreset): number[] {
 
 /**
  * The frame's values as parameters, rewritten in place each frame (the clock's `live`). The shell
- * keeps the arrays it was given at its live tick (the snapshot shown), so after each tick the next
- * frames write into the other of two arrays: the one shown is never written under it.
+ * keeps the array it was given at its live tick (the snapshot shown), so after each tick the next
+ * frames write q into the other of two arrays: the one shown is never written under it.
  */
 function createLiveValues() {
   const qs: [MutQuat, MutQuat] = [
     [1, 0, 0, 0],
     [1, 0, 0, 0],
-  ];
-  const poles: [MutVec3, MutVec3] = [
-    [0, 0, 1],
-    [0, 0, 1],
   ];
   let side = 0;
   const patch: Partial<{ -readonly [K in keyof Params]: Params[K] }> = {};
@@ -94,11 +79,6 @@ function createLiveValues() {
       const out = qs[side];
       for (let i = 0; i < 4; i++) out[i] = round(q[i], 6);
       patch.q = out;
-    },
-    pole(p: Vec3): void {
-      const out = poles[side];
-      for (let i = 0; i < 3; i++) out[i] = round(p[i], 6);
-      patch.pole = out;
     },
     /** The shell took the arrays at its tick: write the next frames into the others. */
     ticked(): void {
@@ -116,7 +96,6 @@ function createGlides(
 ) {
   const values = createLiveValues();
   let playing: Motion<Params> | null = null;
-  let turnFrom: Vec3 = [0, 0, 1];
 
   /** Draws the glide at eased progress s, and writes its value into the live patch. */
   function draw(g: Glide, s: number): void {
@@ -133,25 +112,17 @@ function createGlides(
         values.patch.place = round(v, 2);
         values.patch.circle = kind;
       }
-    } else if (g.kind === 'q') {
+    } else {
       slerp(g.from as Quat, g.to as Quat, s, undefined, _part);
       view().setRotation(_part);
       values.q(_part);
-    } else {
-      // The pole turns along the great circle from where it is to where it goes.
-      slerp(ID, _turn, s, undefined, _part);
-      const p = rotate(_part, turnFrom, _pole);
-      view().setPole(p);
-      values.pole(p);
     }
   }
 
   function endOf(g: Glide): Partial<Params> {
     if (g.kind === 'angle') return { ...g.extra, angle: g.to as number };
     if (g.kind === 'place') return { ...g.extra, place: g.to as number };
-    if (g.kind === 'q') return { ...g.extra, q: g.to as Quat };
-    const p = g.to as Vec3;
-    return { ...g.extra, pole: [round(p[0], 6), round(p[1], 6), round(p[2], 6)] };
+    return { ...g.extra, q: g.to as Quat };
   }
 
   return {
@@ -160,10 +131,6 @@ function createGlides(
     },
     start(g: Glide): void {
       values.clear(g.extra);
-      if (g.kind === 'pole') {
-        turnFrom = g.from as Vec3;
-        shortestTurn(turnFrom, g.to as Vec3, null, _turn);
-      }
       const m = motion.play({
         durationMs: DURATION_MS[g.kind],
         frame: (s) => draw(g, s),
@@ -312,15 +279,6 @@ export const mount: SceneMount<Params, StereoModel> = (host, first, ctx) => {
       if (glides.playing) glides.stop(true);
       else replay();
     },
-    followAxis() {
-      const u = snap.model.axis;
-      const p = snap.model.pole;
-      const s = u[0] * p[0] + u[1] * p[1] + u[2] * p[2] < 0 ? -1 : 1;
-      glides.start({ kind: 'pole', from: [...p], to: [s * u[0], s * u[1], s * u[2]], extra: {} });
-    },
-    poleNorth() {
-      glides.start({ kind: 'pole', from: [...snap.model.pole], to: [0, 0, 1], extra: {} });
-    },
     basePreset(kind) {
       glides.stop(false);
       ctx.setParams({ base: basePreset(kind) });
@@ -341,7 +299,6 @@ export const mount: SceneMount<Params, StereoModel> = (host, first, ctx) => {
     view.show(snap.step);
     view.setS1(m.s1.angleRad, m.s1.image);
     view.setCircle(m.circle.normal, m.circle.offset);
-    view.setPole(m.pole);
     view.setRotation(m.q);
     view.setBase(m.base);
   }
@@ -369,12 +326,7 @@ export const mount: SceneMount<Params, StereoModel> = (host, first, ctx) => {
         extra: { circle: pre.circle ?? p.circle },
       });
     else if (step === 3 || step === 4)
-      glides.start({
-        kind: 'q',
-        from: ID,
-        to: (pre.q ?? p.q) as Quat,
-        extra: step === 4 ? { pole: pre.pole ?? p.pole } : {},
-      });
+      glides.start({ kind: 'q', from: ID, to: (pre.q ?? p.q) as Quat, extra: {} });
     else if (pre.base && !sameNumbers(pre.base, p.base)) ctx.setParams({ base: [...pre.base] });
   }
 

@@ -1,22 +1,24 @@
 /**
- * The stereographic rig's picture (picture.ts: the grid and the letter F in the plane), drawn three
- * times: in the plane as the Möbius map of q moves it (only what lies inside the drawn disc), its
- * ghost (the plane's picture where it starts) and lifted onto the sphere (turned as one by the rig).
+ * The stereographic rig's picture (model-picture.ts: the grid and the letter F in the plane), drawn
+ * three times: in the plane as its Möbius map moves it ("after", in the colour of q, which moves
+ * it: the grid, and the F thick), its ghost where it starts ("before", in the body's grey), and
+ * lifted onto the sphere (turned as one by the rig): the F in q's colour, the grid faint, so the
+ * sphere's lines do not cover the plane's.
  *
- * The 21 pieces are drawn in two batches, the grid and the F's strokes (thicker, in the accent
- * colour), and each drawing of a batch is one mesh of segments (ThickSegments.setPairs): one draw
- * instead of one a piece, since each object drawn costs three.js its own work every frame. Buffers
- * are made once; `lift` and `move` write in place.
+ * The 17 pieces are drawn in two batches, the grid and the F's strokes, and each drawing of a batch
+ * is one mesh of segments (ThickSegments.setPairs): one draw instead of one a piece, since each
+ * object drawn costs three.js its own work every frame. Buffers are made once; `lift` and `move`
+ * write in place. The plane is the rig's x₃ = 0, its complex coordinate ζ = x₁ + i x₂.
  */
-import * as THREE from 'three';
+import type * as THREE from 'three';
 import type { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import {
   inverseStereographicS2,
   mobiusApply,
+  type Complex,
   type Mobius,
   type MutComplex,
   type MutVec3,
-  type Vec3,
 } from '../../math';
 import { COLORS } from '../../render/colors';
 import { lineMaterial, wantsCaps } from '../../render/polyline';
@@ -27,187 +29,178 @@ import { samplePicture } from './model-picture';
 interface Piece {
   /** Points ζ in the plane, flat re, im. */
   zeta: Float64Array;
-  /** The same points lifted onto the sphere by the rig's projection (flat xyz). */
-  lifted: Float64Array;
   count: number;
 }
+
+/** The three drawings of one batch: after (the plane), before (its ghost), on the sphere. */
+type Drawing = 'plane' | 'ghost' | 'sphere';
 
 /** The pieces of one kind, and the three meshes that draw them. */
 interface Batch {
   readonly accent: boolean;
   readonly pieces: Piece[];
-  readonly plane: ThickSegments;
-  readonly ghost: ThickSegments;
-  readonly sphere: ThickSegments;
-  readonly materials: { plane: LineMaterial; ghost: LineMaterial; sphere: LineMaterial };
+  readonly meshes: Record<Drawing, ThickSegments>;
+  readonly materials: Record<Drawing, LineMaterial>;
 }
 
-/** The rig's plane: ζ = re + i im to the point re·e1 + im·e2 (in the rig's frame). */
-export type ToPlane = (w: MutComplex, out: MutVec3) => MutVec3;
+/**
+ * Widths (CSS px) of each drawing for the theme's line width w, and their opacities: the plane's
+ * picture the figure's subject, its ghost lighter, the sphere's grid faint.
+ */
+function widthOf(d: Drawing, accent: boolean, w: number): number {
+  if (d === 'plane') return accent ? w + 2 : w;
+  if (d === 'ghost') return accent ? w + 1 : Math.max(1, 0.75 * w);
+  return accent ? w + 0.5 : 1;
+}
+const OPACITY: Record<Drawing, { grid: number; accent: number }> = {
+  plane: { grid: 0.95, accent: 1 },
+  ghost: { grid: 0.6, accent: 0.9 },
+  sphere: { grid: 0.3, accent: 1 },
+};
 
 export interface PictureMesh {
   /**
-   * The picture for the rig's frame (e1, e2 span the plane, en is the pole): lifted onto the sphere
-   * by the inverse projection (p⁻¹(ζ) in that frame), and the ghost where the picture starts.
+   * The picture lifted onto the rig's sphere, whose centre is over c (`liftToSphereOver`, in the
+   * sphere's own frame: p⁻¹(ζ − c)), and the ghost where the picture starts.
    */
-  lift(e1: Vec3, e2: Vec3, en: Vec3, toPlane: ToPlane): void;
+  lift(c: Complex): void;
   /**
-   * The plane's picture moved by the Möbius map `m` (mobiusOfQuatFromPole's [a, b, c, d], flat):
-   * a segment between two neighbouring samples that both lie in the disc of radius `bound`, unless
-   * they are farther apart than `bound` (the image went through infinity between them).
+   * The plane's picture moved by the Möbius map `m` (flat [a, b, γ, δ]): a segment between two
+   * neighbouring samples that both lie in the disc of radius `bound`, unless they are farther apart
+   * than `bound` (the image went through infinity between them).
    */
-  move(m: Mobius, bound: number, toPlane: ToPlane): void;
-  /** The grid's colours (the F keeps the accent) and the theme's line width. */
-  setColors(grid: string, ghost: string, widthPx: number): void;
+  move(m: Mobius, bound: number): void;
+  /** The theme's line width. */
+  setWidth(widthPx: number): void;
   setVisible(v: boolean): void;
   dispose(): void;
 }
 
 const _z: MutComplex = [0, 0];
 const _w: MutComplex = [0, 0];
-const _x: MutVec3 = [0, 0, 0];
 const _y: MutVec3 = [0, 0, 0];
 
 /** The picture's meshes: the plane's and the ghost's under `planeParent`, the sphere's under `sphereParent`. */
 export function createPictureMesh(planeParent: THREE.Object3D, sphereParent: THREE.Object3D): PictureMesh {
   const segmentsOf = (pieces: Piece[]): number => pieces.reduce((n, p) => n + p.count - 1, 0);
-  function segments(maxSegments: number, material: LineMaterial, widthPx: number): ThickSegments {
-    return createThickSegments(Math.max(1, maxSegments), material, {
-      caps: wantsCaps(false, widthPx),
-      dashed: false,
-    });
-  }
+  const DRAWINGS: readonly Drawing[] = ['plane', 'ghost', 'sphere'];
   function createBatch(pieces: Piece[], accent: boolean): Batch {
-    const color = accent ? COLORS.bodyAccent : COLORS.body;
-    const widths = { plane: accent ? 3 : 1.5, ghost: 1, sphere: accent ? 2.5 : 1.2 };
-    const materials = {
-      plane: lineMaterial({ color, widthPx: widths.plane }),
+    const materials = {} as Record<Drawing, LineMaterial>;
+    const meshes = {} as Record<Drawing, ThickSegments>;
+    for (const d of DRAWINGS) {
+      const widthPx = widthOf(d, accent, 2);
+      materials[d] = lineMaterial({
+        color: d === 'ghost' ? COLORS.body : COLORS.q,
+        widthPx,
+        opacity: OPACITY[d][accent ? 'accent' : 'grid'],
+      });
       // Straight in the plane: each piece's ghost is one segment, between its two ends.
-      ghost: lineMaterial({ color, widthPx: widths.ghost, opacity: 0.35 }),
-      sphere: lineMaterial({ color, widthPx: widths.sphere }),
-    };
-    const b: Batch = {
-      accent,
-      pieces,
-      plane: segments(segmentsOf(pieces), materials.plane, widths.plane),
-      ghost: segments(pieces.length, materials.ghost, widths.ghost),
-      sphere: segments(segmentsOf(pieces), materials.sphere, widths.sphere),
-      materials,
-    };
-    planeParent.add(b.plane.object, b.ghost.object);
-    sphereParent.add(b.sphere.object);
-    return b;
+      const most = d === 'ghost' ? pieces.length : segmentsOf(pieces);
+      meshes[d] = createThickSegments(Math.max(1, most), materials[d], {
+        caps: wantsCaps(false, widthPx),
+        dashed: false,
+      });
+    }
+    // The ghost under the moved picture; the F over the grid.
+    meshes.ghost.object.renderOrder = accent ? 1 : 0;
+    meshes.plane.object.renderOrder = accent ? 3 : 2;
+    planeParent.add(meshes.ghost.object, meshes.plane.object);
+    sphereParent.add(meshes.sphere.object);
+    return { accent, pieces, meshes, materials };
   }
   const picture = samplePicture();
   const batches: Batch[] = [false, true].map((accent) =>
     createBatch(
-      picture
-        .filter((p) => p.accent === accent)
-        .map((p) => ({ zeta: p.zeta, lifted: new Float64Array(3 * p.count), count: p.count })),
+      picture.filter((p) => p.accent === accent).map((p) => ({ zeta: p.zeta, count: p.count })),
       accent,
     ),
   );
   /** Segments as pairs of points (flat ax, ay, az, bx, by, bz), for the largest drawing of a batch. */
   const pairs = new Float32Array(6 * Math.max(...batches.map((b) => segmentsOf(b.pieces))));
 
+  /** Each lifted point to the next (the rig turns the sphere's picture as one). */
+  function liftBatch(b: Batch, c: Complex): void {
+    let n = 0;
+    for (const s of b.pieces) {
+      for (let i = 0; i < s.count; i++) {
+        _z[0] = s.zeta[2 * i] - c[0];
+        _z[1] = s.zeta[2 * i + 1] - c[1];
+        inverseStereographicS2(_z, _y);
+        if (i > 0) for (let k = 0; k < 3; k++) pairs[6 * n + 3 + k] = _y[k];
+        if (i > 0) n++;
+        if (i + 1 < s.count) for (let k = 0; k < 3; k++) pairs[6 * n + k] = _y[k];
+      }
+    }
+    b.meshes.sphere.setPairs(pairs, n);
+    // The ghosts: each piece is straight in the plane, so one segment between its two ends draws it.
+    let g = 0;
+    for (const s of b.pieces) {
+      const last = 2 * (s.count - 1);
+      pairs[6 * g] = s.zeta[0];
+      pairs[6 * g + 1] = s.zeta[1];
+      pairs[6 * g + 2] = 0;
+      pairs[6 * g + 3] = s.zeta[last];
+      pairs[6 * g + 4] = s.zeta[last + 1];
+      pairs[6 * g + 5] = 0;
+      g++;
+    }
+    b.meshes.ghost.setPairs(pairs, g);
+  }
+
+  function moveBatch(b: Batch, m: Mobius, bound: number): void {
+    const r2 = bound * bound;
+    let n = 0;
+    for (const s of b.pieces) {
+      let inPrev = false;
+      let px = 0;
+      let py = 0;
+      for (let i = 0; i < s.count; i++) {
+        _z[0] = s.zeta[2 * i];
+        _z[1] = s.zeta[2 * i + 1];
+        const w = mobiusApply(m, _z, _w);
+        if (w === null || w[0] * w[0] + w[1] * w[1] > r2) {
+          inPrev = false;
+          continue;
+        }
+        const x = w[0];
+        const y = w[1];
+        if (inPrev && (x - px) * (x - px) + (y - py) * (y - py) <= r2) {
+          const o = 6 * n++;
+          pairs[o] = px;
+          pairs[o + 1] = py;
+          pairs[o + 2] = 0;
+          pairs[o + 3] = x;
+          pairs[o + 4] = y;
+          pairs[o + 5] = 0;
+        }
+        inPrev = true;
+        px = x;
+        py = y;
+      }
+    }
+    b.meshes.plane.setPairs(pairs, n);
+  }
+
   return {
-    lift(e1, e2, en, toPlane) {
-      for (const b of batches) {
-        let nSphere = 0;
-        for (const s of b.pieces) {
-          for (let i = 0; i < s.count; i++) {
-            _z[0] = s.zeta[2 * i];
-            _z[1] = s.zeta[2 * i + 1];
-            const l = inverseStereographicS2(_z, _y);
-            // lifted = R_r(p⁻¹(ζ)): the frame's columns e1, e2, en.
-            s.lifted[3 * i] = e1[0] * l[0] + e2[0] * l[1] + en[0] * l[2];
-            s.lifted[3 * i + 1] = e1[1] * l[0] + e2[1] * l[1] + en[1] * l[2];
-            s.lifted[3 * i + 2] = e1[2] * l[0] + e2[2] * l[1] + en[2] * l[2];
-          }
-          // Each lifted point to the next (the rig turns the sphere's picture as one).
-          for (let i = 0; i + 1 < s.count; i++, nSphere++)
-            for (let k = 0; k < 6; k++) pairs[6 * nSphere + k] = s.lifted[3 * i + k];
-        }
-        b.sphere.setPairs(pairs, nSphere);
-        // The ghosts: each piece is straight in the plane (and toPlane is linear), so one segment
-        // between its two ends draws it.
-        let nGhost = 0;
-        for (const s of b.pieces) {
-          for (let e = 0; e < 2; e++) {
-            const i = e === 0 ? 0 : s.count - 1;
-            _z[0] = s.zeta[2 * i];
-            _z[1] = s.zeta[2 * i + 1];
-            toPlane(_z, _x);
-            pairs[6 * nGhost + 3 * e] = _x[0];
-            pairs[6 * nGhost + 3 * e + 1] = _x[1];
-            pairs[6 * nGhost + 3 * e + 2] = _x[2];
-          }
-          nGhost++;
-        }
-        b.ghost.setPairs(pairs, nGhost);
-      }
+    lift(c) {
+      for (const b of batches) liftBatch(b, c);
     },
-    move(m, bound, toPlane) {
-      const r2 = bound * bound;
-      for (const b of batches) {
-        let n = 0;
-        for (const s of b.pieces) {
-          let inPrev = false;
-          let px = 0;
-          let py = 0;
-          let pz = 0;
-          for (let i = 0; i < s.count; i++) {
-            _z[0] = s.zeta[2 * i];
-            _z[1] = s.zeta[2 * i + 1];
-            const w = mobiusApply(m, _z, _w);
-            if (w === null || w[0] * w[0] + w[1] * w[1] > r2) {
-              inPrev = false;
-              continue;
-            }
-            toPlane(w, _x);
-            const x = _x[0];
-            const y = _x[1];
-            const z = _x[2];
-            if (inPrev && (x - px) * (x - px) + (y - py) * (y - py) + (z - pz) * (z - pz) <= r2) {
-              const o = 6 * n++;
-              pairs[o] = px;
-              pairs[o + 1] = py;
-              pairs[o + 2] = pz;
-              pairs[o + 3] = x;
-              pairs[o + 4] = y;
-              pairs[o + 5] = z;
-            }
-            inPrev = true;
-            px = x;
-            py = y;
-            pz = z;
-          }
-        }
-        b.plane.setPairs(pairs, n);
-      }
+    move(m, bound) {
+      for (const b of batches) moveBatch(b, m, bound);
     },
-    setColors(grid, ghost, w) {
-      for (const b of batches) {
-        if (!b.accent) {
-          b.materials.plane.color.set(grid);
-          b.materials.sphere.color.set(grid);
-          b.materials.ghost.color.set(ghost);
-        }
-        b.materials.plane.linewidth = b.accent ? w + 1 : Math.max(1, w * 0.75);
-        b.materials.sphere.linewidth = b.accent ? w : Math.max(1, w * 0.6);
-      }
+    setWidth(w) {
+      for (const b of batches) for (const d of DRAWINGS) b.materials[d].linewidth = widthOf(d, b.accent, w);
     },
     setVisible(v) {
-      for (const b of batches) b.plane.object.visible = b.ghost.object.visible = b.sphere.object.visible = v;
+      for (const b of batches) for (const d of DRAWINGS) b.meshes[d].object.visible = v;
     },
     dispose() {
-      for (const b of batches) {
-        for (const segs of [b.plane, b.ghost, b.sphere]) {
-          segs.object.removeFromParent();
-          segs.dispose();
+      for (const b of batches)
+        for (const d of DRAWINGS) {
+          b.meshes[d].object.removeFromParent();
+          b.meshes[d].dispose();
+          b.materials[d].dispose();
         }
-        for (const mat of Object.values(b.materials)) mat.dispose();
-      }
     },
   };
 }
