@@ -7,10 +7,10 @@ import { describe, expect, it } from 'vitest';
 import type { DerivationLine, Lang, SceneState, Text } from '../../src/kit/types';
 import * as dc from '../../src/scenes/double-cover/scene';
 import { PARAMS as DC_PARAMS } from '../../src/scenes/double-cover/params';
-import { DERIV as DC_DERIV } from '../../src/scenes/double-cover/strings';
+import { DERIVATION as DC_DERIV } from '../../src/scenes/double-cover/strings';
 import * as st from '../../src/scenes/stereographic/scene';
 import { PARAMS as ST_PARAMS } from '../../src/scenes/stereographic/params';
-import { DERIV as ST_DERIV } from '../../src/scenes/stereographic/strings';
+import { DERIVATION as ST_DERIV } from '../../src/scenes/stereographic/strings';
 import { defaultsOf, sceneState, snapshotOf } from './helpers';
 
 const LANGS: readonly Lang[] = ['en', 'es'];
@@ -43,26 +43,19 @@ describe('derivation prose from the catalogue', () => {
       for (const l of lines) {
         const key = titleKey(table, l);
         expect(key, l.title?.en).toBeDefined();
-        if (key === 'pole') expect([ST_DERIV.poleOnAxisNote, ST_DERIV.poleOffAxisNote]).toContain(l.note);
+        if (key === 'onePole') expect([ST_DERIV.onePoleNote, ST_DERIV.onePolarNote]).toContain(l.note);
         else expect(l.note).toBe(table[`${key}Note`]);
         expect(l.erratum).toBe(table[`${key}Erratum`]);
       }
     }
   });
 
-  it('stereographic: the pole line says whether P is on the axis', () => {
-    const q = ST_PARAMS.q.default;
-    const axis = [q[1], q[2], q[3]];
-    const l = Math.hypot(...axis);
-    const poleNote = (pole: readonly number[]) =>
-      linesOf(st, { pole }, defaultsOf(ST_PARAMS), { step: 4 }).find((x) => x.title === ST_DERIV.poleTitle)!
+  it('stereographic: the one projection’s line says whether its map is a rotation of the plane (polar axis) or not', () => {
+    const onePole = (q: readonly number[]) =>
+      linesOf(st, { q }, defaultsOf(ST_PARAMS), { step: 4 }).find((x) => x.title === ST_DERIV.onePoleTitle)!
         .note;
-    expect(poleNote(axis.map((c) => c / l))).toBe(ST_DERIV.poleOnAxisNote);
-    expect(
-      poleNote(
-        [axis[1] / l, -axis[0] / l, 0].some((c) => c !== 0) ? [axis[1] / l, -axis[0] / l, 0] : [1, 0, 0],
-      ),
-    ).toBe(ST_DERIV.poleOffAxisNote);
+    expect(onePole([Math.SQRT1_2, 0, 0, Math.SQRT1_2])).toBe(ST_DERIV.onePolarNote);
+    expect(onePole(ST_PARAMS.q.default)).toBe(ST_DERIV.onePoleNote);
   });
 
   it('double-cover: the titles are the DERIV entries (the quotient’s stays inline) and no {slot} is left', () => {
@@ -99,9 +92,12 @@ describe('derivation prose from the catalogue', () => {
         (x) => x.title === DC_DERIV.sameMatrixTitle,
       );
       const { en, es } = l.note!;
-      expect(en).toMatch(/agree to (the last digit|\d\.\de[-+]\d+)\. Both points drive the same body\.$/);
+      // A difference is written as a reader writes it (1.1·10⁻¹⁶), never as 1.1e-16.
+      expect(en).toMatch(
+        /agree to (the last digit|\d\.\d·10⁻?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)\. Both points drive the same body\.$/,
+      );
       expect(es).toMatch(
-        /coinciden hasta (la última cifra|\d\.\de[-+]\d+)\. Los dos puntos mueven el mismo cuerpo\.$/,
+        /coinciden hasta (la última cifra|\d\.\d·10⁻?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)\. Los dos puntos mueven el mismo cuerpo\.$/,
       );
       expect(en.includes('the last digit')).toBe(es.includes('la última cifra'));
     }

@@ -3,30 +3,31 @@
  * (`readoutRows`), both from the model, numbers through src/kit/format.
  */
 import { fill, fmt, fmtVec } from '../../kit/format';
+import { pow10Label } from '../../kit/plot';
 import type { Lang } from '../../kit/types';
 import { atInfinity, type DoubleCoverModel, type DoubleCoverSnapshot } from './model';
-import { ptext, SAY, type PanelKey } from './strings';
+import { ptext, DESCRIBE, type PanelKey } from './strings';
 
 /** One or two sentences for the aria-live region. */
 export function describe(snap: DoubleCoverSnapshot): string {
   const m = snap.model;
   const lang = snap.lang;
   const angle = fmt(m.angleDeg);
-  const parts = [fill(SAY.rotation[lang], { angle, u: fmtVec(m.u) })];
-  parts.push(fill(SAY.both[lang], { q: fmtVec(m.q), mq: fmtVec(m.minusQ) }));
+  const parts = [fill(DESCRIBE.rotation[lang], { angle, u: fmtVec(m.u) })];
+  parts.push(fill(DESCRIBE.both[lang], { q: fmtVec(m.q), mq: fmtVec(m.minusQ) }));
   const inf = atInfinity(m);
-  if (inf === 'q') parts.push(SAY.qInf[lang]);
-  else if (inf === '-q') parts.push(SAY.mqInf[lang]);
+  if (inf === 'q') parts.push(DESCRIBE.qInf[lang]);
+  else if (inf === '-q') parts.push(DESCRIBE.mqInf[lang]);
   else
     parts.push(
-      fill(SAY.points[lang], {
+      fill(DESCRIBE.points[lang], {
         p: fmtVec(m.p ?? [0, 0, 0]),
         pm: fmtVec(m.pMinus ?? [0, 0, 0]),
         prod: fmt(m.normProduct ?? 0),
       }),
     );
-  if (m.angleDeg === 720) parts.push(fill(SAY.beltFree[lang], { pct: Math.round(100 * m.untwist) }));
-  else if (m.angleDeg > 0) parts.push(fill(SAY.beltStuck[lang], { angle }));
+  if (m.angleDeg === 720) parts.push(fill(DESCRIBE.beltFree[lang], { pct: Math.round(100 * m.untwist) }));
+  else if (m.angleDeg > 0) parts.push(fill(DESCRIBE.beltStuck[lang], { angle }));
   return parts.join(' ');
 }
 
@@ -62,4 +63,19 @@ export function readout(key: ReadoutKey, m: DoubleCoverModel, lang: Lang): strin
       if (m.angleDeg === 720) return t('beltFree', { pct: String(Math.round(100 * m.untwist)) });
       return t('beltTwisted', { angle: fmt(m.angleDeg, 2) });
   }
+}
+
+/**
+ * A small positive number as a reader writes it, one digit after the point and a power of ten:
+ * 1.1·10⁻¹⁶ (never a programmer's 1.1e-16).
+ */
+export function sciText(x: number): string {
+  if (!(x > 0) || !Number.isFinite(x)) return fmt(x);
+  let e = Math.floor(Math.log10(x));
+  let mant = Math.round((x / 10 ** e) * 10) / 10;
+  if (mant >= 10) {
+    mant /= 10;
+    e += 1;
+  }
+  return `${mant.toFixed(1)}·${pow10Label(e)}`;
 }
