@@ -42,6 +42,10 @@ export const BODY_RADIUS = 0.62 * BODY_SCALE;
 export const MARKER: Vec3 = [0.3 * BODY_SCALE, 0, 0.4 * BODY_SCALE];
 /** Samples of the trails and of the speed chart (t = k / (SAMPLES − 1)). */
 export const SAMPLES = 121;
+/** The whole helix drawn at step 3: the screw continued before A and after B, s ∈ [WHOLE_FROM, WHOLE_TO]. */
+export const WHOLE_FROM = -0.8;
+export const WHOLE_TO = 1.8;
+export const WHOLE_SAMPLES = 241;
 /** Step of the central differences that measure the marked point's speed. */
 const DIFF_T = 1e-5;
 
@@ -53,6 +57,8 @@ export interface Trails {
   readonly lerp: Float64Array;
   /** ScLERP to the other sign of σ_B: the same axis, turning the other way round. */
   readonly long: Float64Array;
+  /** The ScLERP path continued both ways (WHOLE_SAMPLES points, s from WHOLE_FROM to WHOLE_TO). */
+  readonly whole: Float64Array;
 }
 
 /** Everything about the motion from A to B that does not depend on t. */
@@ -88,7 +94,7 @@ export interface PathModel {
   /** Its distance from the screw axis, and the helix's speed √((rθ)² + h²) (per unit of t). */
   readonly radius: number;
   readonly helixSpeed: number;
-  /** The drawn part of the screw axis: from, to (world), spanning the helix with a margin. */
+  /** The drawn part of the screw axis: from, to (world), spanning the whole helix with a margin. */
   readonly axisFrom: Vec3;
   readonly axisTo: Vec3;
   readonly ts: Float64Array;
@@ -226,6 +232,7 @@ function buildPath(key: string, qaIn: Quat, ta: Vec3, qbIn: Quat, tb: Vec3): Pat
     sclerp: new Float64Array(3 * SAMPLES),
     lerp: new Float64Array(3 * SAMPLES),
     long: new Float64Array(3 * SAMPLES),
+    whole: new Float64Array(3 * WHOLE_SAMPLES),
   };
   const speeds = { sclerp: new Float64Array(SAMPLES), lerp: new Float64Array(SAMPLES) };
   const partial = model as unknown as PathModel;
@@ -249,7 +256,17 @@ function buildPath(key: string, qaIn: Quat, ta: Vec3, qbIn: Quat, tb: Vec3): Pat
     speeds.sclerp[k] = v.sclerp;
     speeds.lerp[k] = v.lerp;
   }
-  const margin = 0.6 + BODY_RADIUS;
+  const sc = s.sigma;
+  const x: MutVec3 = [0, 0, 0];
+  for (let k = 0; k < WHOLE_SAMPLES; k++) {
+    const t = WHOLE_FROM + ((WHOLE_TO - WHOLE_FROM) * k) / (WHOLE_SAMPLES - 1);
+    sclerpPoint(partial, t, sc, x);
+    for (let i = 0; i < 3; i++) trails.whole[3 * k + i] = x[i];
+    const h = (x[0] - p[0]) * u[0] + (x[1] - p[1]) * u[1] + (x[2] - p[2]) * u[2];
+    lo = Math.min(lo, h);
+    hi = Math.max(hi, h);
+  }
+  const margin = 0.3;
   const axisFrom: Vec3 = [
     p[0] + (lo - margin) * u[0],
     p[1] + (lo - margin) * u[1],

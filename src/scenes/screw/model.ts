@@ -17,6 +17,7 @@ import {
   type DualQuat,
   type Plane,
   type RotationTranslation,
+  type Vec3,
 } from '../../math';
 import type { SceneState, Snapshot } from '../../kit/types';
 import { blendModel, type BlendMeasure, type BlendModel } from './model-blend';
@@ -148,6 +149,13 @@ export function model(state: SceneState<Params>): Model {
   };
 }
 
+/** Where the view's i, j, k axes end and are named (step 1). */
+const AXIS_TIPS: readonly Vec3[] = [
+  [1.3, 0, 0],
+  [0, 1.3, 0],
+  [0, 0, 1.3],
+];
+
 /** A box round what the camera frames (the cube round the sphere that holds it). */
 export interface Box {
   readonly min: [number, number, number];
@@ -168,20 +176,27 @@ export function extentOf(m: Model, step: number): Box {
     pads.push(pad);
   };
   const pad = BODY_RADIUS;
-  add(p.ta, pad);
-  if (step === 1 || step === 2) add([0, 0, 0], pad);
+  // The poses' names stand above their bodies: a little more room round A and B.
+  add(p.ta, pad + 0.3);
+  if (step === 1) {
+    add([0, 0, 0], pad);
+    // The i, j, k axes and their names at the origin.
+    for (const tip of AXIS_TIPS) add(tip, 0.25);
+  }
   if (step === 2) {
-    add(p.tb, pad);
+    add(p.tb, pad + 0.3);
     add(m.poses.compose.baPose.translation, pad);
     add(m.poses.compose.abPose.translation, pad);
   }
   if (step >= 3) {
-    add(p.tb, pad);
+    add(p.tb, pad + 0.3);
     // The marked point is on the body: its trail, grown by the body's size, holds the body on its way.
     const trails = step === 5 ? [p.trails.sclerp, p.trails.long] : [p.trails.sclerp, p.trails.lerp];
     for (const tr of trails) for (let k = 0; k < tr.length; k += 3) add(tr.subarray(k, k + 3), 0.75 * pad);
   }
   if (step === 3) {
+    const w = p.trails.whole;
+    for (let k = 0; k < w.length; k += 3) add(w.subarray(k, k + 3), 0.1);
     add(p.axisFrom, 0.2);
     add(p.axisTo, 0.2);
   }

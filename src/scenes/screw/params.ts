@@ -115,7 +115,7 @@ export const STEPS: readonly StepSpec<Params>[] = [
   {
     title: {
       en: 'Every rigid motion is a screw (Chasles)',
-      es: 'Todo movimiento rígido es un tornillo (Chasles)',
+      es: 'Todo movimiento rígido es helicoidal (Chasles)',
     },
     preset: { t: 1, play: false },
   },

@@ -18,7 +18,7 @@ import { disposeObject } from '../../render/dispose';
 import { LABEL_PRIORITY, type LabelLayer } from '../../render/labels';
 import { createPolyline, type Polyline } from '../../render/polyline';
 import type { Model } from './model';
-import { BODY_SCALE, SAMPLES, type Sample } from './model-path';
+import { BODY_SCALE, SAMPLES, WHOLE_SAMPLES, type Sample } from './model-path';
 import type { Lang } from '../../kit/types';
 import { VIEW } from './strings';
 
@@ -154,6 +154,14 @@ function createParts() {
       lerp: createTrail('euler', true),
       long: createTrail('minusQ', true),
     },
+    whole: createPolyline({
+      color: COLORS.slerp,
+      maxPoints: WHOLE_SAMPLES,
+      widthPx: 2,
+      dashed: true,
+      dashSize: 0.1,
+      opacity: 0.7,
+    }),
     axisLine: createPolyline({ color: COLORS.axis, maxPoints: 2, widthPx: 2, dashed: true, dashSize: 0.12 }),
     slide: createPolyline({ color: COLORS.translation, maxPoints: 2, widthPx: 5 }),
     tAnchor: new THREE.Object3D(),
@@ -164,7 +172,7 @@ function createParts() {
   };
   const o = parts;
   root.add(o.identity, o.axes, o.arrow.object, o.head, o.still, o.outlineA, o.outlineB, o.ba, o.ab);
-  root.add(o.main, o.lerp, o.long, ...o.dots, o.axisLine.object, o.slide.object);
+  root.add(o.main, o.lerp, o.long, ...o.dots, o.whole.object, o.axisLine.object, o.slide.object);
   root.add(o.trails.sclerp.group, o.trails.lerp.group, o.trails.long.group);
   root.add(o.tAnchor, o.axisAnchor, o.slideAnchor);
   return parts;
@@ -172,18 +180,16 @@ function createParts() {
 
 type Parts = ReturnType<typeof createParts>;
 
-/** The labels: made once, their words set per language by the function returned. */
-function createTags(labels: LabelLayer, o: Parts): (lang: Lang) => void {
+/** The labels: made once, their words set per language and step by the function returned. */
+function createTags(labels: LabelLayer, o: Parts): (lang: Lang, step: number) => void {
   const at = (x: number, y: number, z: number): THREE.Vector3 => new THREE.Vector3(x, y, z);
   const tip = at(0.2 * BODY_SCALE, 0, 0.75 * BODY_SCALE);
   const below = at(0, 0, -0.55 * BODY_SCALE);
   const key = { priority: LABEL_PRIORITY.key };
   const tags: [CSS2DObject, keyof typeof VIEW][] = [
-    [labels.add(o.identity, '', COLORS.body, tip), 'identity'],
+    [labels.add(o.identity, '', COLORS.body, below), 'identity'],
     [labels.add(o.tAnchor, '', COLORS.translation, at(0, 0, 0.12)), 'translation'],
     [labels.add(o.still, '', undefined, tip, key), 'poseA'],
-    [labels.add(o.outlineA, '', undefined, tip), 'poseA'],
-    [labels.add(o.outlineB, '', undefined, tip), 'poseB'],
     [labels.add(o.ba, '', COLORS.pq, tip, key), 'ba'],
     [labels.add(o.ab, '', COLORS.pq, tip, key), 'ab'],
     [labels.add(o.main, '', COLORS.slerp, below, key), 'sclerp'],
@@ -193,12 +199,17 @@ function createTags(labels: LabelLayer, o: Parts): (lang: Lang) => void {
   ];
   labels.add(o.slideAnchor, 'h', COLORS.translation, at(0, 0, 0));
   (['i', 'j', 'k'] as const).forEach((name, i) => {
-    labels.add(o.axes, name, COLORS[name], at(i === 0 ? 1.3 : 0, i === 1 ? 1.3 : 0, i === 2 ? 1.3 : 0), {
+    labels.add(o.axes, name, COLORS[name], at(i === 0 ? 1.25 : 0, i === 1 ? 1.25 : 0, i === 2 ? 1.25 : 0), {
       priority: LABEL_PRIORITY.axis,
     });
   });
-  return (lang) => {
+  // The poses' outlines are the factors σ₁ and σ₂ at step 2.
+  const a = labels.add(o.outlineA, '', undefined, tip);
+  const b = labels.add(o.outlineB, '', undefined, tip);
+  return (lang, step) => {
     for (const [tag, k] of tags) labels.setText(tag, VIEW[k][lang]);
+    labels.setText(a, VIEW[step === 2 ? 'factorA' : 'poseA'][lang]);
+    labels.setText(b, VIEW[step === 2 ? 'factorB' : 'poseB'][lang]);
   };
 }
 
@@ -215,6 +226,7 @@ function placePath(o: Parts, m: Model): void {
   o.trails.sclerp.set(p.trails.sclerp);
   o.trails.lerp.set(p.trails.lerp);
   o.trails.long.set(p.trails.long);
+  o.whole.setPoints(p.trails.whole, WHOLE_SAMPLES);
   _line.set(p.axisFrom, 0);
   _line.set(p.axisTo, 3);
   o.axisLine.setPoints(_line, 2);
@@ -249,7 +261,7 @@ function showStep(o: Parts, m: Model, step: number): void {
   const moving = step >= 3 && step <= 5;
   const poses = step >= 2 && step <= 5;
   o.identity.visible = step === 1;
-  o.axes.visible = step <= 2;
+  o.axes.visible = step === 1;
   o.arrow.object.visible = step === 1;
   o.tAnchor.visible = step === 1;
   o.head.visible = step === 1 && o.headFits;
@@ -274,13 +286,14 @@ function showStep(o: Parts, m: Model, step: number): void {
   o.axisLine.object.visible = moving && hasAxis;
   o.axisAnchor.visible = moving && hasAxis;
   o.slide.object.visible = step === 3 && hasAxis && Math.abs(sc.slide) > 1e-6;
+  o.whole.object.visible = step === 3;
   o.slideAnchor.visible = o.slide.object.visible;
 }
 
 export function createPoseFigure(labels: LabelLayer): PoseFigure {
   const o = createParts();
-  const setLang = createTags(labels, o);
-  let lastLang = '';
+  const setWords = createTags(labels, o);
+  let lastWords = '';
   let pathKey = '';
   const trails = [o.trails.sclerp, o.trails.lerp, o.trails.long];
 
@@ -292,9 +305,10 @@ export function createPoseFigure(labels: LabelLayer): PoseFigure {
         pathKey = m.path.key;
         placePath(o, m);
       }
-      if (lang !== lastLang) {
-        lastLang = lang;
-        setLang(lang);
+      const words = `${lang}|${step === 2}`;
+      if (words !== lastWords) {
+        lastWords = words;
+        setWords(lang, step);
       }
       showStep(o, m, step);
     },
@@ -310,12 +324,14 @@ export function createPoseFigure(labels: LabelLayer): PoseFigure {
     setLineWidth(px) {
       for (const tr of trails) tr.setWidth(px);
       o.axisLine.setWidth(px);
+      o.whole.setWidth(Math.max(2, px - 1));
       o.slide.setWidth(px + 3);
       o.arrow.setWidth(px + 1);
     },
     dispose() {
       for (const tr of trails) tr.dispose();
       o.axisLine.dispose();
+      o.whole.dispose();
       o.slide.dispose();
       o.arrow.dispose();
       o.dotGeometry.dispose();

@@ -10,22 +10,12 @@ import type { Viewport } from '../../render/viewport';
 /** Share of the view's height the region takes. */
 export const REGION_SHARE = 0.42;
 
-/** A rectangle of the view in CSS pixels, from the top left. */
-export interface Rect {
-  x: number;
-  y: number;
-  w: number;
-  h: number;
-}
-
 export interface Region {
   /** The region's element (over the view); scene.ts puts the chart into `content`. */
   readonly element: HTMLDivElement;
   readonly content: HTMLDivElement;
   readonly shown: boolean;
   show(on: boolean): void;
-  /** The part of the view the bodies are drawn into (the whole view when the region is off). */
-  readonly bodies: Readonly<Rect>;
   dispose(): void;
 }
 
@@ -40,7 +30,6 @@ export function createRegion(viewport: Viewport): Region {
   element.append(content);
   host.append(element);
   const main = viewport.camera;
-  const bodies: Rect = { x: 0, y: 0, w: 1, h: 1 };
   let shown = false;
   let lastW = -1;
   let lastH = -1;
@@ -62,15 +51,13 @@ export function createRegion(viewport: Viewport): Region {
     lastH = h;
     lastShown = shown;
     if (!shown) {
-      Object.assign(bodies, { x: 0, y: 0, w, h });
       main.clearViewOffset();
       element.hidden = true;
       return;
     }
     const rh = Math.round(h * REGION_SHARE);
-    Object.assign(bodies, { x: 0, y: 0, w, h: h - rh });
-    // The bodies' centre of view at the centre of their rectangle (the same scale as the whole view).
-    main.setViewOffset(w, h, 0, h / 2 - bodies.h / 2, w, h);
+    // The bodies' centre of view at the centre of the part above the region (the same scale).
+    main.setViewOffset(w, h, 0, rh / 2, w, h);
     element.hidden = false;
     element.style.top = `${h - rh}px`;
     element.style.height = `${rh}px`;
@@ -88,10 +75,6 @@ export function createRegion(viewport: Viewport): Region {
       shown = on;
       layout();
       viewport.requestRender();
-    },
-    get bodies() {
-      layout();
-      return bodies;
     },
     dispose() {
       hostSize.disconnect();

@@ -16,7 +16,7 @@ import type { Sample } from './model-path';
 import { BLEND_STEP, SPEED_STEP } from './params';
 import { createBlendFigure } from './view-blend';
 import { createPoseFigure } from './view-poses';
-import { createRegion, type Region } from './view-region';
+import { createRegion, REGION_SHARE, type Region } from './view-region';
 
 /** The direction the camera looks from at the bars (the poses': the model's `viewDirectionOf`). */
 const BLEND_DIR = [0.12, -1, 0.22] as const;
@@ -56,10 +56,11 @@ export function createView(viewport: Viewport): View {
     if (!snap) return;
     const step = snap.step;
     const box = step === BLEND_STEP ? blend.box : extentOf(snap.model, step);
-    const b = region.bodies;
     const w = Math.max(1, viewport.host.clientWidth);
     const h = Math.max(1, viewport.host.clientHeight);
-    const fill = (FILL * Math.min(b.w, b.h)) / Math.min(w, h);
+    // The bodies' part of the view: all of it, or what the region leaves above itself.
+    const bh = region.shown ? h - Math.round(h * REGION_SHARE) : h;
+    const fill = Math.min(1, (FILL * Math.min(w, Math.max(1, bh))) / Math.min(w, h));
     viewport.frameBox(box, {
       fill,
       animate,
