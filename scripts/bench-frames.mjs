@@ -118,6 +118,8 @@ const CASES = [
     start: /^(play|▶)/i,
     runMs: 2500, // DURATION_MS.angle
   },
+  { name: 'screw, ScLERP with its speed chart (step 4)', url: '?scene=screw&step=4&play=1' },
+  { name: 'screw, the short and the long way (step 5)', url: '?scene=screw&step=5&play=1' },
 ];
 
 const exe = chromiumPath();
