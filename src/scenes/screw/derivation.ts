@@ -157,14 +157,13 @@ function screwLines(snap: ScrewSnapshot): DerivationLine[] {
   ];
 }
 
-/** Steps 4 and 5: ScLERP at t, the speeds, σ and −σ, the short way. */
+/** Step 4: ScLERP, the pose at t and the speeds (the lines an animation moves). */
 function sclerpLines(snap: ScrewSnapshot): DerivationLine[] {
-  const { step, params, lang } = snap;
+  const { step, params } = snap;
   const m = snap.model;
   const { path: p } = m;
   const s = m.sample;
   const t = num(params.t, 2);
-  const d = p.dot;
   return [
     {
       title: filled(D.sclerpTitle, { t }),
@@ -200,6 +199,15 @@ function sclerpLines(snap: ScrewSnapshot): DerivationLine[] {
       }),
       highlight: step === 4,
     },
+  ];
+}
+
+/** Step 5: the short way, σ_B and −σ_B (no t in them). */
+function signLines(snap: ScrewSnapshot): DerivationLine[] {
+  const { step, lang } = snap;
+  const { path: p } = snap.model;
+  const d = p.dot;
+  return [
     {
       title: D.shortTitle,
       tex: gathered(
@@ -246,6 +254,19 @@ function blendLines(snap: ScrewSnapshot): DerivationLine[] {
   ];
 }
 
+/**
+ * The lines that do not move with t, kept for the poses, the twist, the step and the language they
+ * were made for: an animation's live ticks build only the three ScLERP lines again.
+ */
+let still: { key: string; before: DerivationLine[]; after: DerivationLine[] } | null = null;
+
 export function derivation(snap: ScrewSnapshot): DerivationLine[] {
-  return [...posesLines(snap), ...screwLines(snap), ...sclerpLines(snap), ...blendLines(snap)];
+  const key = `${snap.model.path.key}|${snap.model.blend.twistDeg}|${snap.step}|${snap.lang}`;
+  if (still?.key !== key)
+    still = {
+      key,
+      before: [...posesLines(snap), ...screwLines(snap)],
+      after: [...signLines(snap), ...blendLines(snap)],
+    };
+  return [...still.before, ...sclerpLines(snap), ...still.after];
 }
