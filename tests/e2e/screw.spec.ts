@@ -273,3 +273,19 @@ test('step 6: at a twist of 180° the linear blend pinches the joint to nothing,
   await expect.poll(async () => (await getState(page)).params.twist, { timeout: 10_000 }).toBe(180);
   con.expectNone();
 });
+
+test('a zero rotation falls back to the default and a translation past ±5 is clamped, each with a notice', async ({
+  page,
+}) => {
+  const con = watchConsole(page);
+  await openScene(page, 'scene=screw&qa=0,0,0,0&tb=9,0,-7&step=3', 'screw');
+  const st = await getState(page);
+  expect(maxAbsDiff(st.params.qa as number[], [0.9063, 0.1193, 0.0795, 0.3976])).toBeLessThan(1e-4);
+  expect(st.params.tb).toEqual([5, 0, -5]);
+  await expect(page.locator('.notices')).toContainText('qa');
+  await expect(page.locator('.notices')).toContainText('tb');
+  expect(finiteDeep(st.derived)).toEqual([]);
+  await expectDrawn(page);
+  await expectFormulas(page);
+  con.expectNone();
+});
