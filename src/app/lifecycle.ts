@@ -68,7 +68,6 @@ export function createLifecycle(store: Store, chrome: Chrome, opts: LifecycleOpt
   const live = createLiveValues(store, snapshots, { loaded: () => module !== null, onLive: opts.onLive });
   const ctx: SceneContext = {
     setParams: (patch) => store.setParams(patch, true),
-    live: (patch) => live.tick(patch),
     setStep: (step) => store.setStep(step),
     announce(message) {
       chrome.readout.textContent = message;

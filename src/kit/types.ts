@@ -94,7 +94,7 @@ export type Snapshot<V = AnyParams, M = unknown> = SceneState<V> & {
   readonly model: M;
 };
 
-/** How often live values (`SceneContext.live`) reach the derivation, readout and host, at most. */
+/** How often an animation's live values (the motion clock's live tick) reach the derivation, readout and host, at most. */
 export const LIVE_THROTTLE_MS = 100;
 
 /** One line of the derivation panel. Only numbers from the state reach `tex`; prose is plain text. */
@@ -115,7 +115,7 @@ export interface DerivationLine {
 }
 
 /** What the scene can ask of the shell. */
-export interface SceneContext<V = AnyParams, M = unknown> {
+export interface SceneContext<V = AnyParams> {
   /**
    * Changes some of this scene's parameters (by URL name, parsed values). The shell validates them,
    * writes the URL (throttled), and calls `update` with the new state; called during an `update`, the
@@ -123,11 +123,6 @@ export interface SceneContext<V = AnyParams, M = unknown> {
    * animation on `host.motion`, which commits at its end.
    */
   setParams(patch: Partial<V>): void;
-  /**
-   * @deprecated Being replaced by `host.motion` (src/kit/motion.ts), which calls the shell's live
-   * tick itself: a scene says what moves and never calls this. Kept only while scenes move over.
-   */
-  live(patch: Partial<V> | null): Snapshot<V, M> | null;
   /** Moves the presenter step (1-based). */
   setStep(step: number): void;
   /** Says something in the aria-live region (the shell also says `describe(state)` after changes). */
@@ -181,7 +176,7 @@ export interface SceneModule<V = AnyParams, M = unknown> {
    */
   model(state: SceneState<V>): M;
   /** Builds the view (and any panel DOM) and returns its handle. */
-  mount(host: SceneHost<V, M>, snapshot: Snapshot<V, M>, ctx: SceneContext<V, M>): SceneHandle<V, M>;
+  mount(host: SceneHost<V, M>, snapshot: Snapshot<V, M>, ctx: SceneContext<V>): SceneHandle<V, M>;
   /**
    * The computed values the scene shows, for `qlab:state`'s `derived` (plain JSON: numbers, arrays,
    * strings, booleans, null). Every scene with an orientation includes `quaternion` (scalar first).

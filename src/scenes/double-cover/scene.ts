@@ -70,7 +70,7 @@ function listenForClicks(
 /** What the player needs: the clock, the shell, and where the frame goes. */
 interface PlayerDeps {
   readonly motion: MotionClock<Params, DoubleCoverSnapshot>;
-  readonly ctx: SceneContext<Params, DoubleCoverModel>;
+  readonly ctx: SceneContext<Params>;
   /** The state now (its axis, language and q). */
   snap(): DoubleCoverSnapshot;
   /** Draws the frame: θ = angleDeg about the state's axis, the belt trick at τ. */

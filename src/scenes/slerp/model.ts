@@ -4,7 +4,7 @@
  *
  * The path model (everything that does not depend on t: the arc, the speeds, the paths drawn) and the
  * precision experiment depend on the ends only; they are memoised by the ends, so the model of an
- * animation frame (`ctx.live`) costs one evaluation at t. `sampleAt` evaluates the three
+ * animation frame (the motion clock's live values) costs one evaluation at t. `sampleAt` evaluates the three
  * interpolations at one t into preallocated buffers: the frame loop calls it and allocates nothing.
  */
 import {
